@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+# C is enabled because VTK's CMake package references MPI::MPI_C (shared/docs/vtk-qt6.md).
+project(uscal VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(USCAL_BUILD_GUI "Build the Qt6 application uscal-studio and ui/" ON)
+option(USCAL_BUILD_TESTS "Build the gtest suite" ON)
+option(USCAL_WARNINGS_AS_ERRORS "Treat compiler warnings in project code as errors" OFF)
+option(USCAL_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(UscalWarnings)
+
+# Only the components uscal uses: keeps the build lean on two cores.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Ceres 2.1 REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs videoio)
+find_package(ZLIB REQUIRED)
+find_package(pugixml REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(Threads REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(devices)
+if(USCAL_BUILD_GUI)
+  add_subdirectory(ui)
+endif()
+add_subdirectory(app)
+add_subdirectory(resources)
+
+if(USCAL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(USCAL_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

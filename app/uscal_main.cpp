@@ -1,0 +1,30 @@
+// uscal: the command line. Subcommands are added by app/cli/*_command.cpp.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "app/cli/commands.h"
+#include "app/cli/exit_codes.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"uscal: calibration of tracked freehand 3-D ultrasound probes"};
+  app.require_subcommand(1);
+  int exit_code = uscal::cli::kExitOk;
+  // Subcommands, in the order of cli.md.
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "uscal: " << e.what() << " (see uscal --help)\n";
+    return uscal::cli::kExitBadInput;
+  } catch (const std::exception& e) {
+    std::cerr << "uscal: internal error: " << e.what() << "\n";
+    return 1;
+  }
+  return exit_code;
+}

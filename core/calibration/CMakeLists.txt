@@ -1,0 +1,1 @@
+# Sources of core/calibration are added here with target_sources(uscal_core PRIVATE ...).

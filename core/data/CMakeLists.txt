@@ -1,0 +1,1 @@
+target_sources(uscal_core PRIVATE gray_image.cpp tracked_frame.cpp)

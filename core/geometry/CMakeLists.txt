@@ -1,0 +1,1 @@
+target_sources(uscal_core PRIVATE frames.cpp fixed_angles.cpp probe_from_image.cpp)

@@ -1,0 +1,1 @@
+target_sources(uscal_core PRIVATE errors.cpp atomic_file.cpp)

@@ -1,0 +1,62 @@
+#include "core/util/atomic_file.h"
+
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "core/util/errors.h"
+
+namespace uscal {
+
+AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)) {
+  temp_path_ = path_ + ".tmp-" + std::to_string(::getpid());
+  file_ = std::fopen(temp_path_.c_str(), "wb");
+  if (file_ == nullptr) {
+    ThrowInputError(path_, 0, std::string("cannot write: ") + std::strerror(errno));
+  }
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (file_ != nullptr) {
+    std::fclose(file_);
+    std::remove(temp_path_.c_str());
+  }
+}
+
+void AtomicFileWriter::Write(std::string_view bytes) { Write(bytes.data(), bytes.size()); }
+
+void AtomicFileWriter::Write(const void* data, size_t size) {
+  if (size > 0 && std::fwrite(data, 1, size, file_) != size) failed_ = true;
+}
+
+void AtomicFileWriter::Commit() {
+  if (file_ == nullptr) ThrowInputError(path_, 0, "internal: commit called twice");
+  bool ok = !failed_ && std::fflush(file_) == 0 && ::fsync(::fileno(file_)) == 0;
+  ok = (std::fclose(file_) == 0) && ok;
+  file_ = nullptr;
+  if (!ok || std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
+    std::string why = std::strerror(errno);
+    std::remove(temp_path_.c_str());
+    ThrowInputError(path_, 0, "write failed: " + why);
+  }
+}
+
+void WriteFileAtomically(const std::string& path, std::string_view content) {
+  AtomicFileWriter writer(path);
+  writer.Write(content);
+  writer.Commit();
+}
+
+std::string ReadWholeFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) ThrowInputError(path, 0, "cannot open file");
+  std::ostringstream buffer;
+  buffer << in.rdbuf();
+  if (in.bad()) ThrowInputError(path, 0, "read error");
+  return buffer.str();
+}
+
+}  // namespace uscal

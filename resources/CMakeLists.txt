@@ -1,0 +1,1 @@
+# Built-in phantom definitions, icons and default settings are installed from here.

@@ -1,0 +1,28 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Shared test helpers (tolerance comparisons, the path of ../shared/data).
+add_library(uscal_test_support STATIC test_support.cpp)
+target_link_libraries(uscal_test_support PUBLIC uscal_core GTest::gtest)
+target_include_directories(uscal_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(uscal_test_support PUBLIC
+  USCAL_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+  USCAL_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  USCAL_BINARY_DIR="${PROJECT_BINARY_DIR}")
+
+# uscal_add_gtest(NAME LABELS <unit|slow|gui ...> SOURCES ... [LIBS ...])
+# One executable per tests/ subfolder keeps link time low; ctest sees each TEST separately.
+function(uscal_add_gtest name)
+  cmake_parse_arguments(ARG "" "" "LABELS;SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE uscal_test_support GTest::gtest_main ${ARG_LIBS})
+  uscal_target_warnings(${name})
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS "${ARG_LABELS}")
+endfunction()
+
+add_subdirectory(core)
+add_subdirectory(devices)
+if(USCAL_BUILD_GUI)
+  add_subdirectory(ui)
+endif()

@@ -1,0 +1,1 @@
+# Device tests are added here.

@@ -1,0 +1,1 @@
+# GUI tests are added here (label gui, run under xvfb-run).
