@@ -1,5 +1,6 @@
-# One test executable per core/ subfolder.
-uscal_add_gtest(core_geometry_tests LABELS unit SOURCES
-  geometry/fixed_angles_test.cpp
-  geometry/probe_from_image_test.cpp
-  geometry/frames_test.cpp)
+# One test executable per core/ subfolder, each declared in its own CMakeLists.txt.
+foreach(sub util geometry data io simulation robust calibration segmentation evaluation statemachine session)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${sub}/CMakeLists.txt)
+    add_subdirectory(${sub})
+  endif()
+endforeach()

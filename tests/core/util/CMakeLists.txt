@@ -1,0 +1,2 @@
+uscal_add_gtest(core_util_tests LABELS unit SOURCES
+  atomic_file_test.cpp)
