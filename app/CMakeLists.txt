@@ -3,6 +3,7 @@
 add_executable(uscal
   uscal_main.cpp
   cli/exit_codes.cpp
+  cli/bench_command.cpp
 )
 target_link_libraries(uscal PRIVATE uscal_core uscal_devices CLI11::CLI11)
 uscal_target_warnings(uscal)

@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = uscal::cli::kExitOk;
   // Subcommands, in the order of cli.md.
+  uscal::cli::AddBenchCommand(app, &exit_code);
 
   try {
     app.parse(argc, argv);

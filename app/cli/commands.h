@@ -7,5 +7,6 @@ namespace uscal::cli {
 
 // Declarations are added here, one line per subcommand, e.g.
 // void AddInfoCommand(CLI::App& app, int* exit_code);
+void AddBenchCommand(CLI::App& app, int* exit_code);
 
 }  // namespace uscal::cli

@@ -1,1 +1,1 @@
-target_sources(uscal_core PRIVATE gray_image.cpp tracked_frame.cpp)
+target_sources(uscal_core PRIVATE gray_image.cpp tracked_frame.cpp phantom_definition.cpp)

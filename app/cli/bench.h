@@ -1,0 +1,15 @@
+#pragma once
+// `uscal bench <what>`: benchmarks that print one figure a line as `key: value unit`
+// (cli.md). Never pass/fail. Each benchmark adds its own sub-subcommand to `bench`.
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace uscal::cli {
+
+// Prints "key: value unit" on stdout.
+void PrintFigure(const std::string& key, double value, const std::string& unit);
+
+// Declarations are added here, one line per benchmark, e.g.
+// void AddBenchIo(CLI::App& bench, int* exit_code);
+
+}  // namespace uscal::cli

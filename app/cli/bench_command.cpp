@@ -1,0 +1,20 @@
+#include <cstdio>
+
+#include "app/cli/bench.h"
+#include "app/cli/commands.h"
+
+namespace uscal::cli {
+
+void PrintFigure(const std::string& key, double value, const std::string& unit) {
+  std::printf("%s: %.6g %s\n", key.c_str(), value, unit.c_str());
+  std::fflush(stdout);
+}
+
+void AddBenchCommand(CLI::App& app, int* exit_code) {
+  CLI::App* bench = app.add_subcommand("bench", "benchmarks: print figures, never pass/fail");
+  bench->require_subcommand(1);
+  // Benchmarks, one line each.
+  (void)exit_code;
+}
+
+}  // namespace uscal::cli
