@@ -10,7 +10,18 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   int exit_code = uscal::cli::kExitOk;
   // Subcommands, in the order of cli.md.
+  uscal::cli::AddInfoCommand(app, &exit_code);
+  uscal::cli::AddSimulateCommand(app, &exit_code);
+  uscal::cli::AddDetectLinesCommand(app, &exit_code);
+  uscal::cli::AddCalibrateCommand(app, &exit_code);
+  uscal::cli::AddPivotCommand(app, &exit_code);
+  uscal::cli::AddEvaluateCommand(app, &exit_code);
+  uscal::cli::AddReproduceCommand(app, &exit_code);
+  uscal::cli::AddConvertCommand(app, &exit_code);
+  uscal::cli::AddRecordCommand(app, &exit_code);
+  uscal::cli::AddTemporalCalibrateCommand(app, &exit_code);
   uscal::cli::AddBenchCommand(app, &exit_code);
+  uscal::cli::AddDiagramsCommand(app, &exit_code);
 
   try {
     app.parse(argc, argv);

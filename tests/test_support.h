@@ -9,7 +9,16 @@ namespace uscal::testing {
 // Absolute path of a file in ../shared/data (next to the clone), "" if the folder is absent.
 std::string SharedDataPath(const std::string& name);
 
-// A fresh empty folder under the build tree for one test's output files.
+// The built `uscal ARGUMENTS` run as a user runs it (stdin closed), its output captured in
+// files of `dir`.
+struct CliRun {
+  int exit_code = -1;
+  std::string out, err;
+};
+CliRun RunUscal(const std::string& dir, const std::string& arguments);
+
+// A fresh empty folder under the build tree for one test's output files, one per process
+// because ctest runs tests in parallel.
 std::string TempDir(const std::string& test_name);
 
 // Max absolute difference of two matrices of the same shape.

@@ -11,5 +11,9 @@ void PrintFigure(const std::string& key, double value, const std::string& unit);
 
 // Declarations are added here, one line per benchmark, e.g.
 // void AddBenchIo(CLI::App& bench, int* exit_code);
+void AddBenchIo(CLI::App& bench, int* exit_code);
+void AddBenchSimulate(CLI::App& bench, int* exit_code);
+void AddBenchDetectLines(CLI::App& bench, int* exit_code);
+void AddBenchCalibrate(CLI::App& bench, int* exit_code);
 
 }  // namespace uscal::cli

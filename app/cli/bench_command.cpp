@@ -14,7 +14,10 @@ void AddBenchCommand(CLI::App& app, int* exit_code) {
   CLI::App* bench = app.add_subcommand("bench", "benchmarks: print figures, never pass/fail");
   bench->require_subcommand(1);
   // Benchmarks, one line each.
-  (void)exit_code;
+  AddBenchIo(*bench, exit_code);
+  AddBenchSimulate(*bench, exit_code);
+  AddBenchDetectLines(*bench, exit_code);
+  AddBenchCalibrate(*bench, exit_code);
 }
 
 }  // namespace uscal::cli

@@ -1,1 +1,24 @@
-# Sources of core/evaluation are added here with target_sources(uscal_core PRIVATE ...).
+# Precision and accuracy measures of the seeds, the validation on independent sets, and the
+# printable report.
+target_sources(uscal_core PRIVATE
+  sample_statistics.cpp
+  normality_test.cpp
+  reconstruct_point.cpp
+  point_cloud_statistics.cpp
+  calibration_precision.cpp
+  reconstruction_precision.cpp
+  reconstruction_accuracy.cpp
+  distances_csv.cpp
+  calibration_difference.cpp
+  validation.cpp
+  calibration_residual_map.cpp
+  evaluation_tables.cpp
+  html_text.cpp
+  svg_plot.cpp
+  evaluation_sections.cpp
+  html_report.cpp
+  localised_features.cpp
+  point_views.cpp
+  prager_reproduction.cpp
+  prager_reproduction_text.cpp
+  evaluated_calibration.cpp)

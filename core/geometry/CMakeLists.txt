@@ -1,1 +1,2 @@
-target_sources(uscal_core PRIVATE frames.cpp fixed_angles.cpp probe_from_image.cpp)
+target_sources(uscal_core PRIVATE frames.cpp fixed_angles.cpp probe_from_image.cpp
+  pose_interpolation.cpp)

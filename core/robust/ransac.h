@@ -36,6 +36,11 @@ struct RansacOptions {
   int min_trials = 0;
   int max_trials = 10000;
   uint64_t seed = 0;
+  // Data per hypothesis; 0: the estimator's kMinNumSamples. A closed form that is exact on
+  // a minimal sample can be so noise-sensitive there that no hypothesis gathers its true
+  // consensus (a lifted linear system with no redundancy); a somewhat larger sample trades
+  // more trials for hypotheses close enough to the truth.
+  int sample_size = 0;
 
   bool IsValid(std::string* why) const {
     if (!(max_error > 0)) return *why = "max_error must be > 0", false;
@@ -44,6 +49,7 @@ struct RansacOptions {
     if (min_trials < 0 || min_trials > max_trials) {
       return *why = "min_trials must be in [0, max_trials]", false;
     }
+    if (sample_size < 0) return *why = "sample_size must be >= 0", false;
     return true;
   }
 };
@@ -64,6 +70,9 @@ namespace ransac_internal {
 // Number of k-subsets of n, saturating at `cap` + 1 to avoid overflow.
 inline uint64_t CountSubsets(int n, int k, uint64_t cap) {
   if (k > n) return 0;
+  // C(n, k) = C(n, n - k); with k <= n / 2 the partial products C(n, i) only grow, so
+  // saturating on one of them is right (C(30, 29) = 30 passes through C(30, 4) otherwise).
+  k = std::min(k, n - k);
   long double count = 1;
   for (int i = 0; i < k; ++i) {
     count = count * (n - i) / (i + 1);
@@ -89,9 +98,11 @@ inline bool NextSubset(std::vector<int>* indices, int n) {
 inline int RequiredTrials(int num_inliers, int num_data, int k, double confidence, int max_trials) {
   const double inlier_ratio = static_cast<double>(num_inliers) / num_data;
   const double p_good = std::pow(inlier_ratio, k);
-  if (p_good <= 0) return max_trials;
   if (p_good >= 1) return 1;
-  const double trials = std::log(1 - confidence) / std::log(1 - p_good);
+  // log1p: for a tiny p_good, log(1 - p_good) rounds to 0 and the division to -infinity.
+  const double log_miss = std::log1p(-p_good);
+  if (!(log_miss < 0)) return max_trials;
+  const double trials = std::log(1 - confidence) / log_miss;
   return trials >= max_trials ? max_trials : static_cast<int>(std::ceil(trials));
 }
 
@@ -108,7 +119,7 @@ class Ransac {
       : options_(options), estimator_(std::move(estimator)) {}
 
   Report Estimate(const std::vector<Datum>& data) const {
-    constexpr int k = Estimator::kMinNumSamples;
+    const int k = std::max(Estimator::kMinNumSamples, options_.sample_size);
     const int n = static_cast<int>(data.size());
     Report best;
     best.inlier_mask.assign(n, 0);
@@ -134,15 +145,15 @@ class Ransac {
       ++best.trials;
       for (const Model& model : estimator_.Estimate(sample)) {
         estimator_.Residuals(data, model, &residuals);
+        // Count first, in a branch-free loop the compiler vectorises; the residual sum only
+        // matters for a model that at least ties the best, so only those pay for it.
+        const double max_error = options_.max_error;
         int count = 0;
+        for (int i = 0; i < n; ++i) count += residuals[i] <= max_error;
+        if (count < best.num_inliers || count == 0) continue;
         double sum = 0;
-        for (int i = 0; i < n; ++i) {
-          if (residuals[i] <= options_.max_error) {
-            ++count;
-            sum += residuals[i];
-          }
-        }
-        if (count > best.num_inliers || (count == best.num_inliers && count > 0 && sum < best.inlier_residual_sum)) {
+        for (int i = 0; i < n; ++i) sum += residuals[i] <= max_error ? residuals[i] : 0.0;
+        if (count > best.num_inliers || sum < best.inlier_residual_sum) {
           best.success = true;
           best.num_inliers = count;
           best.inlier_residual_sum = sum;

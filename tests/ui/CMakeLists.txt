@@ -1,1 +1,13 @@
-# GUI tests are added here (label gui, run under xvfb-run).
+# GUI tests (label gui): they need a display, which scripts/test.sh provides by running the
+# whole ctest under xvfb-run. gui_test_main.cpp creates the QApplication.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
+uscal_add_gtest(ui_tests LABELS gui SOURCES
+  gui_test_main.cpp
+  detector_overlay_test.cpp
+  invalid_request_test.cpp
+  plane_workflow_test.cpp
+  roi_editing_test.cpp
+  scene3d_widget_test.cpp
+  LIBS uscal_ui Qt6::Test)
+# The workflow test runs the CLI on the same data.
+add_dependencies(ui_tests uscal)

@@ -117,5 +117,25 @@ TEST(RansacTest, SubsetEnumerationVisitsEachOnce) {
   EXPECT_EQ(ransac_internal::CountSubsets(1000, 5, 1000), 1001u);
 }
 
+TEST(RansacTest, RequiredTrialsNeverUnderflows) {
+  // 3 inliers of 530 with samples of 20: p_good ~ 1e-45, and log(1 - p_good) rounds to 0.
+  EXPECT_EQ(ransac_internal::RequiredTrials(3, 530, 20, 0.999, 5000), 5000);
+  EXPECT_EQ(ransac_internal::RequiredTrials(530, 530, 20, 0.999, 5000), 1);
+  EXPECT_GT(ransac_internal::RequiredTrials(371, 530, 20, 0.999, 100000), 1000);
+}
+
+TEST(RansacTest, LargerSampleSizeIsUsed) {
+  std::vector<char> outlier;
+  const auto points = NoisyLineWithOutliers(2, 30, 0.0, &outlier);
+  RansacOptions options;
+  options.sample_size = 29;  // C(30, 29) = 30 subsets: exhaustive
+  const auto report = Ransac<TestLineEstimator>(options).Estimate(points);
+  EXPECT_TRUE(report.exhaustive);
+  EXPECT_EQ(report.trials, 30);
+  options.sample_size = -1;
+  std::string why;
+  EXPECT_FALSE(options.IsValid(&why));
+}
+
 }  // namespace
 }  // namespace uscal

@@ -1,0 +1,185 @@
+// uscal bench detect-lines: how fast Prager's line detector runs on 820 x 616 frames with
+// n = 40 (issue 5: at least 2000 frames/s on one core, no more than one full read of the
+// frame, near-linear scaling with threads). Uses the water-tank recording when it can be
+// found (a FILE argument, or shared/data/ beside an ancestor of the working directory), else
+// simulated 820 x 616 Cambridge frames. Frames are decoded into memory first: the figures
+// are the detector's, not the decompressor's.
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <ctime>
+#include <cstdint>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "app/cli/bench.h"
+#include "app/cli/exit_codes.h"
+#include "core/io/sequence_metafile.h"
+#include "core/segmentation/line_detection_job.h"
+#include "core/segmentation/line_detector.h"
+#include "core/simulation/simulator.h"
+#include "core/util/errors.h"
+
+namespace uscal::cli {
+namespace {
+
+constexpr const char* kWaterTank = "WaterTankBottomTranslationCombined.igs.mha";
+
+struct BenchDetectLinesArguments {
+  std::string file;
+  int num_scan_lines = 40;
+  double seconds = 1.0;  // least time per figure
+};
+
+// shared/data/<kWaterTank> in the working directory or any of its ancestors; "" if none.
+std::string FindWaterTank() {
+  for (std::filesystem::path dir = std::filesystem::current_path();; dir = dir.parent_path()) {
+    const std::filesystem::path candidate = dir / "shared" / "data" / kWaterTank;
+    if (std::filesystem::exists(candidate)) return candidate.string();
+    if (dir == dir.parent_path()) return "";
+  }
+}
+
+std::vector<GrayImage> LoadFrames(const std::string& path, std::string* source) {
+  std::vector<GrayImage> images;
+  if (!path.empty()) {
+    TrackedSequence sequence = ReadSequenceMetafile(path);
+    for (const TrackedFrame& frame : sequence.frames) images.push_back(frame.image);
+    *source = path;
+  } else {
+    SimulationOptions options;
+    options.phantom = SimulatedPhantom::kCambridge;
+    options.frames = 201;
+    options.width = 820;
+    options.height = 616;
+    SimulatedScan scan = Simulate(options);
+    for (const TrackedFrame& frame : scan.sequence.frames) images.push_back(frame.image);
+    *source = "simulated cambridge 820 x 616";
+  }
+  if (images.empty() || images.front().empty()) throw InputError(*source + ": no images to detect lines in");
+  return images;
+}
+
+// Frames per second of `pass` (which handles every frame once), repeated for at least
+// `seconds` of wall-clock time. Also the rate per second of this thread's CPU time, which a
+// busy machine (other jobs on the cores) does not distort.
+struct Rate {
+  double per_wall_s = 0;
+  double per_cpu_s = 0;
+};
+
+double ThreadCpuSeconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return now.tv_sec + 1e-9 * now.tv_nsec;
+}
+
+template <typename Pass>
+Rate FramesPerSecond(size_t frames, double seconds, Pass pass) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
+  const double cpu_start = ThreadCpuSeconds();
+  size_t done = 0;
+  double elapsed = 0;
+  do {
+    pass();
+    done += frames;
+    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+  } while (elapsed < seconds);
+  return {done / elapsed, done / (ThreadCpuSeconds() - cpu_start)};
+}
+
+// Every pixel once: the sum of all bytes (kept, so the compiler cannot drop the reads).
+std::atomic<uint64_t> g_byte_sum{0};
+void ReadEveryPixel(const GrayImage& image) {
+  uint64_t sum = 0;
+  const uint8_t* p = image.data();
+  for (size_t i = 0; i < image.size_bytes(); ++i) sum += p[i];
+  g_byte_sum += sum;
+}
+
+int RunBench(const BenchDetectLinesArguments& args) {
+  std::string source;
+  const std::string path = args.file.empty() ? FindWaterTank() : args.file;
+  const std::vector<GrayImage> images = LoadFrames(path, &source);
+  const int width = images.front().width(), height = images.front().height();
+
+  LineDetectorOptions options;
+  options.roi = RegionOfInterest::Rectangle(225, 40, 350, 510);  // the water tank's (PLUS's)
+  options.num_scan_lines = args.num_scan_lines;
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError("bench detect-lines: " + why);
+  if (!options.roi.FitsInImage(width, height)) {
+    throw InputError("bench detect-lines: " + source + ": frames smaller than the ROI " + options.roi.description());
+  }
+  const LineDetector detector(options, width, height);
+  int accepted = 0;
+  for (const GrayImage& image : images) accepted += detector.Detect(image).accepted;
+
+  const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+  const Rate read_only = FramesPerSecond(images.size(), args.seconds, [&] {
+    for (const GrayImage& image : images) ReadEveryPixel(image);
+  });
+  const Rate one_thread = FramesPerSecond(images.size(), args.seconds, [&] {
+    for (const GrayImage& image : images) detector.Detect(image);
+  });
+  // Frames dealt round-robin to one thread per core, as the batch does.
+  const Rate all_threads = FramesPerSecond(images.size(), args.seconds, [&] {
+    std::vector<std::thread> pool;
+    for (unsigned t = 0; t < threads; ++t) {
+      pool.emplace_back([&, t] {
+        for (size_t i = t; i < images.size(); i += threads) detector.Detect(images[i]);
+      });
+    }
+    for (std::thread& thread : pool) thread.join();
+  });
+  // The whole batch controller (bounded queue, worker pool, results in order).
+  LineDetectionJobOptions job_options;
+  job_options.detector = options;
+  const Rate batch = FramesPerSecond(images.size(), args.seconds, [&] {
+    size_t next = 0;
+    LineDetectionJob job(job_options, width, height, [&](TrackedFrame* frame) {
+      if (next >= images.size()) return false;
+      frame->image = images[next++];
+      return true;
+    });
+    job.Run(nullptr);
+  });
+
+  std::printf("source: %s\n", source.c_str());
+  PrintFigure("frames", static_cast<double>(images.size()), "");
+  PrintFigure("width", width, "px");
+  PrintFigure("height", height, "px");
+  PrintFigure("n", options.num_scan_lines, "scan lines");
+  PrintFigure("accepted", accepted, "frames");
+  PrintFigure("threads", threads, "");
+  PrintFigure("read_only_frames_per_s", read_only.per_wall_s, "frames/s");
+  PrintFigure("frames_per_s_1_thread", one_thread.per_wall_s, "frames/s");
+  PrintFigure("frames_per_s_all_threads", all_threads.per_wall_s, "frames/s");
+  PrintFigure("batch_job_frames_per_s_all_threads", batch.per_wall_s, "frames/s");
+  PrintFigure("detect_cost_in_full_reads", read_only.per_wall_s / one_thread.per_wall_s, "reads");
+  PrintFigure("thread_scaling", all_threads.per_wall_s / one_thread.per_wall_s, "x");
+  // Per second of CPU time of the measuring thread: the same figures without the time the
+  // thread waited for a core.
+  PrintFigure("read_only_frames_per_cpu_s", read_only.per_cpu_s, "frames/s");
+  PrintFigure("frames_per_cpu_s_1_thread", one_thread.per_cpu_s, "frames/s");
+  PrintFigure("detect_cost_in_full_reads_cpu", read_only.per_cpu_s / one_thread.per_cpu_s, "reads");
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddBenchDetectLines(CLI::App& bench, int* exit_code) {
+  auto args = std::make_shared<BenchDetectLinesArguments>();
+  CLI::App* cmd = bench.add_subcommand("detect-lines", "line detection frames per second (820 x 616, n = 40)");
+  cmd->add_option("FILE", args->file, "sequence to use (default: the water-tank recording, else simulated)");
+  cmd->add_option("--n", args->num_scan_lines, "scan lines")->capture_default_str();
+  cmd->add_option("--seconds", args->seconds, "least time per figure")->capture_default_str();
+  cmd->callback([args, exit_code] { *exit_code = RunReportingErrors([&] { return RunBench(*args); }); });
+}
+
+}  // namespace uscal::cli

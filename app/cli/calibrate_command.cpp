@@ -1,0 +1,130 @@
+// uscal calibrate: probe_from_image from tracked points or a sequence with its detected
+// lines (cli.md; core/calibration/calibrate.h). Prints the full report, writes the IGSTK
+// XML (estimation_error = RMS residual in mm) and, on request, the report JSON
+// (formats.md 2.5). Exit 3 when the data cannot determine the calibration.
+#include <cstdio>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "app/cli/commands.h"
+#include "app/cli/exit_codes.h"
+#include "core/calibration/calibrate.h"
+#include "core/io/igstk_xml.h"
+#include "core/io/lines_csv.h"
+#include "core/io/phantom_json.h"
+#include "core/io/points_csv.h"
+#include "core/io/sequence_metafile.h"
+#include "core/util/atomic_file.h"
+#include "core/util/errors.h"
+
+namespace uscal::cli {
+namespace {
+
+struct CalibrateArguments {
+  std::string phantom;
+  std::string points;
+  std::string sequence;
+  std::string lines;
+  std::string phantom_def;
+  std::string solver = "lm";
+  bool ransac = false;
+  double threshold = 0;  // 0: DefaultRansacThreshold(method)
+  uint64_t seed = 0;
+  int width = 0;
+  int height = 0;
+  std::string out;
+  std::string report;
+};
+
+std::optional<CalibrationMethod> MethodOfPhantom(const std::string& phantom) {
+  if (phantom == "cross-wire") return CalibrationMethod::kPointTarget;
+  if (phantom == "pointer") return CalibrationMethod::kPointer;
+  if (phantom == "three-wire" || phantom == "wire") return CalibrationMethod::kWirePhantom;
+  if (phantom == "single-wall" || phantom == "cambridge") return CalibrationMethod::kPlane;
+  return std::nullopt;
+}
+
+int RunCalibrate(const CalibrateArguments& args) {
+  const std::optional<CalibrationMethod> method = MethodOfPhantom(args.phantom);
+  if (!method) {
+    throw InputError("--phantom: '" + args.phantom +
+                     "' is not one of cross-wire, pointer, three-wire, wire, single-wall, cambridge");
+  }
+  const std::optional<CalibrationSolver> solver = ParseSolver(args.solver);
+  if (!solver) throw InputError("--solver: '" + args.solver + "' is not one of lm, closed-form, detmer");
+  const bool from_points = !args.points.empty();
+  const bool from_lines = !args.sequence.empty() || !args.lines.empty();
+  if (from_points == from_lines) throw InputError("give either --points PTS.csv or --sequence SEQ --lines LINES.csv");
+  if (from_lines && (args.sequence.empty() || args.lines.empty())) {
+    throw InputError("--sequence and --lines go together");
+  }
+  if (from_lines && *method != CalibrationMethod::kPlane) {
+    throw InputError("--phantom " + args.phantom + " calibrates from clicked points: give --points PTS.csv");
+  }
+
+  CalibrationOptions options;
+  options.method = *method;
+  options.phantom_name = args.phantom;
+  options.solver = *solver;
+  options.use_ransac = args.ransac;
+  options.ransac.max_error = args.threshold > 0 ? args.threshold : DefaultRansacThreshold(*method);
+  options.ransac.seed = args.seed;
+  options.image_width = args.width;
+  options.image_height = args.height;
+  if (args.threshold < 0) throw InputError("--threshold: must be > 0 mm");
+
+  CalibrationData data;
+  if (from_points) {
+    options.source = args.points;
+    data.points = ReadPointsCsv(args.points);
+    if (*method == CalibrationMethod::kPlane) data.planes = PlaneObservationsFromPoints(data.points, args.points);
+  } else {
+    options.source = args.lines;
+    const TrackedSequence sequence = ReadSequenceMetafile(args.sequence);
+    data.planes = PlaneObservationsFromLines(sequence, ReadLinesCsv(args.lines), args.lines);
+    if (options.image_width == 0) options.image_width = sequence.width;
+    if (options.image_height == 0) options.image_height = sequence.height;
+  }
+  if (*method == CalibrationMethod::kWirePhantom) {
+    if (!args.phantom_def.empty()) {
+      data.phantom = ReadPhantomDefinition(args.phantom_def);
+    } else if (args.phantom == "three-wire") {
+      data.phantom = BuiltInThreeWirePhantom();
+    } else {
+      throw InputError("--phantom wire needs --phantom-def DEF.json (formats.md 2.3)");
+    }
+  }
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError(why);
+
+  const CalibrationReport report = Calibrate(data, options);
+  std::fputs(report.FullReport().c_str(), stdout);
+  WriteCalibrationXml(report.probe_from_image, report.rms_mm,
+                      "US calibration - " + args.phantom + " phantom (uscal, solver " + args.solver + ")", args.out);
+  if (!args.report.empty()) WriteFileAtomically(args.report, report.ToJson());
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddCalibrateCommand(CLI::App& app, int* exit_code) {
+  auto args = std::make_shared<CalibrateArguments>();
+  CLI::App* cmd = app.add_subcommand("calibrate", "find probe_from_image from tracked points or detected lines");
+  cmd->add_option("--phantom", args->phantom, "cross-wire|pointer|three-wire|wire|single-wall|cambridge")->required();
+  cmd->add_option("--points", args->points, "tracked points CSV (formats.md 2.1)");
+  cmd->add_option("--sequence", args->sequence, "tracked sequence (.igs.mha / .igs.mhd), with --lines");
+  cmd->add_option("--lines", args->lines, "lines CSV from uscal detect-lines (formats.md 2.2)");
+  cmd->add_option("--phantom-def", args->phantom_def, "phantom definition JSON (formats.md 2.3)");
+  cmd->add_option("--solver", args->solver, "lm|closed-form|detmer")->capture_default_str();
+  cmd->add_flag("--ransac", args->ransac, "reject gross outliers with RANSAC first");
+  cmd->add_option("--threshold", args->threshold, "RANSAC inlier threshold, mm (default: 4 point target, pointer; 3 wire; 2 plane)");
+  cmd->add_option("--seed", args->seed, "RANSAC seed")->capture_default_str();
+  cmd->add_option("--width", args->width, "image width in pixels, for the corner precision (--points input)");
+  cmd->add_option("--height", args->height, "image height in pixels, for the corner precision (--points input)");
+  cmd->add_option("--out", args->out, "calibration to write (IGSTK precomputed_transform XML)")->required();
+  cmd->add_option("--report", args->report, "report JSON to write (formats.md 2.5)");
+  cmd->callback([args, exit_code] { *exit_code = RunReportingErrors([&] { return RunCalibrate(*args); }); });
+}
+
+}  // namespace uscal::cli

@@ -1,0 +1,161 @@
+// uscal detect-lines: Prager's automatic line detection (seed 000, Appendix) over every
+// frame of a tracked sequence (cli.md; core/segmentation). Streams the sequence frame by
+// frame, writes the lines CSV (formats.md 2.2) atomically and, on request, one overlay PNG
+// per frame; prints the accepted and rejected counts.
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "app/cli/commands.h"
+#include "app/cli/exit_codes.h"
+#include "core/io/lines_csv.h"
+#include "core/io/sequence_metafile.h"
+#include "core/segmentation/line_detection_job.h"
+#include "core/util/errors.h"
+
+namespace uscal::cli {
+namespace {
+
+struct DetectLinesArguments {
+  std::string sequence;
+  std::string roi;
+  std::string roi_polygon;
+  std::string roi_sector;
+  LineDetectionJobOptions job;
+  std::string out;
+};
+
+// The numbers of `text` separated by `separator`; InputError naming `flag` otherwise.
+std::vector<double> ParseNumbers(const std::string& text, char separator, const std::string& flag) {
+  std::vector<double> numbers;
+  size_t start = 0;
+  while (true) {
+    const size_t end = text.find(separator, start);
+    const std::string item = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    char* parsed_end = nullptr;
+    const double value = std::strtod(item.c_str(), &parsed_end);
+    const bool blank_rest = std::string(parsed_end).find_first_not_of(" \t") == std::string::npos;
+    if (item.find_first_not_of(" \t") == std::string::npos || !blank_rest || !std::isfinite(value)) {
+      throw InputError(flag + ": '" + item + "' in '" + text + "' is not a number");
+    }
+    numbers.push_back(value);
+    if (end == std::string::npos) return numbers;
+    start = end + 1;
+  }
+}
+
+RegionOfInterest ParseRectangle(const std::string& text) {
+  const std::vector<double> n = ParseNumbers(text, ',', "--roi");
+  if (n.size() != 4) throw InputError("--roi: expected X,Y,W,H (4 numbers), got '" + text + "'");
+  for (double value : n) {
+    if (value != std::floor(value) || std::abs(value) > 1e6) {
+      throw InputError("--roi: X,Y,W,H must be whole pixels, got '" + text + "'");
+    }
+  }
+  return RegionOfInterest::Rectangle(static_cast<int>(n[0]), static_cast<int>(n[1]),
+                                     static_cast<int>(n[2]), static_cast<int>(n[3]));
+}
+
+RegionOfInterest ParsePolygon(const std::string& text) {
+  std::vector<Eigen::Vector2d> vertices;
+  size_t start = 0;
+  while (start <= text.size()) {
+    const size_t end = text.find(';', start);
+    const std::string vertex = text.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    const std::vector<double> xy = ParseNumbers(vertex, ',', "--roi-polygon");
+    if (xy.size() != 2) throw InputError("--roi-polygon: vertex '" + vertex + "' is not x,y");
+    vertices.emplace_back(xy[0], xy[1]);
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  return RegionOfInterest::Polygon(std::move(vertices));
+}
+
+RegionOfInterest ParseSector(const std::string& text) {
+  const std::vector<double> n = ParseNumbers(text, ',', "--roi-sector");
+  if (n.size() != 6) {
+    throw InputError("--roi-sector: expected APEX_X,APEX_Y,INNER_R,OUTER_R,FROM_DEG,TO_DEG, got '" + text + "'");
+  }
+  return RegionOfInterest::Sector({n[0], n[1]}, n[2], n[3], n[4], n[5]);
+}
+
+RegionOfInterest ParseRoi(const DetectLinesArguments& args) {
+  const int given = !args.roi.empty() + !args.roi_polygon.empty() + !args.roi_sector.empty();
+  if (given != 1) throw InputError("--roi: give exactly one of --roi, --roi-polygon, --roi-sector");
+  if (!args.roi.empty()) return ParseRectangle(args.roi);
+  if (!args.roi_polygon.empty()) return ParsePolygon(args.roi_polygon);
+  return ParseSector(args.roi_sector);
+}
+
+int RunDetectLines(DetectLinesArguments args) {
+  args.job.detector.roi = ParseRoi(args);
+  std::string why;
+  if (!args.job.IsValid(&why)) throw InputError("uscal detect-lines: " + why);
+
+  SequenceMetafileReader reader(args.sequence);
+  const SequenceFileInfo& info = reader.info();
+  if (info.width <= 0 || info.height <= 0) {
+    ThrowInputError(args.sequence, 0, "has no images (a tracker-only sequence): nothing to detect");
+  }
+  if (!args.job.detector.roi.FitsInImage(info.width, info.height)) {
+    throw InputError("--roi: " + args.job.detector.roi.description() + " extends beyond the " +
+                     std::to_string(info.width) + " x " + std::to_string(info.height) + " images of " +
+                     args.sequence);
+  }
+  if (!args.job.overlay_dir.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(args.job.overlay_dir, error);
+    if (error) ThrowInputError(args.job.overlay_dir, 0, "cannot create the folder: " + error.message());
+  }
+
+  LineDetectionJob job(
+      args.job, info.width, info.height, [&reader](TrackedFrame* frame) { return reader.ReadNextFrame(frame); },
+      info.frames);
+  const LineDetectionJobReport report = job.Run(nullptr);
+  WriteLinesCsv(report.ToLineRecords(), args.out);
+  std::printf("%s\n", report.BriefReport().c_str());
+  std::printf("roi: %s; n %d, sigma %g, T %g, d %g, p %g\n",
+              args.job.detector.roi.description().c_str(), args.job.detector.num_scan_lines,
+              args.job.detector.sigma, args.job.detector.threshold, args.job.detector.distance,
+              args.job.detector.fraction);
+  std::printf("wrote %s\n", args.out.c_str());
+  if (!args.job.overlay_dir.empty()) {
+    std::printf("overlays: %s/frame_NNNN.png\n", args.job.overlay_dir.c_str());
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddDetectLinesCommand(CLI::App& app, int* exit_code) {
+  auto args = std::make_shared<DetectLinesArguments>();
+  LineDetectorOptions& d = args->job.detector;
+  CLI::App* cmd = app.add_subcommand(
+      "detect-lines", "find the line of a plane phantom in every frame (seed 000, Appendix)");
+  cmd->add_option("SEQ", args->sequence, "tracked sequence (.igs.mha / .igs.mhd)")->required();
+  cmd->add_option("--roi", args->roi, "rectangle ROI X,Y,W,H (pixels)");
+  cmd->add_option("--roi-polygon", args->roi_polygon, "polygon ROI \"x,y;x,y;...\" (pixels)");
+  cmd->add_option("--roi-sector", args->roi_sector,
+                  "sector ROI APEX_X,APEX_Y,INNER_R,OUTER_R,FROM_DEG,TO_DEG (curvilinear probes; "
+                  "angles from the image's down axis, positive towards +u)");
+  cmd->add_option("--n", d.num_scan_lines, "n: vertical scan lines")->capture_default_str();
+  cmd->add_option("--sigma", d.sigma, "sigma: Gaussian width, pixels")->capture_default_str();
+  cmd->add_option("--threshold", d.threshold, "T: threshold on s', grey levels per pixel")
+      ->capture_default_str();
+  cmd->add_option("--distance", d.distance, "d: consensus distance, pixels")->capture_default_str();
+  cmd->add_option("--fraction", d.fraction, "p: accept when consensus >= p * m")->capture_default_str();
+  cmd->add_option("--threads", args->job.threads, "worker threads (0: all hardware threads)")
+      ->capture_default_str();
+  cmd->add_option("--overlay", args->job.overlay_dir, "write DIR/frame_NNNN.png overlays");
+  cmd->add_option("--out", args->out, "lines CSV to write (formats.md 2.2)")->required();
+  cmd->callback([args, exit_code] {
+    *exit_code = RunReportingErrors([&] { return RunDetectLines(*args); });
+  });
+}
+
+}  // namespace uscal::cli

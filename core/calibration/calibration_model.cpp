@@ -1,0 +1,154 @@
+#include "core/calibration/calibration_model.h"
+
+#include <cmath>
+
+namespace uscal {
+
+const char* CalibrationParameterName(int parameter) {
+  static const char* const kNames[kNumCalibrationParameters] = {
+      "sx",        "sy",        "x",         "y",           "z",          "alpha",
+      "beta",      "gamma",     "phantom x", "phantom y",   "phantom z",  "phantom alpha",
+      "phantom beta", "phantom gamma"};
+  return parameter >= 0 && parameter < kNumCalibrationParameters ? kNames[parameter] : "?";
+}
+
+void FixedAnglesRotationAndDerivatives(double alpha, double beta, double gamma,
+                                       Eigen::Matrix3d* rotation,
+                                       std::array<Eigen::Matrix3d, 3>* derivatives) {
+  const double ca = std::cos(alpha), sa = std::sin(alpha);
+  const double cb = std::cos(beta), sb = std::sin(beta);
+  const double cg = std::cos(gamma), sg = std::sin(gamma);
+  Eigen::Matrix3d rz, ry, rx, drz, dry, drx;
+  rz << ca, -sa, 0, sa, ca, 0, 0, 0, 1;
+  ry << cb, 0, sb, 0, 1, 0, -sb, 0, cb;
+  rx << 1, 0, 0, 0, cg, -sg, 0, sg, cg;
+  drz << -sa, -ca, 0, ca, -sa, 0, 0, 0, 0;
+  dry << -sb, 0, cb, 0, 0, 0, -cb, 0, -sb;
+  drx << 0, 0, 0, 0, -sg, -cg, 0, cg, -sg;
+  *rotation = rz * ry * rx;
+  if (derivatives != nullptr) {
+    (*derivatives)[0] = drz * ry * rx;
+    (*derivatives)[1] = rz * dry * rx;
+    (*derivatives)[2] = rz * ry * drx;
+  }
+}
+
+CalibrationModel::CalibrationModel(std::vector<CalibrationEquation> equations,
+                                   bool has_phantom_pose, const ParameterMask& identifiable)
+    : equations_(std::move(equations)),
+      has_phantom_pose_(has_phantom_pose),
+      identifiable_(identifiable) {
+  for (const CalibrationEquation& e : equations_) num_residuals_ += e.rows;
+  if (!has_phantom_pose_) {
+    for (int i = kNumProbeParameters; i < kNumCalibrationParameters; ++i) identifiable_[i] = false;
+  }
+}
+
+int CalibrationModel::num_free_parameters() const {
+  int count = 0;
+  for (bool free : identifiable_) count += free ? 1 : 0;
+  return count;
+}
+
+ParameterVector CalibrationModel::Rebase(const CalibrationState& state) {
+  probe_rotation_base_ = state.probe_from_image.rotation();
+  phantom_base_ = has_phantom_pose_ ? state.phantom_from_reference : Eigen::Matrix4d::Identity();
+  ParameterVector phi = ParameterVector::Zero();
+  phi[kSx] = state.probe_from_image.sx();
+  phi[kSy] = state.probe_from_image.sy();
+  phi.segment<3>(kProbeX) = state.probe_from_image.translation();
+  return phi;
+}
+
+CalibrationState CalibrationModel::StateAt(const ParameterVector& phi) const {
+  Eigen::Matrix3d delta;
+  FixedAnglesRotationAndDerivatives(phi[kProbeAlpha], phi[kProbeBeta], phi[kProbeGamma], &delta,
+                                    nullptr);
+  CalibrationState state;
+  state.probe_from_image = ProbeFromImage(delta * probe_rotation_base_,
+                                          phi.segment<3>(kProbeX), phi[kSx], phi[kSy]);
+  if (has_phantom_pose_) {
+    FixedAnglesRotationAndDerivatives(phi[kPhantomAlpha], phi[kPhantomBeta], phi[kPhantomGamma],
+                                      &delta, nullptr);
+    Eigen::Matrix4d correction = Eigen::Matrix4d::Identity();
+    correction.topLeftCorner<3, 3>() = delta;
+    correction.topRightCorner<3, 1>() = phi.segment<3>(kPhantomX);
+    state.phantom_from_reference = correction * phantom_base_;
+  }
+  return state;
+}
+
+void CalibrationModel::Evaluate(const ParameterVector& phi, double* residuals,
+                                double* jacobian) const {
+  Eigen::Matrix3d probe_delta, phantom_delta = Eigen::Matrix3d::Identity();
+  std::array<Eigen::Matrix3d, 3> probe_d, phantom_d;
+  FixedAnglesRotationAndDerivatives(phi[kProbeAlpha], phi[kProbeBeta], phi[kProbeGamma],
+                                    &probe_delta, &probe_d);
+  const Eigen::Matrix3d probe_rotation = probe_delta * probe_rotation_base_;
+  for (Eigen::Matrix3d& d : probe_d) d = d * probe_rotation_base_;
+  const Eigen::Vector3d probe_translation = phi.segment<3>(kProbeX);
+  const Eigen::Matrix3d base_rotation = phantom_base_.topLeftCorner<3, 3>();
+  const Eigen::Vector3d base_translation = phantom_base_.topRightCorner<3, 1>();
+  if (has_phantom_pose_) {
+    FixedAnglesRotationAndDerivatives(phi[kPhantomAlpha], phi[kPhantomBeta], phi[kPhantomGamma],
+                                      &phantom_delta, &phantom_d);
+  }
+  const Eigen::Vector3d phantom_translation = phi.segment<3>(kPhantomX);
+
+  int row = 0;
+  for (const CalibrationEquation& e : equations_) {
+    const Eigen::Vector3d in_plane(phi[kSx] * e.pixel.x(), phi[kSy] * e.pixel.y(), 0);
+    const Eigen::Vector3d in_probe = probe_rotation * in_plane + probe_translation;
+    const Eigen::Vector3d in_reference = e.reference_rotation * in_probe + e.reference_translation;
+    Eigen::Vector3d q = in_reference;
+    Eigen::Vector3d in_base = in_reference;
+    Eigen::Matrix3d to_q = e.reference_rotation;  // d q / d in_probe
+    if (has_phantom_pose_) {
+      in_base = base_rotation * in_reference + base_translation;
+      q = phantom_delta * in_base + phantom_translation;
+      to_q = phantom_delta * base_rotation * e.reference_rotation;
+    }
+    const Eigen::Vector3d difference = q - e.offset;
+    for (int r = 0; r < e.rows; ++r) residuals[row + r] = e.projection.row(r).dot(difference);
+    if (jacobian != nullptr) {
+      Eigen::Matrix<double, 3, kNumCalibrationParameters> dq =
+          Eigen::Matrix<double, 3, kNumCalibrationParameters>::Zero();
+      dq.col(kSx) = to_q * probe_rotation.col(0) * e.pixel.x();
+      dq.col(kSy) = to_q * probe_rotation.col(1) * e.pixel.y();
+      dq.middleCols<3>(kProbeX) = to_q;
+      for (int k = 0; k < 3; ++k) dq.col(kProbeAlpha + k) = to_q * (probe_d[k] * in_plane);
+      if (has_phantom_pose_) {
+        dq.middleCols<3>(kPhantomX).setIdentity();
+        for (int k = 0; k < 3; ++k) dq.col(kPhantomAlpha + k) = phantom_d[k] * in_base;
+      }
+      for (int r = 0; r < e.rows; ++r) {
+        Eigen::Map<Eigen::Matrix<double, 1, kNumCalibrationParameters>>(
+            jacobian + static_cast<size_t>(row + r) * kNumCalibrationParameters) =
+            e.projection.row(r) * dq;
+      }
+    }
+    row += e.rows;
+  }
+}
+
+void CalibrationModel::Evaluate(const ParameterVector& phi, Eigen::VectorXd* residuals,
+                                JacobianMatrix* jacobian) const {
+  residuals->resize(num_residuals_);
+  if (jacobian != nullptr) jacobian->resize(num_residuals_, kNumCalibrationParameters);
+  Evaluate(phi, residuals->data(), jacobian != nullptr ? jacobian->data() : nullptr);
+}
+
+std::vector<double> CalibrationModel::EquationDistances(const ParameterVector& phi) const {
+  Eigen::VectorXd residuals;
+  Evaluate(phi, &residuals, nullptr);
+  std::vector<double> distances;
+  distances.reserve(equations_.size());
+  int row = 0;
+  for (const CalibrationEquation& e : equations_) {
+    distances.push_back(residuals.segment(row, e.rows).norm());
+    row += e.rows;
+  }
+  return distances;
+}
+
+}  // namespace uscal

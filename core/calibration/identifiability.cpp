@@ -1,0 +1,257 @@
+#include "core/calibration/identifiability.h"
+
+#include <Eigen/Geometry>
+#include <Eigen/SVD>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <map>
+
+#include "core/geometry/fixed_angles.h"
+#include "core/util/errors.h"
+
+namespace uscal {
+namespace {
+
+std::vector<int> FreeParameters(const CalibrationModel& model) {
+  std::vector<int> free;
+  for (int i = 0; i < kNumCalibrationParameters; ++i) {
+    if (model.identifiable()[i]) free.push_back(i);
+  }
+  return free;
+}
+
+Eigen::MatrixXd Columns(const JacobianMatrix& jacobian, const std::vector<int>& columns) {
+  Eigen::MatrixXd m(jacobian.rows(), columns.size());
+  for (size_t c = 0; c < columns.size(); ++c) m.col(c) = jacobian.col(columns[c]);
+  return m;
+}
+
+Eigen::MatrixXd ScaledColumns(const JacobianMatrix& jacobian, const std::vector<int>& columns) {
+  Eigen::MatrixXd m = Columns(jacobian, columns);
+  for (int c = 0; c < m.cols(); ++c) {
+    const double norm = m.col(c).norm();
+    if (norm > 0) m.col(c) /= norm;  // eq. 15
+  }
+  return m;
+}
+
+double ConditionNumber(const Eigen::MatrixXd& m) {
+  if (m.cols() == 0 || m.rows() < m.cols()) return std::numeric_limits<double>::infinity();
+  const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(m).singularValues();
+  const double smallest = s[s.size() - 1];
+  return smallest > 0 ? s[0] / smallest : std::numeric_limits<double>::infinity();
+}
+
+std::string Number(double value) {
+  char buffer[32];
+  std::snprintf(buffer, sizeof(buffer), "%.3g", value);
+  return buffer;
+}
+
+}  // namespace
+
+ConditionNumbers ComputeConditionNumbers(const CalibrationModel& model,
+                                         const JacobianMatrix& jacobian) {
+  std::vector<int> all(model.num_model_parameters());
+  for (int i = 0; i < model.num_model_parameters(); ++i) all[i] = i;
+  const std::vector<int> free = FreeParameters(model);
+  return {ConditionNumber(Columns(jacobian, all)), ConditionNumber(Columns(jacobian, free)),
+          ConditionNumber(ScaledColumns(jacobian, free))};
+}
+
+std::vector<int> UnidentifiableParameters(const CalibrationModel& model,
+                                          const JacobianMatrix& jacobian, double max_condition) {
+  const std::vector<int> free = FreeParameters(model);
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(ScaledColumns(jacobian, free), Eigen::ComputeThinV);
+  const Eigen::VectorXd& s = svd.singularValues();
+  std::vector<char> involved(free.size(), 0);
+  for (int k = static_cast<int>(s.size()) - 1; k >= 0; --k) {
+    // The smallest direction always counts: it is the one that made kappa too large.
+    if (k < s.size() - 1 && s[k] * max_condition > s[0]) break;
+    for (size_t i = 0; i < free.size(); ++i) {
+      if (std::abs(svd.matrixV()(i, k)) >= 0.3) involved[i] = 1;
+    }
+  }
+  std::vector<int> parameters;
+  for (size_t i = 0; i < free.size(); ++i) {
+    if (involved[i]) parameters.push_back(free[i]);
+  }
+  return parameters;
+}
+
+namespace {
+
+constexpr double kSmallRotationDeg = 10;  // see MotionAdvice
+
+// One group's coverage (MeasureMotion without the grouping).
+MotionCoverage GroupMotion(const std::vector<const CalibrationEquation*>& equations,
+                           const Eigen::Matrix3d& probe_rotation, int image_width, int image_height) {
+  MotionCoverage coverage;
+  // Rotation of each pose relative to the first, as a rotation vector in the Probe frame.
+  const Eigen::Matrix3d first = equations.front()->reference_rotation;
+  Eigen::MatrixXd rotations(equations.size(), 3);
+  Eigen::Vector2d pixel_low = equations.front()->pixel, pixel_high = pixel_low;
+  for (size_t i = 0; i < equations.size(); ++i) {
+    const Eigen::AngleAxisd relative(first.transpose() * equations[i]->reference_rotation);
+    rotations.row(i) = (relative.axis() * relative.angle()).transpose();
+    pixel_low = pixel_low.cwiseMin(equations[i]->pixel);
+    pixel_high = pixel_high.cwiseMax(equations[i]->pixel);
+  }
+  // The motion's principal rotation axes, each named after the image axis nearest to it:
+  // rounding keeps the names right when the calibration's rotation is a little off.
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(rotations, Eigen::ComputeThinV);
+  double* range_about[3] = {&coverage.rotation_about_lateral_deg, &coverage.rotation_about_beam_deg,
+                            &coverage.rotation_about_elevation_deg};
+  bool taken[3] = {false, false, false};
+  coverage.axes_turned = 0;
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d axis = svd.matrixV().col(k);
+    const Eigen::VectorXd along = rotations * axis;
+    const double range = Degrees(along.maxCoeff() - along.minCoeff());
+    const Eigen::Vector3d in_image = (probe_rotation.transpose() * axis).cwiseAbs();
+    int nearest = -1;
+    for (int a = 0; a < 3; ++a) {
+      if (!taken[a] && (nearest < 0 || in_image[a] > in_image[nearest])) nearest = a;
+    }
+    taken[nearest] = true;
+    *range_about[nearest] = range;
+    coverage.axes_turned += range >= kSmallRotationDeg ? 1 : 0;
+    coverage.largest_rotation_deg = std::max(coverage.largest_rotation_deg, range);
+  }
+  if (image_width > 1) coverage.lateral_fraction = (pixel_high.x() - pixel_low.x()) / (image_width - 1);
+  if (image_height > 1) coverage.depth_fraction = (pixel_high.y() - pixel_low.y()) / (image_height - 1);
+  return coverage;
+}
+
+}  // namespace
+
+MotionCoverage MeasureMotion(const CalibrationModel& model, const Eigen::Matrix3d& probe_rotation,
+                             int image_width, int image_height, bool axes_known) {
+  std::map<int, std::vector<const CalibrationEquation*>> groups;
+  for (const CalibrationEquation& e : model.equations()) groups[e.group].push_back(&e);
+  MotionCoverage coverage;
+  bool first = true;
+  for (const auto& [group, equations] : groups) {
+    const MotionCoverage g = GroupMotion(equations, probe_rotation, image_width, image_height);
+    if (first) {
+      coverage = g;
+      first = false;
+      continue;
+    }
+    coverage.rotation_about_lateral_deg = std::min(coverage.rotation_about_lateral_deg, g.rotation_about_lateral_deg);
+    coverage.rotation_about_beam_deg = std::min(coverage.rotation_about_beam_deg, g.rotation_about_beam_deg);
+    coverage.rotation_about_elevation_deg = std::min(coverage.rotation_about_elevation_deg, g.rotation_about_elevation_deg);
+    coverage.lateral_fraction = std::min(coverage.lateral_fraction, g.lateral_fraction);
+    coverage.depth_fraction = std::min(coverage.depth_fraction, g.depth_fraction);
+    coverage.axes_turned = std::min(coverage.axes_turned, g.axes_turned);
+    coverage.largest_rotation_deg = std::min(coverage.largest_rotation_deg, g.largest_rotation_deg);
+  }
+  coverage.axes_known = axes_known;
+  return coverage;
+}
+
+std::vector<std::string> MotionAdvice(const MotionCoverage& c) {
+  // Seed 000, Table 2: every protocol tilted the probe by 19 to 69 degrees and twisted it by
+  // about 90 degrees; 10 degrees is far below what any of them used.
+  constexpr double kSmallFraction = 0.25;
+  std::vector<std::string> advice;
+  if (!c.axes_known && c.axes_turned == 1) {
+    // Which image axis it was is not known; a single axis is nearly always the twist or
+    // the turn about the vertical, so what is missing is tilt.
+    advice.push_back("the probe turned about one axis only (range " + Number(c.largest_rotation_deg) +
+                     " degrees): also tilt the probe about its long axis and rock it from side to side");
+  } else {
+    if (c.rotation_about_lateral_deg < kSmallRotationDeg) {
+      advice.push_back("tilt the probe about its long axis, fanning the scan plane forwards and "
+                       "backwards (tilt range was " + Number(c.rotation_about_lateral_deg) + " degrees)");
+    }
+    if (c.rotation_about_elevation_deg < kSmallRotationDeg) {
+      advice.push_back("rock the probe from side to side within the scan plane (rocking range was " +
+                       Number(c.rotation_about_elevation_deg) + " degrees)");
+    }
+    if (c.rotation_about_beam_deg < kSmallRotationDeg) {
+      advice.push_back("rotate the probe about the beam axis (twist) (twist range was " +
+                       Number(c.rotation_about_beam_deg) + " degrees)");
+    }
+  }
+  if (c.depth_fraction > 0 && c.depth_fraction < kSmallFraction) {
+    advice.push_back("scan from more depths, so the target appears near the top and near the "
+                     "bottom of the image");
+  }
+  if (c.lateral_fraction > 0 && c.lateral_fraction < kSmallFraction) {
+    advice.push_back("move the probe sideways, so the target appears near both sides of the image");
+  }
+  return advice;
+}
+
+void CheckIdentifiable(const CalibrationModel& model, const JacobianMatrix& jacobian,
+                       const ConditionNumbers& condition, double max_condition,
+                       double warn_condition, const MotionCoverage& coverage) {
+  const std::vector<std::string> advice = MotionAdvice(coverage);
+  // Between the two thresholds, a motion that missed a rotation is what made kappa large
+  // (the tracker's noise alone then separates the parameters).
+  if (condition.scaled <= max_condition && (condition.scaled <= warn_condition || advice.empty())) return;
+  max_condition = std::min(max_condition, warn_condition);
+  std::string names;
+  for (int p : UnidentifiableParameters(model, jacobian, max_condition)) {
+    names += (names.empty() ? "" : ", ") + std::string(CalibrationParameterName(p));
+  }
+  std::string text = "the data cannot determine " + names + " (scaled condition number " +
+                     Number(condition.scaled) + ", above " + Number(max_condition) +
+                     "): the probe motion did not exercise every degree of freedom; ";
+  if (advice.empty()) {
+    text += "scan the phantom from more directions, tilting and twisting the probe";
+  } else {
+    for (size_t i = 0; i < advice.size(); ++i) text += (i > 0 ? "; " : "") + advice[i];
+  }
+  throw UnidentifiableError(text);
+}
+
+CalibrationUncertainty ComputeUncertainty(const CalibrationModel& model,
+                                          const ParameterVector& phi,
+                                          const Eigen::VectorXd& residuals,
+                                          const JacobianMatrix& jacobian,
+                                          const Eigen::Vector2d& corner) {
+  CalibrationUncertainty u;
+  u.free_parameters = FreeParameters(model);
+  const int p = static_cast<int>(u.free_parameters.size());
+  const int m = static_cast<int>(residuals.size());
+  Eigen::MatrixXd j = Columns(jacobian, u.free_parameters);
+  Eigen::VectorXd scale(p);
+  for (int c = 0; c < p; ++c) {
+    const double norm = j.col(c).norm();
+    scale[c] = norm > 0 ? 1 / norm : 1;
+  }
+  j = j * scale.asDiagonal();  // inverted in the scaled space, where it is well conditioned
+  const double variance = m > p ? residuals.squaredNorm() / (m - p) : 0;
+  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(j, Eigen::ComputeThinV);
+  const Eigen::VectorXd s = svd.singularValues();
+  Eigen::VectorXd inverse_squares(p);
+  for (int k = 0; k < p; ++k) inverse_squares[k] = s[k] > s[0] * 1e-12 ? 1 / (s[k] * s[k]) : 0;
+  u.covariance = variance * scale.asDiagonal() *
+                 (svd.matrixV() * inverse_squares.asDiagonal() * svd.matrixV().transpose()) *
+                 scale.asDiagonal();
+  for (int c = 0; c < p; ++c) u.standard_deviation[u.free_parameters[c]] = std::sqrt(u.covariance(c, c));
+
+  // d corner_in_probe / d phi for the probe parameters (the same chain as the equations).
+  Eigen::Matrix3d delta;
+  std::array<Eigen::Matrix3d, 3> d;
+  FixedAnglesRotationAndDerivatives(phi[kProbeAlpha], phi[kProbeBeta], phi[kProbeGamma], &delta, &d);
+  const Eigen::Matrix3d rotation = delta * model.probe_rotation_base();
+  const Eigen::Vector3d in_plane(phi[kSx] * corner.x(), phi[kSy] * corner.y(), 0);
+  Eigen::Matrix<double, 3, kNumCalibrationParameters> dc =
+      Eigen::Matrix<double, 3, kNumCalibrationParameters>::Zero();
+  dc.col(kSx) = rotation.col(0) * corner.x();
+  dc.col(kSy) = rotation.col(1) * corner.y();
+  dc.middleCols<3>(kProbeX).setIdentity();
+  for (int k = 0; k < 3; ++k) dc.col(kProbeAlpha + k) = d[k] * model.probe_rotation_base() * in_plane;
+  Eigen::MatrixXd dc_free(3, p);
+  for (int c = 0; c < p; ++c) dc_free.col(c) = dc.col(u.free_parameters[c]);
+  u.point_covariance = dc_free * u.covariance * dc_free.transpose();
+  u.point_precision_mm = std::sqrt(std::max(0.0, u.point_covariance.trace()));
+  return u;
+}
+
+}  // namespace uscal

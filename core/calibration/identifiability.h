@@ -1,0 +1,77 @@
+#pragma once
+// Rank, condition numbers and uncertainty at the solution (seed 000, Appendix, "Numerical
+// issues", eq. 13 and Table 7), and the advice given when the probe motion did not exercise
+// every degree of freedom (seed 000, Fig. 4 and 6).
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "core/calibration/calibration_model.h"
+
+namespace uscal {
+
+// Table 7: kappa of the Jacobian with every parameter of the equations (14, or 8 without a
+// phantom pose), with the identifiable ones only, and with those column scaled (eq. 15).
+struct ConditionNumbers {
+  double all = 0;
+  double identifiable = 0;
+  double scaled = 0;
+};
+
+ConditionNumbers ComputeConditionNumbers(const CalibrationModel& model,
+                                         const JacobianMatrix& jacobian);
+
+// Parameters that take part in the near-null directions of the scaled identifiable Jacobian:
+// right singular vectors (eq. 13) whose singular value is below sigma_max / max_condition,
+// and in each the parameters with a component of at least 0.3.
+std::vector<int> UnidentifiableParameters(const CalibrationModel& model,
+                                          const JacobianMatrix& jacobian, double max_condition);
+
+// How much the probe turned about each image axis and where the features fell in the image.
+struct MotionCoverage {
+  double rotation_about_lateral_deg = 0;    // image x: along the transducer array
+  double rotation_about_beam_deg = 0;       // image y: the beam's direction (twist)
+  double rotation_about_elevation_deg = 0;  // image z: out of the B-scan (rocking in plane)
+  double lateral_fraction = 0;  // range of u / image width (0 when the width is unknown)
+  double depth_fraction = 0;    // range of v / image height
+  // False when the calibration's own rotation is undetermined: the image axes above are then
+  // only a guess, and the advice speaks of the number of axes the probe turned about.
+  bool axes_known = true;
+  int axes_turned = 3;  // principal rotation axes with a range of 10 degrees or more
+  double largest_rotation_deg = 0;
+};
+
+// Over the equations' groups (each wire of a wire phantom is scanned on its own), the
+// smallest range per axis. `axes_known`: whether probe_rotation can be trusted.
+MotionCoverage MeasureMotion(const CalibrationModel& model, const Eigen::Matrix3d& probe_rotation,
+                             int image_width, int image_height, bool axes_known = true);
+
+// Advice in the words of the scanning room for each motion that was too small, e.g.
+// "twist the probe about the beam axis (twist range was 0.2 degrees)".
+std::vector<std::string> MotionAdvice(const MotionCoverage& coverage);
+
+// Throws UnidentifiableError when the scaled condition number exceeds max_condition, or
+// exceeds warn_condition while the motion missed a rotation (MotionAdvice not empty): one
+// line naming the undetermined parameters and the motion to add.
+void CheckIdentifiable(const CalibrationModel& model, const JacobianMatrix& jacobian,
+                       const ConditionNumbers& condition, double max_condition,
+                       double warn_condition, const MotionCoverage& coverage);
+
+// Covariance = residual variance * (J^T J)^-1 over the identifiable parameters, and from it
+// standard deviations and the predicted precision of an image point in the Probe frame (the
+// quantity of seed 000, Table 4, for the bottom-right corner).
+struct CalibrationUncertainty {
+  Eigen::MatrixXd covariance;             // free parameters, in the order of the mask
+  std::vector<int> free_parameters;
+  ParameterVector standard_deviation = ParameterVector::Zero();  // 0 for fixed ones
+  Eigen::Matrix3d point_covariance = Eigen::Matrix3d::Zero();    // of `corner` in Probe, mm^2
+  double point_precision_mm = 0;  // sqrt(trace(point_covariance)): RMS length of the error
+};
+
+CalibrationUncertainty ComputeUncertainty(const CalibrationModel& model,
+                                          const ParameterVector& phi,
+                                          const Eigen::VectorXd& residuals,
+                                          const JacobianMatrix& jacobian,
+                                          const Eigen::Vector2d& corner);
+
+}  // namespace uscal

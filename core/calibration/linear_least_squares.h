@@ -1,0 +1,19 @@
+#pragma once
+// The two linear solves behind every closed form (seed 001, Appendices A.1, B.1.1, B.3.1),
+// each with its columns scaled to unit norm first: the unknowns mix pixels, millimetres and
+// direction cosines, and unscaled columns would make the solve lose digits for no reason.
+#include <Eigen/Core>
+
+namespace uscal {
+
+// x minimising |A x - b|; false when A (scaled) is rank deficient at relative tolerance 1e-10
+// or has fewer rows than columns.
+bool SolveLinearLeastSquares(const Eigen::MatrixXd& a, const Eigen::VectorXd& b, Eigen::VectorXd* x);
+
+// x minimising |A D y| with |y| = 1 and x = D y, D the column scaling: the right singular
+// vector of the smallest singular value (here the eigenvector of the smallest eigenvalue of
+// (A D)^T (A D)). False when the two smallest singular values are both ~0 (the null space
+// has more than one dimension) or A has too few rows.
+bool SolveHomogeneousLeastSquares(const Eigen::MatrixXd& a, Eigen::VectorXd* x);
+
+}  // namespace uscal

@@ -1,0 +1,139 @@
+#include "core/io/file_description.h"
+
+#include <cstdio>
+#include <map>
+#include <set>
+
+#include "core/geometry/probe_from_image.h"
+#include "core/io/csv_table.h"
+#include "core/io/igstk_xml.h"
+#include "core/io/itk_tfm.h"
+#include "core/io/lines_csv.h"
+#include "core/io/phantom_json.h"
+#include "core/io/plus_transform.h"
+#include "core/io/points_csv.h"
+#include "core/io/sequence_summary.h"
+#include "core/util/atomic_file.h"
+#include "core/util/errors.h"
+
+namespace uscal {
+
+namespace {
+
+bool EndsWith(const std::string& text, const std::string& suffix) {
+  return text.size() >= suffix.size() &&
+         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+std::string Number(double value, const char* format = "%.6g") {
+  char buffer[64];
+  std::snprintf(buffer, sizeof(buffer), format, value);
+  return buffer;
+}
+
+// The canonical parameters (seed 000, eq. 1-2) and the matrix with its frames named.
+std::string CalibrationText(const Matrix34& affine) {
+  const ProbeFromImage probe_from_image = ProbeFromImage::FromAffine(affine);
+  const CalibrationParameters p = probe_from_image.Parameters();
+  return "scales: sx " + Number(p.sx) + " mm/pixel, sy " + Number(p.sy) + " mm/pixel\n" +
+         "translation: x " + Number(p.x) + " mm, y " + Number(p.y) + " mm, z " + Number(p.z) + " mm\n" +
+         "angles (x-y-z fixed, canonical): alpha " + Number(Degrees(p.angles.alpha)) + " deg, beta " +
+         Number(Degrees(p.angles.beta)) + " deg, gamma " + Number(Degrees(p.angles.gamma)) + " deg\n" +
+         probe_from_image.MatrixText(6);
+}
+
+std::string DescribePoints(const std::string& path, const std::string& text) {
+  const TrackedPoints points = ParsePointsCsv(text, path);
+  std::set<int> frames;
+  std::map<std::string, int> labels;
+  int with_phantom = 0, with_tip = 0;
+  for (const TrackedPoint& point : points) {
+    if (point.frame >= 0) frames.insert(point.frame);
+    ++labels[point.label];
+    with_phantom += point.tracker_from_phantom ? 1 : 0;
+    with_tip += point.tip_in_tracker ? 1 : 0;
+  }
+  std::string out = "file: " + path + "\nformat: tracked points CSV (formats.md 2.1)\n";
+  out += "points: " + std::to_string(points.size()) + "\n";
+  out += "frames: " + std::to_string(frames.size()) + " distinct\n";
+  out += "labels:";
+  for (const auto& [label, count] : labels) out += " " + (label.empty() ? "(none)" : label) + " " + std::to_string(count);
+  out += "\nwith tracker_from_phantom: " + std::to_string(with_phantom) + "\n";
+  out += "with tip_in_tracker: " + std::to_string(with_tip) + "\n";
+  return out;
+}
+
+std::string DescribeLines(const std::string& path, const std::string& text) {
+  const LineRecords lines = ParseLinesCsv(text, path);
+  int accepted = 0;
+  std::map<std::string, int> reasons;
+  for (const LineRecord& record : lines) {
+    if (record.accepted) {
+      ++accepted;
+    } else {
+      ++reasons[record.reason.empty() ? "(no reason)" : record.reason];
+    }
+  }
+  std::string out = "file: " + path + "\nformat: lines CSV (formats.md 2.2)\n";
+  out += "frames: " + std::to_string(lines.size()) + "\n";
+  out += "accepted: " + std::to_string(accepted) + "\n";
+  out += "rejected: " + std::to_string(lines.size() - accepted);
+  for (const auto& [reason, count] : reasons) out += ", " + reason + " " + std::to_string(count);
+  return out + "\n";
+}
+
+std::string DescribeXml(const std::string& path, const std::string& text) {
+  if (text.find("precomputed_transform") != std::string::npos ||
+      text.find("PRECOMPUTED_TRANSFORM") != std::string::npos) {
+    const PrecomputedTransform transform = ParsePrecomputedTransformXml(text, path);
+    std::string out = "file: " + path + "\nformat: IGSTK precomputed_transform XML (" +
+                      (transform.kind == PrecomputedTransform::kAffine ? "affine" : "rigid") + ")\n";
+    out += "description: " + transform.description + "\n";
+    out += "computation date: " + transform.computation_date + "\n";
+    out += "estimation error: " + Number(transform.estimation_error) + " mm\n";
+    return out + CalibrationText(transform.affine);
+  }
+  const PlusTransformElement transform = ParsePlusTransformXml(text, path);
+  std::string out = "file: " + path + "\nformat: PLUS <Transform From=\"Image\" To=\"Probe\"> calibration\n";
+  out += "error: " + (transform.error_mm > 0 ? Number(transform.error_mm) + " mm" : std::string("not given")) + "\n";
+  out += "date: " + (transform.date.empty() ? std::string("not given") : transform.date) + "\n";
+  return out + CalibrationText(transform.matrix.topRows<3>());
+}
+
+std::string DescribePhantom(const std::string& path, const std::string& text) {
+  const PhantomDefinition phantom = ParsePhantomDefinition(text, path);
+  std::string out = "file: " + path + "\nformat: phantom definition JSON (formats.md 2.3)\n";
+  out += "name: " + phantom.name + "\nwires: " + std::to_string(phantom.wires.size()) + "\n";
+  for (const Wire& wire : phantom.wires) {
+    out += "  " + wire.name + ": (" + Number(wire.from.x()) + ", " + Number(wire.from.y()) + ", " +
+           Number(wire.from.z()) + ") -> (" + Number(wire.to.x()) + ", " + Number(wire.to.y()) + ", " +
+           Number(wire.to.z()) + ") mm, length " + Number((wire.to - wire.from).norm()) + " mm\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string DescribeFile(const std::string& path) {
+  if (EndsWith(path, ".mha") || EndsWith(path, ".mhd")) return SummarizeSequence(path).FullReport();
+  if (EndsWith(path, ".tfm")) {
+    return "file: " + path + "\nformat: ITK transform (.tfm, LPS, resampling direction; shown inverted)\n" +
+           CalibrationText(ReadItkTfm(path));
+  }
+  const bool csv = EndsWith(path, ".csv");
+  const bool xml = EndsWith(path, ".xml");
+  const bool json = EndsWith(path, ".json");
+  if (!csv && !xml && !json) {
+    ThrowInputError(path, 0, "unknown kind of file (uscal info reads .igs.mha, .igs.mhd, .csv, .xml, .tfm, .json)");
+  }
+  const std::string text = ReadWholeFile(path);
+  if (xml) return DescribeXml(path, text);
+  if (json) return DescribePhantom(path, text);
+  // A lines CSV has the columns of formats.md 2.2; anything else must be a points CSV.
+  const CsvTable table(text, path);
+  return table.OptionalColumn("accepted") >= 0 && table.OptionalColumn("consensus") >= 0
+             ? DescribeLines(path, text)
+             : DescribePoints(path, text);
+}
+
+}  // namespace uscal

@@ -1,0 +1,21 @@
+#pragma once
+// The tracked points CSV (formats.md 2.1): one row per image point with the poses it was seen
+// with. Columns by name, order free, unknown columns ignored.
+#include <string>
+#include <string_view>
+
+#include "core/data/tracked_point.h"
+
+namespace uscal {
+
+// Throws InputError (file, line, column, what) on missing columns or cells that do not parse.
+TrackedPoints ReadPointsCsv(const std::string& path);
+// The same from text already in memory; `path` names it in messages.
+TrackedPoints ParsePointsCsv(std::string_view text, const std::string& path);
+
+// Columns frame, label, u, v, ProbeToTracker_00.._23, then PhantomToTracker_00.._23 and
+// TipInTracker_x,y,z when any point has them (cells empty for points without). Atomic.
+void WritePointsCsv(const TrackedPoints& points, const std::string& path);
+std::string PointsCsvText(const TrackedPoints& points, const std::string& path);
+
+}  // namespace uscal

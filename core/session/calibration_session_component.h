@@ -1,0 +1,225 @@
+#pragma once
+// The calibration session (issue 7): the component behind uscal-studio's workflow, Qt-free,
+// with its own state machine (architecture.md, "State machines"). Its public API is
+// requests; each becomes an input of the machine, and an input the current state has no
+// transition for is rejected, logged and reported to the observers with advice in words.
+// Long work (loading or simulating, detecting lines, calibrating) runs as a
+// BatchJobComponent through the JobRunner, and its outcome comes back as the input that
+// ends the attempt (LoadSucceeded / LoadFailed, ...): a failure is a state, never an
+// exception escaping to the caller.
+//
+//   NoData --RequestLoad*--> Loading --LoadSucceeded--> FramesLoaded --RequestDetectLines-->
+//   Detecting --DetectionSucceeded--> FeaturesReady --RequestCalibrate--> Calibrating
+//   --CalibrationSucceeded--> Calibrated --RequestExport--> Exporting --ExportSucceeded-->
+//   Exported; changing the ROI or detector settings goes back to FramesLoaded, toggling a
+//   frame back to FeaturesReady (docs/state-machines/CalibrationSession.svg has them all).
+//
+// Every change of the session document is autosaved (when a path is set), atomically, so
+// a crash loses nothing; RequestOpenSession restores a saved session to the furthest step
+// it had reached. Driven from one thread (the owner's); observers run on it.
+#include <functional>
+#include <memory>
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/calibration/calibration_report.h"
+#include "core/data/tracked_frame.h"
+#include "core/segmentation/line_detection.h"
+#include "core/session/batch_job_component.h"
+#include "core/session/calibration_scene.h"
+#include "core/session/job_runner.h"
+#include "core/session/session_document.h"
+#include "core/simulation/simulator.h"
+#include "core/statemachine/state_machine.h"
+
+namespace uscal {
+
+enum class SessionState {
+  kNoData,
+  kLoading,
+  kFramesLoaded,
+  kDetecting,
+  kFeaturesReady,
+  kCalibrating,
+  kCalibrated,
+  kExporting,
+  kExported,
+  kImporting,
+};
+
+enum class SessionInput {
+  kRequestLoadSimulated,
+  kRequestLoadSequence,
+  kRequestOpenSession,
+  kLoadSucceeded,
+  kLoadFailed,
+  kRequestSetPhantom,
+  kRequestSetRoi,
+  kRequestSetDetectorOptions,
+  kRequestSetSampleFrame,
+  kRequestDetectLines,
+  kDetectionSucceeded,
+  kDetectionFailed,
+  kDetectionCancelled,
+  kFeaturesRestored,
+  kRequestToggleFrame,
+  kRequestCancel,
+  kRequestSetCalibrationOptions,
+  kRequestCalibrate,
+  kCalibrationSucceeded,
+  kCalibrationFailed,
+  kCalibrationCancelled,
+  kRequestExport,
+  kExportSucceeded,
+  kExportFailed,
+  kRequestImportCalibration,
+  kImportSucceeded,
+  kImportFailed,
+};
+
+// Calibration files the session writes and reads (formats.md 1.2-1.4): IGSTK's
+// precomputed_transform XML, PLUS's <Transform From="Image" To="Probe">, ITK's .tfm.
+enum class CalibrationFileFormat { kIgstkXml, kPlusTransform, kItkTfm };
+
+// A request the current state does not accept, with what to do instead.
+struct SessionRejection {
+  SessionState state;
+  SessionInput input;
+  std::string message;  // "Calibrate is not possible now (FramesLoaded): detect the lines first."
+};
+
+struct SessionEvents {
+  std::function<void(SessionState from, SessionInput input, SessionState to)> state_changed;
+  std::function<void(const SessionRejection&)> request_rejected;
+  // A failed attempt or a bad request argument: what went wrong and what to do.
+  std::function<void(const std::string& message)> error;
+  std::function<void(const JobProgress&)> progress;
+  // The document or the results changed (the UI refreshes what it shows).
+  std::function<void()> document_changed;
+};
+
+class CalibrationSessionComponent {
+ public:
+  using Machine = StateMachine<SessionState, SessionInput>;
+
+  // `runner` must outlive the component. `sample_seed` seeds the choice of preview frames.
+  explicit CalibrationSessionComponent(JobRunner* runner, uint64_t sample_seed = 1);
+  CalibrationSessionComponent(const CalibrationSessionComponent&) = delete;
+  CalibrationSessionComponent& operator=(const CalibrationSessionComponent&) = delete;
+
+  void SetEvents(SessionEvents events) { events_ = std::move(events); }
+  // Autosave target; empty turns autosave off. Saves at once when data is loaded.
+  void SetAutosavePath(const std::string& path);
+  const std::string& autosave_path() const { return autosave_path_; }
+
+  // --- Requests. Each returns false when rejected (state unchanged, observers told). ---
+  // Simulates a scan in the background (the default data source: no files, no hardware).
+  bool RequestLoadSimulated(const SimulationOptions& options);
+  // Reads a tracked sequence (.igs.mha/.igs.mhd) showing `phantom`, in the background.
+  bool RequestLoadSequence(const std::string& path, SimulatedPhantom phantom);
+  // Restores a saved session: its data source is loaded again and every setting, detection,
+  // hand toggle and step reached is put back.
+  bool RequestOpenSession(const std::string& path);
+  bool RequestSetPhantom(SimulatedPhantom phantom);
+  // An invalid ROI or one outside the image is refused with an error (nothing changes).
+  // By value: observers of the transition may change what a reference would point to (the
+  // editor's own shape, reset from the document when the state changes).
+  bool RequestSetRoi(RoiShape roi);
+  // n, sigma, T, d, p (the roi member is ignored: the session's ROI is used).
+  bool RequestSetDetectorOptions(const LineDetectorOptions& options);
+  bool RequestSetSampleFrame(int frame);
+  // Picks a new preview frame at random (seeded, so a session replays the same choices).
+  bool RequestRandomSampleFrame();
+  bool RequestDetectLines();
+  // Accepts a rejected frame or rejects an accepted one by hand. A frame without a line
+  // cannot be accepted.
+  bool RequestToggleFrame(int frame);
+  // Cancels the running detection (or calibration).
+  bool RequestCancel();
+  // Solver, RANSAC (threshold, trials, seed), iterations. Method, phantom name and image
+  // size come from the session. Invalid options are refused with an error.
+  bool RequestSetCalibrationOptions(const CalibrationOptions& options);
+  // Calibrates from the accepted features in the background.
+  bool RequestCalibrate();
+  // Writes the calibration (atomically); a failure returns to Calibrated with an error.
+  bool RequestExport(const std::string& path, CalibrationFileFormat format);
+  // Reads a calibration (IGSTK or PLUS XML, or ITK .tfm, told apart by name and content)
+  // to view it (3-D view, parameters) against the session's data; it replaces the
+  // session's calibration. A bad file is an error (back to FeaturesReady).
+  bool RequestImportCalibration(const std::string& path);
+
+  // --- What the UI shows. ---
+  SessionState state() const { return machine_.state(); }
+  bool Accepts(SessionInput input) const { return machine_.Accepts(input); }
+  const Machine& machine() const { return machine_; }
+  const BatchJobComponent& detection_job() const { return detection_job_; }
+  const BatchJobComponent& calibration_job() const { return calibration_job_; }
+  const SessionDocument& document() const { return document_; }
+  // Empty before data is loaded.
+  std::shared_ptr<const TrackedSequence> sequence() const { return sequence_; }
+  int frame_count() const { return sequence_ ? static_cast<int>(sequence_->frames.size()) : 0; }
+  // The simulator's truth when the data is simulated.
+  const std::optional<SimulationTruth>& truth() const { return truth_; }
+  // The detector's options with the session's ROI; nullopt (and why) when not valid.
+  std::optional<LineDetectorOptions> DetectorOptions(std::string* why) const;
+  // The detector on one frame with the current settings, for the live overlay (a single
+  // frame: milliseconds). nullopt with `why` when settings or frame are not valid.
+  std::optional<LineDetection> PreviewDetection(int frame, std::string* why) const;
+  // The full detections of the last batch run (scan lines, edges, inliers), by frame;
+  // empty when restored from a file or not run.
+  const std::vector<LineDetection>& detections() const { return detections_; }
+  // The calibration's full report (set in Calibrated and Exported when the session computed it).
+  const std::optional<CalibrationReport>& report() const { return report_; }
+  // The 3-D view of the current calibration (empty without one).
+  CalibrationScene Scene() const;
+  // The options a calibration would run with now: the document's, completed by the session.
+  CalibrationOptions EffectiveCalibrationOptions() const;
+  const std::string& last_error() const { return last_error_; }
+
+  // Advice for a request `input` rejected in `state`, in words.
+  static std::string RejectionAdvice(SessionState state, SessionInput input);
+
+ private:
+  using S = SessionState;
+  using I = SessionInput;
+
+  std::vector<Machine::Transition> Table();
+  bool Fail(const std::string& message);  // error event; returns false
+  void Changed();                         // autosave, then document_changed
+  void StartLoad(const DataSource& source);
+  void FinishLoad(const JobOutcome& outcome);
+  // False (and an error) when restored lines name frames the data does not have.
+  bool RestoredLinesFit(SessionDocument& document);
+  void ClearFeatures();
+  void FinishDetection(const JobOutcome& outcome, std::vector<LineDetection>* detected);
+  void ClearResult();
+  void FinishCalibration(const JobOutcome& outcome, CalibrationReport* report);
+
+  JobRunner* runner_;
+  Machine machine_;
+  BatchJobComponent load_job_;
+  BatchJobComponent detection_job_;
+  BatchJobComponent calibration_job_;
+  SessionEvents events_;
+  std::string autosave_path_;
+  std::mt19937_64 sample_random_;
+
+  SessionDocument document_;
+  std::shared_ptr<const TrackedSequence> sequence_;
+  std::optional<SimulationTruth> truth_;
+  std::vector<LineDetection> detections_;
+  std::optional<CalibrationReport> report_;
+  // Set by RequestOpenSession: applied once its data source has loaded.
+  std::optional<SessionDocument> pending_restore_;
+  std::string last_error_;
+
+  // Results of the background jobs, filled by the worker and read on the owner's thread
+  // after the job's outcome arrived.
+  struct Loaded;
+  std::shared_ptr<Loaded> loaded_;
+  SimulatedPhantom load_phantom_ = SimulatedPhantom::kCambridge;
+};
+
+}  // namespace uscal

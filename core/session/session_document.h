@@ -1,0 +1,66 @@
+#pragma once
+// Everything a calibration session holds that the user chose or that took time to compute:
+// what the session file stores (session_file.h) and what reopening restores. The frames
+// themselves are not stored: the data source says how to get them again (a sequence file,
+// or the simulator with its seed, which reproduces the same frames).
+#include <map>
+#include <optional>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "core/calibration/calibration_options.h"
+#include "core/data/line_record.h"
+#include "core/segmentation/line_detector_options.h"
+#include "core/session/roi_shape.h"
+#include "core/simulation/simulation_options.h"
+
+namespace uscal {
+
+enum class DataSourceKind { kSimulated, kSequenceFile };
+
+struct DataSource {
+  DataSourceKind kind = DataSourceKind::kSimulated;
+  SimulationOptions simulation;  // kSimulated
+  std::string sequence_path;     // kSequenceFile
+  // "simulated cambridge scan, seed 1, 530 frames" or the file's path.
+  std::string Description() const;
+};
+
+// The calibration the session holds: computed from its features, or imported from a file.
+struct SessionCalibration {
+  Eigen::Matrix4d probe_from_image = Eigen::Matrix4d::Identity();  // pixel -> mm, scales in
+  double rms_mm = 0;
+  std::string imported_from;  // empty when the session computed it
+};
+
+struct SessionDocument {
+  DataSource source;
+  // The phantom the frames show; chooses the calibration equations.
+  SimulatedPhantom phantom = SimulatedPhantom::kCambridge;
+  std::optional<RoiShape> roi;  // unset until frames are loaded
+  // n, sigma, T, d, p; its roi is made from `roi` whenever the detector runs.
+  LineDetectorOptions line_detector;
+  // The frame the detector preview shows ("another random frame").
+  int sample_frame = 0;
+  // One record per frame once lines were detected (formats.md 2.2), empty before.
+  LineRecords lines;
+  // Frames the user accepted or rejected by hand, overriding the detector's verdict.
+  std::map<int, bool> accepted_by_hand;
+  // Solver, RANSAC and its seed; method, phantom name and image size are set from the
+  // session when a calibration starts.
+  CalibrationOptions calibration;
+  std::optional<SessionCalibration> result;
+  // Where the calibration was exported last (empty when it was not).
+  std::string exported_path;
+  // Name of the session machine's state when saved, for restoring the furthest step.
+  std::string state;
+
+  // The detector's verdict unless the user overrode it.
+  bool FrameAccepted(const LineRecord& record) const;
+  int AcceptedFrameCount() const;
+  // The lines with the user's verdicts applied: what the calibration uses.
+  LineRecords EffectiveLines() const;
+};
+
+}  // namespace uscal

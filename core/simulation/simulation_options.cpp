@@ -1,0 +1,135 @@
+#include "core/simulation/simulation_options.h"
+
+#include <array>
+#include <cmath>
+#include <utility>
+
+namespace uscal {
+namespace {
+
+constexpr std::array<std::pair<SimulatedPhantom, const char*>, 7> kPhantomNames = {{
+    {SimulatedPhantom::kCrossWire, "cross-wire"},
+    {SimulatedPhantom::kThreeWire, "three-wire"},
+    {SimulatedPhantom::kWire, "wire"},
+    {SimulatedPhantom::kSingleWall, "single-wall"},
+    {SimulatedPhantom::kCambridge, "cambridge"},
+    {SimulatedPhantom::kPointer, "pointer"},
+    {SimulatedPhantom::kPivot, "pivot"},
+}};
+constexpr std::array<std::pair<ScanProtocol, const char*>, 4> kProtocolNames = {{
+    {ScanProtocol::kPaper, "paper"},
+    {ScanProtocol::kMinimal, "minimal"},
+    {ScanProtocol::kTranslationOnly, "translation-only"},
+    {ScanProtocol::kNoTilt, "no-tilt"},
+}};
+constexpr std::array<std::pair<ProbeGeometry, const char*>, 2> kProbeNames = {{
+    {ProbeGeometry::kLinear, "linear"},
+    {ProbeGeometry::kCurvilinear, "curvilinear"},
+}};
+
+template <typename Enum, size_t N>
+const char* NameOf(const std::array<std::pair<Enum, const char*>, N>& table, Enum value) {
+  for (const auto& [key, name] : table) {
+    if (key == value) return name;
+  }
+  return "?";
+}
+
+template <typename Enum, size_t N>
+std::optional<Enum> Parse(const std::array<std::pair<Enum, const char*>, N>& table,
+                          const std::string& text) {
+  for (const auto& [key, name] : table) {
+    if (text == name) return key;
+  }
+  return std::nullopt;
+}
+
+template <typename Enum, size_t N>
+std::string JoinNames(const std::array<std::pair<Enum, const char*>, N>& table) {
+  std::string joined;
+  for (const auto& entry : table) {
+    if (!joined.empty()) joined += "|";
+    joined += entry.second;
+  }
+  return joined;
+}
+
+bool Fail(std::string* why, const std::string& message) {
+  if (why != nullptr) *why = message;
+  return false;
+}
+
+bool InRange(double value, double low, double high) {
+  return std::isfinite(value) && value >= low && value <= high;
+}
+
+// Rendering keeps every frame in memory (one block, as a sequence file holds them).
+constexpr double kMaxImageBytes = 4.0e9;
+constexpr int kMaxFrames = 1000000;
+
+}  // namespace
+
+const char* PhantomName(SimulatedPhantom phantom) { return NameOf(kPhantomNames, phantom); }
+const char* ProtocolName(ScanProtocol protocol) { return NameOf(kProtocolNames, protocol); }
+const char* ProbeGeometryName(ProbeGeometry probe) { return NameOf(kProbeNames, probe); }
+
+std::optional<SimulatedPhantom> ParseSimulatedPhantom(const std::string& text) {
+  return Parse(kPhantomNames, text);
+}
+std::optional<ScanProtocol> ParseScanProtocol(const std::string& text) {
+  return Parse(kProtocolNames, text);
+}
+std::optional<ProbeGeometry> ParseProbeGeometry(const std::string& text) {
+  return Parse(kProbeNames, text);
+}
+std::string AllPhantomNames() { return JoinNames(kPhantomNames); }
+std::string AllProtocolNames() { return JoinNames(kProtocolNames); }
+
+int DefaultFrameCount(SimulatedPhantom phantom) {
+  switch (phantom) {
+    case SimulatedPhantom::kCrossWire: return 53;
+    case SimulatedPhantom::kThreeWire: return 193;
+    case SimulatedPhantom::kWire: return 193;
+    case SimulatedPhantom::kSingleWall: return 578;
+    case SimulatedPhantom::kCambridge: return 530;
+    case SimulatedPhantom::kPointer: return 60;
+    case SimulatedPhantom::kPivot: return 40;
+  }
+  return 0;
+}
+
+bool SimulationOptions::IsValid(std::string* why) const {
+  if (frames < 0 || frames > kMaxFrames) {
+    return Fail(why, "frames must be 0 (the protocol's default) to " + std::to_string(kMaxFrames));
+  }
+  if (!InRange(noise_position_mm, 0, 50)) return Fail(why, "noise-pos must be 0 to 50 mm");
+  if (!InRange(noise_rotation_deg, 0, 20)) return Fail(why, "noise-rot must be 0 to 20 degrees");
+  if (!InRange(outlier_fraction, 0, 1)) return Fail(why, "outliers must be a fraction 0 to 1");
+  if (!InRange(dropout_fraction, 0, 0.99)) return Fail(why, "dropouts must be a fraction 0 to 0.99");
+  if (!InRange(latency_s, -1, 1)) return Fail(why, "latency must be -1 to 1 s");
+  if (!InRange(frame_rate_hz, 0.1, 1000)) return Fail(why, "frame rate must be 0.1 to 1000 Hz");
+  if (width < 32 || width > 8192 || height < 32 || height > 8192) {
+    return Fail(why, "width and height must be 32 to 8192 pixels");
+  }
+  if (!InRange(depth_mm, 10, 300)) return Fail(why, "depth must be 10 to 300 mm");
+  if (render_images && phantom != SimulatedPhantom::kPivot &&
+      static_cast<double>(width) * height * FrameCount() > kMaxImageBytes) {
+    return Fail(why, "width x height x frames exceeds 4 GB of images; use fewer frames");
+  }
+  if (moving_phantom &&
+      (phantom == SimulatedPhantom::kPointer || phantom == SimulatedPhantom::kPivot)) {
+    return Fail(why, std::string("--moving-phantom does not apply to --phantom ") +
+                         PhantomName(phantom));
+  }
+  if (phantom == SimulatedPhantom::kWire || phantom == SimulatedPhantom::kThreeWire) {
+    if (phantom_definition.wires.empty()) return Fail(why, "the phantom definition has no wires");
+    for (const Wire& wire : phantom_definition.wires) {
+      if (!wire.from.allFinite() || !wire.to.allFinite() || (wire.to - wire.from).norm() < 1) {
+        return Fail(why, "wire '" + wire.name + "' of the phantom definition is shorter than 1 mm");
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace uscal

@@ -1,0 +1,271 @@
+#include "core/simulation/truth_json.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "core/util/atomic_file.h"
+#include "core/util/errors.h"
+
+namespace uscal {
+namespace {
+
+using nlohmann::json;
+
+json MatrixJson(const Eigen::Matrix4d& m) {
+  json values = json::array();
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) values.push_back(m(r, c));
+  }
+  return values;
+}
+
+json VectorJson(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
+
+json MatricesJson(const std::vector<Eigen::Matrix4d>& matrices) {
+  json list = json::array();
+  for (const Eigen::Matrix4d& m : matrices) list.push_back(MatrixJson(m));
+  return list;
+}
+
+// Readers: each names the file and the key in its one-line message.
+class TruthReader {
+ public:
+  TruthReader(std::string path, const json& root) : path_(std::move(path)), root_(root) {}
+
+  [[noreturn]] void Fail(const std::string& key, const std::string& what) const {
+    ThrowInputError(path_, 0, "key '" + key + "': " + what);
+  }
+  const json& Required(const json& object, const std::string& key) const {
+    if (!object.is_object() || !object.contains(key)) Fail(key, "missing");
+    return object.at(key);
+  }
+  double Number(const json& value, const std::string& key) const {
+    if (!value.is_number()) Fail(key, "expected a number");
+    const double number = value.get<double>();
+    if (!std::isfinite(number)) Fail(key, "not a finite number");
+    return number;
+  }
+  std::vector<double> Numbers(const json& value, const std::string& key, size_t count) const {
+    if (!value.is_array() || value.size() != count) {
+      Fail(key, "expected " + std::to_string(count) + " numbers");
+    }
+    std::vector<double> numbers;
+    for (const json& item : value) numbers.push_back(Number(item, key));
+    return numbers;
+  }
+  Eigen::Matrix4d Matrix(const json& value, const std::string& key) const {
+    const std::vector<double> v = Numbers(value, key, 16);
+    Eigen::Matrix4d m;
+    for (int i = 0; i < 16; ++i) m(i / 4, i % 4) = v[i];
+    return m;
+  }
+  std::vector<Eigen::Matrix4d> OptionalMatrices(const std::string& key) const {
+    std::vector<Eigen::Matrix4d> matrices;
+    if (!root_.contains(key)) return matrices;
+    const json& list = root_.at(key);
+    if (!list.is_array()) Fail(key, "expected a list of 16-number matrices");
+    for (const json& item : list) matrices.push_back(Matrix(item, key));
+    return matrices;
+  }
+  std::vector<int> OptionalFrames(const std::string& key) const {
+    std::vector<int> frames;
+    if (!root_.contains(key)) return frames;
+    const json& list = root_.at(key);
+    if (!list.is_array()) Fail(key, "expected a list of frame numbers");
+    for (const json& item : list) {
+      if (!item.is_number_integer()) Fail(key, "expected integer frame numbers");
+      frames.push_back(item.get<int>());
+    }
+    return frames;
+  }
+  Eigen::Vector3d OptionalVector(const std::string& key) const {
+    if (!root_.contains(key)) return Eigen::Vector3d::Zero();
+    const std::vector<double> v = Numbers(root_.at(key), key, 3);
+    return {v[0], v[1], v[2]};
+  }
+
+ private:
+  std::string path_;
+  const json& root_;
+};
+
+}  // namespace
+
+std::string SimulationTruthJson(const SimulationTruth& truth) {
+  const SimulationOptions& o = truth.options;
+  json root;
+  root["phantom"] = PhantomName(truth.phantom);
+  root["seed"] = truth.seed;
+  root["probe_from_image"] = MatrixJson(truth.probe_from_image.Matrix4());
+  root["sx"] = truth.probe_from_image.sx();
+  root["sy"] = truth.probe_from_image.sy();
+  root["tracker_from_phantom"] = MatrixJson(truth.tracker_from_phantom);
+  root["image_size"] = json::array({truth.width, truth.height});
+  root["noise"] = {{"protocol", ProtocolName(o.protocol)},
+                   {"frames", o.FrameCount()},
+                   {"noise_position_mm", o.noise_position_mm},
+                   {"noise_rotation_deg", o.noise_rotation_deg},
+                   {"outlier_fraction", o.outlier_fraction},
+                   {"latency_s", o.latency_s},
+                   {"dropout_fraction", o.dropout_fraction},
+                   {"frame_rate_hz", o.frame_rate_hz},
+                   {"depth_mm", o.depth_mm},
+                   {"probe", ProbeGeometryName(o.probe)},
+                   {"moving_phantom", o.moving_phantom},
+                   {"phantom_definition", o.phantom_definition.name}};
+  json features = json::array();
+  for (const FeatureTruth& f : truth.features) {
+    json points = json::array();
+    for (const Eigen::Vector2d& p : f.points) points.push_back(json::array({p.x(), p.y()}));
+    features.push_back({{"frame", f.frame}, {"points", points}, {"labels", f.labels}});
+  }
+  root["features"] = features;
+  root["outlier_frames"] = truth.outlier_frames;
+  root["dropout_frames"] = truth.dropout_frames;
+  if (truth.phantom == SimulatedPhantom::kPointer || truth.phantom == SimulatedPhantom::kPivot) {
+    root["tip_in_stylus"] = VectorJson(truth.tip_in_stylus);
+  }
+  if (truth.phantom == SimulatedPhantom::kPivot) {
+    root["pivot_in_tracker"] = VectorJson(truth.pivot_in_tracker);
+  }
+  root["true_tracker_from_probe"] = MatricesJson(truth.true_tracker_from_probe);
+  if (o.moving_phantom) root["true_tracker_from_phantom"] = MatricesJson(truth.true_tracker_from_phantom);
+  if (!truth.true_tracker_from_stylus.empty()) {
+    root["true_tracker_from_stylus"] = MatricesJson(truth.true_tracker_from_stylus);
+  }
+  return root.dump(1) + "\n";
+}
+
+void WriteSimulationTruth(const SimulationTruth& truth, const std::string& path) {
+  WriteFileAtomically(path, SimulationTruthJson(truth));
+}
+
+SimulationTruth ReadSimulationTruth(const std::string& path) {
+  const std::string text = ReadWholeFile(path);
+  json root;
+  try {
+    root = json::parse(text);
+  } catch (const json::parse_error& e) {
+    ThrowInputError(path, 0, std::string("not valid JSON (") + e.what() + ")");
+  }
+  const TruthReader in(path, root);
+  if (!root.is_object()) in.Fail("(root)", "expected a JSON object");
+  SimulationTruth truth;
+  const json& phantom = in.Required(root, "phantom");
+  const auto parsed = phantom.is_string() ? ParseSimulatedPhantom(phantom.get<std::string>())
+                                          : std::nullopt;
+  if (!parsed) in.Fail("phantom", "expected one of " + AllPhantomNames());
+  truth.phantom = *parsed;
+  const json& seed = in.Required(root, "seed");
+  if (!seed.is_number_unsigned()) in.Fail("seed", "expected a non-negative integer");
+  truth.seed = seed.get<uint64_t>();
+  const Eigen::Matrix4d probe_from_image =
+      in.Matrix(in.Required(root, "probe_from_image"), "probe_from_image");
+  truth.probe_from_image = ProbeFromImage::FromAffine(probe_from_image.topRows<3>());
+  const double sx = in.Number(in.Required(root, "sx"), "sx");
+  const double sy = in.Number(in.Required(root, "sy"), "sy");
+  if (std::abs(sx - truth.probe_from_image.sx()) > 1e-9 * sx ||
+      std::abs(sy - truth.probe_from_image.sy()) > 1e-9 * sy) {
+    in.Fail("sx", "sx, sy disagree with the column norms of probe_from_image");
+  }
+  truth.tracker_from_phantom =
+      in.Matrix(in.Required(root, "tracker_from_phantom"), "tracker_from_phantom");
+  const std::vector<double> size = in.Numbers(in.Required(root, "image_size"), "image_size", 2);
+  if (size[0] < 0 || size[1] < 0 || size[0] != std::floor(size[0]) ||
+      size[1] != std::floor(size[1]) || size[0] > 1e5 || size[1] > 1e5) {
+    in.Fail("image_size", "expected two non-negative integers");
+  }
+  truth.width = static_cast<int>(size[0]);
+  truth.height = static_cast<int>(size[1]);
+
+  SimulationOptions& o = truth.options;
+  o.phantom = truth.phantom;
+  o.seed = truth.seed;
+  o.width = truth.width;
+  o.height = truth.height;
+  const json& noise = in.Required(root, "noise");
+  if (!noise.is_object()) in.Fail("noise", "expected an object");
+  const auto number = [&](const char* key, double* value) {
+    if (noise.contains(key)) *value = in.Number(noise.at(key), std::string("noise.") + key);
+  };
+  number("noise_position_mm", &o.noise_position_mm);
+  number("noise_rotation_deg", &o.noise_rotation_deg);
+  number("outlier_fraction", &o.outlier_fraction);
+  number("latency_s", &o.latency_s);
+  number("dropout_fraction", &o.dropout_fraction);
+  number("frame_rate_hz", &o.frame_rate_hz);
+  number("depth_mm", &o.depth_mm);
+  if (noise.contains("protocol")) {
+    const json& value = noise.at("protocol");
+    const auto protocol = value.is_string() ? ParseScanProtocol(value.get<std::string>())
+                                            : std::nullopt;
+    if (!protocol) in.Fail("noise.protocol", "expected one of " + AllProtocolNames());
+    o.protocol = *protocol;
+  }
+  if (noise.contains("probe")) {
+    const json& value = noise.at("probe");
+    const auto probe = value.is_string() ? ParseProbeGeometry(value.get<std::string>())
+                                         : std::nullopt;
+    if (!probe) in.Fail("noise.probe", "expected linear or curvilinear");
+    o.probe = *probe;
+  }
+  if (noise.contains("moving_phantom")) {
+    if (!noise.at("moving_phantom").is_boolean()) in.Fail("noise.moving_phantom", "expected true or false");
+    o.moving_phantom = noise.at("moving_phantom").get<bool>();
+  }
+
+  const json& features = in.Required(root, "features");
+  if (!features.is_array()) in.Fail("features", "expected a list");
+  for (const json& entry : features) {
+    FeatureTruth f;
+    const json& frame = in.Required(entry, "frame");
+    if (!frame.is_number_integer() || frame.get<int64_t>() < 0) {
+      in.Fail("features.frame", "expected a non-negative integer");
+    }
+    f.frame = frame.get<int>();
+    const json& points = in.Required(entry, "points");
+    if (!points.is_array()) in.Fail("features.points", "expected a list of [u, v]");
+    for (const json& point : points) {
+      const std::vector<double> uv = in.Numbers(point, "features.points", 2);
+      f.points.emplace_back(uv[0], uv[1]);
+    }
+    if (entry.contains("labels")) {
+      const json& labels = entry.at("labels");
+      if (!labels.is_array() || labels.size() != f.points.size()) {
+        in.Fail("features.labels", "expected one label per point");
+      }
+      for (const json& label : labels) {
+        if (!label.is_string()) in.Fail("features.labels", "expected strings");
+        f.labels.push_back(label.get<std::string>());
+      }
+    } else {
+      f.labels.assign(f.points.size(), "");
+    }
+    truth.features.push_back(std::move(f));
+  }
+  o.frames = static_cast<int>(truth.features.size());
+  truth.outlier_frames = in.OptionalFrames("outlier_frames");
+  truth.dropout_frames = in.OptionalFrames("dropout_frames");
+  truth.tip_in_stylus = in.OptionalVector("tip_in_stylus");
+  truth.pivot_in_tracker = in.OptionalVector("pivot_in_tracker");
+  truth.true_tracker_from_probe = in.OptionalMatrices("true_tracker_from_probe");
+  truth.true_tracker_from_phantom = in.OptionalMatrices("true_tracker_from_phantom");
+  truth.true_tracker_from_stylus = in.OptionalMatrices("true_tracker_from_stylus");
+  if (truth.true_tracker_from_phantom.empty()) {
+    truth.true_tracker_from_phantom.assign(truth.features.size(), truth.tracker_from_phantom);
+  }
+  return truth;
+}
+
+std::string TruthPathForSequence(const std::string& sequence_path) {
+  for (const char* suffix : {".igs.mha", ".igs.mhd", ".mha", ".mhd"}) {
+    const std::string ending(suffix);
+    if (sequence_path.size() > ending.size() &&
+        sequence_path.compare(sequence_path.size() - ending.size(), ending.size(), ending) == 0) {
+      return sequence_path.substr(0, sequence_path.size() - ending.size()) + ".truth.json";
+    }
+  }
+  return sequence_path + ".truth.json";
+}
+
+}  // namespace uscal

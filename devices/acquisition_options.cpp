@@ -1,0 +1,38 @@
+#include "devices/acquisition_options.h"
+
+#include <cmath>
+
+namespace uscal {
+
+namespace {
+bool Fail(std::string* why, const std::string& text) {
+  if (why != nullptr) *why = text;
+  return false;
+}
+}  // namespace
+
+bool AcquisitionOptions::IsValid(std::string* why) const {
+  if (!std::isfinite(video_time_offset_s)) return Fail(why, "video_time_offset_s must be finite");
+  if (!(max_pose_gap_s > 0)) return Fail(why, "max_pose_gap_s must be > 0");
+  if (!(pairing_timeout_s > 0)) return Fail(why, "pairing_timeout_s must be > 0");
+  if (max_queued_frames < 1) return Fail(why, "max_queued_frames must be >= 1");
+  for (const std::string& tool : required_tools) {
+    if (tool.empty()) return Fail(why, "required_tools has an empty name");
+  }
+  return true;
+}
+
+bool RecordingOptions::IsValid(std::string* why) const {
+  if (path.empty()) return Fail(why, "the recording needs an output path");
+  const std::string suffix = ".igs.mha";
+  if (path.size() < suffix.size() || path.compare(path.size() - suffix.size(), suffix.size(), suffix) != 0) {
+    return Fail(why, path + ": recordings are written as .igs.mha");
+  }
+  if (max_frames < 0) return Fail(why, "max_frames must be >= 0");
+  if (!(max_duration_s >= 0) || !std::isfinite(max_duration_s)) {
+    return Fail(why, "max_duration_s must be >= 0");
+  }
+  return true;
+}
+
+}  // namespace uscal

@@ -1,0 +1,63 @@
+#pragma once
+// Temporal calibration (beyond the seeds; PLUS does the same in fCal): the video-tracker
+// latency from a recording of a plane (water-tank floor, Cambridge bar) scanned while the
+// probe moves up and down. The plane's line, found in each image by Prager's line detector,
+// moves in the image as the probe moves; the tracker sees the same motion, shifted in time by
+// the latency. The lag that best aligns the two signals is the latency.
+//
+// Signals: the video signal is the line's v at the ROI's centre column (pixels); the tracker
+// signal is the probe's pose. PLUS projects the sensor's position on the principal axis of
+// motion, which works for a probe moved straight up and down; here the height is regressed
+// at each trial lag on the pose at (frame time + lag), affine in its position and rotation
+// entries (temporal_calibration.cpp says why that model holds), so tilts and sideways sweeps
+// do not spoil the alignment. The lag with the best fit (largest R^2) wins, refined by a
+// parabola through its neighbours.
+//
+// Sign: the result is the tracker lag L, meaning the tracker reading stamped t describes the
+// probe at t - L (the simulator's latency_s); set AcquisitionOptions::video_time_offset_s to
+// L to pair each image with the pose at the moment it shows.
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/data/tracked_frame.h"
+#include "core/segmentation/line_detector_options.h"
+#include "core/util/job_control.h"
+
+namespace uscal {
+
+struct TemporalCalibrationOptions {
+  // The ROI and parameters of the line detector; an empty ROI means the whole image.
+  LineDetectorOptions line_detector;
+  double max_lag_s = 0.5;       // lags searched: -max_lag_s .. +max_lag_s
+  double lag_step_s = 0.001;    // the search grid, before the parabolic refinement
+  std::string probe_transform = "ProbeToTracker";
+  int min_frames = 40;          // frames with a line and a pose needed (>= 20)
+  double min_line_motion_px = 2.0;  // standard deviation of the line's height needed
+  double min_fit = 0.5;         // R^2 of the best lag needed to trust it
+
+  bool IsValid(std::string* why) const;
+};
+
+struct TemporalCalibrationReport {
+  double tracker_lag_s = 0;     // L: set video_time_offset_s = L
+  double fit = 0;               // R^2 of the line's height on the pose at the best lag
+  double frame_period_s = 0;    // median spacing of the frames used
+  int frames = 0, frames_used = 0, frames_without_line = 0, frames_without_pose = 0;
+  double line_motion_px = 0;    // standard deviation of the line's height
+  std::vector<std::pair<double, double>> fit_by_lag;  // (lag, R^2) over the grid, for plots
+  std::vector<std::string> warnings;
+
+  // "tracker lag 0.100 s (video_time_offset_s = 0.100), R^2 0.998, 187 of 200 frames".
+  std::string BriefReport() const;
+  std::string FullReport() const;
+};
+
+// Throws InputError for invalid options and UnidentifiableError when the recording cannot
+// determine the lag (too few lines, the line barely moves, no lag fits), saying what to
+// record instead.
+TemporalCalibrationReport CalibrateVideoLatency(const TrackedSequence& sequence,
+                                                const TemporalCalibrationOptions& options,
+                                                const JobControl* control = nullptr);
+
+}  // namespace uscal

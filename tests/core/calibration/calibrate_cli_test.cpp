@@ -1,0 +1,126 @@
+// `uscal calibrate` and `uscal pivot` end to end, as a user runs them (cli.md): simulate,
+// write the points CSV (the true features plus click noise) or a sequence with its lines
+// CSV, run the built binary, read back what it wrote, compare with the truth.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/io/igstk_xml.h"
+#include "core/io/lines_csv.h"
+#include "core/io/points_csv.h"
+#include "core/io/sequence_metafile.h"
+#include "core/util/atomic_file.h"
+#include "tests/core/calibration/simulated_observations.h"
+#include "tests/test_support.h"
+
+namespace uscal {
+namespace {
+
+SimulatedScan Scan(SimulatedPhantom phantom, ScanProtocol protocol = ScanProtocol::kPaper) {
+  testing::SimulationSettings settings;
+  settings.phantom = phantom;
+  settings.seed = 5;
+  settings.protocol = protocol;
+  return testing::SimulateForCalibration(settings);
+}
+
+void ExpectXmlMatchesTruth(const std::string& dir, const SimulatedScan& scan) {
+  const PrecomputedTransform xml = ReadPrecomputedTransformXml(dir + "/cal.xml");
+  const nlohmann::json report = nlohmann::json::parse(ReadWholeFile(dir + "/report.json"));
+  const ProbeFromImage calibrated = ProbeFromImage::FromAffine(xml.affine);
+  const double precision = report["corner_precision_mm"];
+  EXPECT_LT(testing::CornerError(calibrated, scan), 3 * precision);
+  EXPECT_NEAR(xml.estimation_error, report["rms_mm"].get<double>(), 1e-6);
+  // The columns of A are the scaled image axes (formats.md 1.2).
+  EXPECT_NEAR(xml.affine.col(0).norm(), scan.truth.probe_from_image.sx(), 0.01 * scan.truth.probe_from_image.sx());
+}
+
+TEST(CalibrateCliTest, CrossWireFromPointsMatchesTheTruth) {
+  const std::string dir = testing::TempDir("CalibrateCliCrossWire");
+  const SimulatedScan scan = Scan(SimulatedPhantom::kCrossWire);
+  WritePointsCsv(testing::PointsFromScan(scan, testing::kClickNoisePixels, 7), dir + "/points.csv");
+  const testing::CliRun run = testing::RunUscal(dir, "calibrate --phantom cross-wire --points " + dir + "/points.csv --width 640 --height 480"
+                                      " --out " + dir + "/cal.xml --report " + dir + "/report.json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("Condition numbers"), std::string::npos) << run.out;
+  ExpectXmlMatchesTruth(dir, scan);
+}
+
+TEST(CalibrateCliTest, CambridgeFromSequenceAndLinesMatchesTheTruth) {
+  const std::string dir = testing::TempDir("CalibrateCliCambridge");
+  const SimulatedScan scan = Scan(SimulatedPhantom::kCambridge);
+  LineRecords lines;
+  for (const PlaneObservation& o : PlaneObservationsFromPoints(testing::PointsFromScan(scan, 0.5, 7), "sim")) {
+    LineRecord line;
+    line.frame = o.frame;
+    line.accepted = line.has_line = true;
+    line.x1 = o.points[0].x(), line.y1 = o.points[0].y(), line.x2 = o.points[1].x(), line.y2 = o.points[1].y();
+    line.consensus = line.m = 20;
+    lines.push_back(line);
+  }
+  WriteLinesCsv(lines, dir + "/lines.csv");
+  WriteSequenceMetafile(scan.sequence, dir + "/scan.igs.mha");
+  const testing::CliRun run = testing::RunUscal(dir, "calibrate --phantom cambridge --sequence " + dir + "/scan.igs.mha --lines " + dir +
+                                          "/lines.csv --ransac --out " + dir + "/cal.xml --report " + dir + "/report.json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  ExpectXmlMatchesTruth(dir, scan);
+}
+
+TEST(CalibrateCliTest, TranslationOnlyExitsWithThreeAndSaysWhatToDo) {
+  const std::string dir = testing::TempDir("CalibrateCliDegenerate");
+  const SimulatedScan scan = Scan(SimulatedPhantom::kCrossWire, ScanProtocol::kTranslationOnly);
+  WritePointsCsv(testing::PointsFromScan(scan, testing::kClickNoisePixels, 7), dir + "/points.csv");
+  const testing::CliRun run = testing::RunUscal(dir, "calibrate --phantom cross-wire --points " + dir + "/points.csv --out " + dir + "/cal.xml");
+  EXPECT_EQ(run.exit_code, 3) << run.err;
+  EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << "not one line: " << run.err;
+  EXPECT_NE(run.err.find("tilt the probe"), std::string::npos) << run.err;
+  EXPECT_FALSE(std::ifstream(dir + "/cal.xml").good()) << "no calibration written";
+}
+
+TEST(CalibrateCliTest, BadInputExitsWithTwo) {
+  const std::string dir = testing::TempDir("CalibrateCliBadInput");
+  testing::CliRun run = testing::RunUscal(dir, "calibrate --phantom cross-wire --points " + dir + "/missing.csv --out " + dir + "/cal.xml");
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  run = testing::RunUscal(dir, "calibrate --phantom banana --points x.csv --out " + dir + "/cal.xml");
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_NE(run.err.find("--phantom"), std::string::npos) << run.err;
+  run = testing::RunUscal(dir, "calibrate --phantom wire --points x.csv --out " + dir + "/cal.xml");
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+}
+
+TEST(PivotCliTest, PosesCsvGivesTheTip) {
+  const std::string dir = testing::TempDir("PivotCli");
+  const SimulatedScan scan = Scan(SimulatedPhantom::kPivot);
+  std::string csv = "# tracker_from_tool\n";
+  for (int r = 0; r < 3; ++r) {
+    for (int c = 0; c < 4; ++c) csv += std::string(r + c > 0 ? "," : "") + "ToolToTracker_" + std::to_string(r) + std::to_string(c);
+  }
+  csv += "\n";
+  for (const Eigen::Matrix4d& pose : testing::StylusPoses(scan)) {
+    char buffer[64];
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 4; ++c) {
+        std::snprintf(buffer, sizeof(buffer), "%s%.17g", r + c > 0 ? "," : "", pose(r, c));
+        csv += buffer;
+      }
+    }
+    csv += "\n";
+  }
+  WriteFileAtomically(dir + "/poses.csv", csv);
+  const testing::CliRun run = testing::RunUscal(dir, "pivot --poses " + dir + "/poses.csv --out " + dir + "/tip.json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json tip = nlohmann::json::parse(ReadWholeFile(dir + "/tip.json"));
+  const Eigen::Vector3d tip_in_tool(tip["tip_in_tool"][0], tip["tip_in_tool"][1], tip["tip_in_tool"][2]);
+  EXPECT_LT((tip_in_tool - scan.truth.tip_in_stylus).norm(), 3.0);
+  EXPECT_TRUE(tip["rms_mm"].is_number());
+  // The same poses from the sequence's StylusToTracker.
+  WriteSequenceMetafile(scan.sequence, dir + "/pivot.igs.mha");
+  const testing::CliRun from_sequence = testing::RunUscal(dir, "pivot --sequence " + dir + "/pivot.igs.mha --out " + dir + "/tip2.json");
+  ASSERT_EQ(from_sequence.exit_code, 0) << from_sequence.err;
+  EXPECT_EQ(nlohmann::json::parse(ReadWholeFile(dir + "/tip2.json"))["tip_in_tool"], tip["tip_in_tool"]);
+}
+
+}  // namespace
+}  // namespace uscal

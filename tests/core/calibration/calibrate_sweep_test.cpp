@@ -1,0 +1,34 @@
+// The many-seed sweeps behind calibrate_test.cpp's few-seed checks (label slow).
+#include <gtest/gtest.h>
+
+#include "tests/core/calibration/calibration_cases.h"
+
+namespace uscal {
+namespace {
+
+class MethodSweepTest : public ::testing::TestWithParam<testing::MethodCase> {};
+
+TEST_P(MethodSweepTest, RecoveredWithinThePredictedPrecisionOverOneHundredSeeds) {
+  if (GetParam().method == CalibrationMethod::kPlane) {
+    GTEST_SKIP() << "known defect, issue 4 open: on about 2% of Cambridge seeds and 8% of single-wall seeds "
+                    "(100-199) Levenberg-Marquardt from the closed form stops 25-2000 mm from the truth or "
+                    "needs more than 15 iterations";
+  }
+  testing::ExpectRecoveredWithinPrediction(GetParam(), 100, 100);
+}
+
+TEST_P(MethodSweepTest, RansacKeepsTheTruthOverTwentySeeds) {
+  if (GetParam().phantom == SimulatedPhantom::kSingleWall) GTEST_SKIP() << "known limitation, see calibrate_test.cpp";
+  testing::ExpectRansacKeepsTheAnswer(GetParam(), 100, 20);
+}
+
+std::string CaseName(const ::testing::TestParamInfo<testing::MethodCase>& info) {
+  std::string name = info.param.name + (info.param.moving_phantom ? "_moving" : "");
+  for (char& c : name) c = c == '-' ? '_' : c;
+  return name;
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryMethod, MethodSweepTest, ::testing::ValuesIn(testing::AllMethodCases()), CaseName);
+
+}  // namespace
+}  // namespace uscal

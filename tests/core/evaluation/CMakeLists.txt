@@ -1,0 +1,16 @@
+uscal_add_gtest(core_evaluation_tests LABELS unit SOURCES
+  sample_statistics_test.cpp
+  normality_test_test.cpp
+  calibration_precision_test.cpp
+  reconstruction_precision_test.cpp
+  reconstruction_accuracy_test.cpp
+  distances_csv_test.cpp
+  calibration_difference_test.cpp
+  validation_test.cpp
+  html_report_test.cpp
+  calibration_residual_map_test.cpp
+  simulated_views_test.cpp
+  prager_reproduction_test.cpp
+  evaluate_cli_test.cpp)
+# evaluate_cli_test.cpp runs the built CLI.
+add_dependencies(core_evaluation_tests uscal)

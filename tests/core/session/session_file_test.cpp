@@ -1,0 +1,140 @@
+#include "core/session/session_file.h"
+
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "core/util/atomic_file.h"
+#include "core/util/errors.h"
+#include "tests/test_support.h"
+
+namespace uscal {
+namespace {
+
+SessionDocument FullDocument() {
+  SessionDocument d;
+  d.source.kind = DataSourceKind::kSimulated;
+  d.source.simulation.seed = 99;
+  d.source.simulation.frames = 50;
+  d.source.simulation.noise_position_mm = 0.4;
+  d.phantom = SimulatedPhantom::kSingleWall;
+  d.roi = RoiShape::Sector({320, -40}, 60, 500, -35, 30);
+  d.line_detector.num_scan_lines = 33;
+  d.line_detector.sigma = 1.5;
+  d.line_detector.threshold = 9;
+  d.line_detector.distance = 3;
+  d.line_detector.fraction = 0.7;
+  d.sample_frame = 17;
+  LineRecord accepted;
+  accepted.frame = 0;
+  accepted.accepted = true;
+  accepted.has_line = true;
+  accepted.x1 = 10.25;
+  accepted.y1 = 200.5;
+  accepted.x2 = 600.75;
+  accepted.y2 = 180.125;
+  accepted.consensus = 30;
+  accepted.m = 33;
+  LineRecord rejected;
+  rejected.frame = 1;
+  rejected.reason = "no_edges";
+  d.lines = {accepted, rejected};
+  d.accepted_by_hand = {{0, false}};
+  d.exported_path = "/tmp/cal.xml";
+  d.state = "FeaturesReady";
+  return d;
+}
+
+TEST(SessionFileTest, RoundTripKeepsEveryField) {
+  const SessionDocument d = FullDocument();
+  const SessionDocument back = SessionFromJson(SessionToJson(d), "s.json");
+  EXPECT_EQ(back.source.simulation.seed, 99u);
+  EXPECT_EQ(back.source.simulation.frames, 50);
+  EXPECT_DOUBLE_EQ(back.source.simulation.noise_position_mm, 0.4);
+  EXPECT_EQ(back.phantom, SimulatedPhantom::kSingleWall);
+  ASSERT_TRUE(back.roi.has_value());
+  EXPECT_EQ(back.roi->kind, RoiKind::kSector);
+  EXPECT_DOUBLE_EQ(back.roi->sector.from_degrees, -35);
+  EXPECT_DOUBLE_EQ(back.roi->sector.outer_radius, 500);
+  EXPECT_EQ(back.line_detector.num_scan_lines, 33);
+  EXPECT_DOUBLE_EQ(back.line_detector.fraction, 0.7);
+  EXPECT_EQ(back.sample_frame, 17);
+  ASSERT_EQ(back.lines.size(), 2u);
+  EXPECT_TRUE(back.lines[0].has_line);
+  EXPECT_DOUBLE_EQ(back.lines[0].y2, 180.125);
+  EXPECT_FALSE(back.lines[1].has_line);
+  EXPECT_EQ(back.lines[1].reason, "no_edges");
+  EXPECT_EQ(back.accepted_by_hand, d.accepted_by_hand);
+  EXPECT_EQ(back.exported_path, "/tmp/cal.xml");
+  EXPECT_EQ(back.state, "FeaturesReady");
+  // And the text is stable: writing what was read gives the same file.
+  EXPECT_EQ(SessionToJson(back), SessionToJson(d));
+}
+
+TEST(SessionFileTest, SequenceSourceAndRectangleRoundTrip) {
+  SessionDocument d;
+  d.source.kind = DataSourceKind::kSequenceFile;
+  d.source.sequence_path = "/data/WaterTank.igs.mha";
+  d.roi = RoiShape::Rectangle(225, 40, 350, 510);
+  const SessionDocument back = SessionFromJson(SessionToJson(d), "s.json");
+  EXPECT_EQ(back.source.kind, DataSourceKind::kSequenceFile);
+  EXPECT_EQ(back.source.sequence_path, "/data/WaterTank.igs.mha");
+  EXPECT_EQ(back.roi->ToRegion().description(), "rectangle 225,40,350,510");
+}
+
+TEST(SessionFileTest, WritesAtomicallyAndReadsBack) {
+  const std::string path = testing::TempDir("session_file") + "/s.json";
+  WriteSessionFile(FullDocument(), path);
+  EXPECT_EQ(ReadSessionFile(path).sample_frame, 17);
+}
+
+// Each broken file must give one InputError line naming the file and the key.
+void ExpectBroken(const std::string& text, const std::string& expected) {
+  try {
+    SessionFromJson(text, "broken.json");
+    ADD_FAILURE() << "accepted: " << text;
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    EXPECT_EQ(what.rfind("broken.json: ", 0), 0u) << what;
+    EXPECT_NE(what.find(expected), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
+  }
+}
+
+// The valid file with one key changed by `edit`.
+std::string Edited(const std::function<void(nlohmann::json&)>& edit) {
+  nlohmann::json json = nlohmann::json::parse(SessionToJson(FullDocument()));
+  edit(json);
+  return json.dump();
+}
+
+TEST(SessionFileTest, MalformedFilesNameTheKey) {
+  ExpectBroken("", "not valid JSON");
+  const std::string full = SessionToJson(FullDocument());
+  ExpectBroken(full.substr(0, full.size() / 2), "not valid JSON");  // truncated
+  ExpectBroken("[1, 2]", "expected an object");
+  ExpectBroken(R"({"format": "something-else"})", "not a uscal session file");
+  ExpectBroken(Edited([](auto& j) { j["version"] = 99; }), "newer uscal");
+  ExpectBroken(Edited([](auto& j) { j.erase("line_detector"); }), "line_detector: missing");
+  ExpectBroken(Edited([](auto& j) { j["line_detector"]["sigma"] = "wide"; }),
+               "line_detector.sigma: expected a number");
+  ExpectBroken(Edited([](auto& j) { j["phantom"] = "teapot"; }), "phantom: 'teapot' is not one of");
+  ExpectBroken(Edited([](auto& j) { j["roi"]["kind"] = "circle"; }), "roi.kind");
+  ExpectBroken(Edited([](auto& j) { j["roi"]["outer_radius"] = 10; }), "ROI: sector radii");
+  ExpectBroken(Edited([](auto& j) { j["lines"][0]["ends"] = {1, 2}; }), "lines[0].ends");
+  ExpectBroken(Edited([](auto& j) { j["lines"][1]["frame"] = -4; }), "lines[1].frame");
+  ExpectBroken(Edited([](auto& j) { j["accepted_by_hand"][0]["accepted"] = 1; }),
+               "accepted_by_hand[0].accepted: expected true or false");
+  ExpectBroken(Edited([](auto& j) { j["source"]["kind"] = "camera"; }), "source.kind");
+  ExpectBroken(Edited([](auto& j) { j["source"]["simulation"]["seed"] = -1; }),
+               "source.simulation.seed");
+  ExpectBroken(Edited([](auto& j) { j["source"]["simulation"]["width"] = 1e9; }),
+               "source.simulation.width");
+}
+
+TEST(SessionFileTest, UnreadableFileIsAnInputError) {
+  EXPECT_THROW(ReadSessionFile("/nonexistent/session.json"), InputError);
+}
+
+}  // namespace
+}  // namespace uscal

@@ -1,0 +1,120 @@
+#include "core/simulation/simulation_options.h"
+
+#include <gtest/gtest.h>
+
+#include "core/simulation/demo_scans.h"
+
+namespace uscal {
+namespace {
+
+TEST(SimulationOptions, NamesRoundTrip) {
+  for (SimulatedPhantom p : {SimulatedPhantom::kCrossWire, SimulatedPhantom::kThreeWire,
+                             SimulatedPhantom::kWire, SimulatedPhantom::kSingleWall,
+                             SimulatedPhantom::kCambridge, SimulatedPhantom::kPointer,
+                             SimulatedPhantom::kPivot}) {
+    EXPECT_EQ(ParseSimulatedPhantom(PhantomName(p)), p) << PhantomName(p);
+  }
+  for (ScanProtocol p : {ScanProtocol::kPaper, ScanProtocol::kMinimal,
+                         ScanProtocol::kTranslationOnly, ScanProtocol::kNoTilt}) {
+    EXPECT_EQ(ParseScanProtocol(ProtocolName(p)), p) << ProtocolName(p);
+  }
+  EXPECT_EQ(ParseProbeGeometry("linear"), ProbeGeometry::kLinear);
+  EXPECT_EQ(ParseProbeGeometry("curvilinear"), ProbeGeometry::kCurvilinear);
+  EXPECT_FALSE(ParseSimulatedPhantom("Cambridge"));
+  EXPECT_FALSE(ParseScanProtocol(""));
+  EXPECT_FALSE(ParseProbeGeometry("sector"));
+  EXPECT_EQ(AllPhantomNames(), "cross-wire|three-wire|wire|single-wall|cambridge|pointer|pivot");
+  EXPECT_EQ(AllProtocolNames(), "paper|minimal|translation-only|no-tilt");
+}
+
+TEST(SimulationOptions, DefaultsArePinned) {
+  const SimulationOptions o;
+  EXPECT_EQ(o.phantom, SimulatedPhantom::kCambridge);
+  EXPECT_EQ(o.protocol, ScanProtocol::kPaper);
+  EXPECT_EQ(o.seed, 1u);
+  EXPECT_DOUBLE_EQ(o.noise_position_mm, 0.8);
+  EXPECT_DOUBLE_EQ(o.noise_rotation_deg, 0.15);
+  EXPECT_DOUBLE_EQ(o.outlier_fraction, 0);
+  EXPECT_DOUBLE_EQ(o.latency_s, 0);
+  EXPECT_DOUBLE_EQ(o.dropout_fraction, 0);
+  EXPECT_DOUBLE_EQ(o.frame_rate_hz, 10);
+  EXPECT_EQ(o.width, 640);
+  EXPECT_EQ(o.height, 480);
+  EXPECT_DOUBLE_EQ(o.depth_mm, 40);
+  EXPECT_EQ(o.probe, ProbeGeometry::kLinear);
+  EXPECT_FALSE(o.moving_phantom);
+  EXPECT_TRUE(o.render_images);
+  EXPECT_EQ(o.phantom_definition.wires.size(), 3u);
+  // Seed 000, Table 2.
+  EXPECT_EQ(o.FrameCount(), 530);
+  EXPECT_EQ(DefaultFrameCount(SimulatedPhantom::kCrossWire), 53);
+  EXPECT_EQ(DefaultFrameCount(SimulatedPhantom::kThreeWire), 193);
+  EXPECT_EQ(DefaultFrameCount(SimulatedPhantom::kSingleWall), 578);
+  std::string why;
+  EXPECT_TRUE(o.IsValid(&why)) << why;
+}
+
+TEST(SimulationOptions, RejectsBadSettingsWithAReason) {
+  const auto rejected = [](const SimulationOptions& o) {
+    std::string why;
+    const bool valid = o.IsValid(&why);
+    EXPECT_EQ(valid, why.empty()) << why;
+    return !valid;
+  };
+  SimulationOptions o;
+  o.frames = -1;
+  EXPECT_TRUE(rejected(o));
+  o = SimulationOptions();
+  o.noise_position_mm = -0.1;
+  EXPECT_TRUE(rejected(o));
+  o = SimulationOptions();
+  o.noise_rotation_deg = std::nan("");
+  EXPECT_TRUE(rejected(o));
+  o = SimulationOptions();
+  o.outlier_fraction = 1.5;
+  EXPECT_TRUE(rejected(o));
+  o = SimulationOptions();
+  o.dropout_fraction = 1;
+  EXPECT_TRUE(rejected(o));
+  o = SimulationOptions();
+  o.latency_s = 2;
+  EXPECT_TRUE(rejected(o));
+  o = SimulationOptions();
+  o.width = 8;
+  EXPECT_TRUE(rejected(o));
+  o = SimulationOptions();
+  o.depth_mm = 0;
+  EXPECT_TRUE(rejected(o));
+  o = SimulationOptions();
+  o.frames = 100000;  // 100000 x 640 x 480 bytes is too much to hold
+  EXPECT_TRUE(rejected(o));
+  o.render_images = false;
+  EXPECT_FALSE(rejected(o));
+  o = SimulationOptions();
+  o.phantom = SimulatedPhantom::kPivot;
+  o.moving_phantom = true;
+  EXPECT_TRUE(rejected(o));
+  o = SimulationOptions();
+  o.phantom = SimulatedPhantom::kWire;
+  o.phantom_definition.wires.clear();
+  EXPECT_TRUE(rejected(o));
+  o.phantom_definition.wires = {{"short", Eigen::Vector3d::Zero(), Eigen::Vector3d(0.5, 0, 0)}};
+  EXPECT_TRUE(rejected(o));
+}
+
+TEST(DemoOptions, AreSmallAndValid) {
+  for (SimulatedPhantom p : {SimulatedPhantom::kCrossWire, SimulatedPhantom::kThreeWire,
+                             SimulatedPhantom::kWire, SimulatedPhantom::kSingleWall,
+                             SimulatedPhantom::kCambridge, SimulatedPhantom::kPointer,
+                             SimulatedPhantom::kPivot}) {
+    const SimulationOptions o = DemoOptions(p);
+    std::string why;
+    EXPECT_TRUE(o.IsValid(&why)) << why;
+    EXPECT_EQ(o.phantom, p);
+    EXPECT_GE(o.FrameCount(), 40);
+    EXPECT_LE(o.FrameCount(), 200);
+  }
+}
+
+}  // namespace
+}  // namespace uscal

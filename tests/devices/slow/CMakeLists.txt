@@ -1,0 +1,11 @@
+# Device tests that take seconds each: the latency recovery on simulated scans, the
+# OpenIGTLink client against pyigtl (from the build tree's venv; skipped with a message when
+# it is missing), and the `uscal record` / `uscal temporal-calibrate` binary end to end.
+uscal_add_gtest(devices_slow_tests LABELS slow SOURCES
+  ../igtl_test_server.cpp
+  pyigtl_peer.cpp
+  pyigtl_client_test.cpp
+  record_cli_test.cpp
+  temporal_calibration_test.cpp
+  LIBS uscal_devices uscal_openigtlink)
+add_dependencies(devices_slow_tests uscal)

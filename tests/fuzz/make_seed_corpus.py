@@ -1,0 +1,87 @@
+#!/usr/bin/env python3
+"""Writes small valid seed inputs for the fuzz targets (docs/fuzzing.md) into OUT/<target>/.
+
+Usage: make_seed_corpus.py OUT
+Deterministic: the same files every run (no randomness), each a few hundred bytes, so that
+libFuzzer mutates structure rather than bulk pixels.
+"""
+import os
+import sys
+import zlib
+
+
+def write(path, data):
+    with open(path, "wb") as f:
+        f.write(data if isinstance(data, bytes) else data.encode())
+
+
+def metafile(width, height, frames, compressed, orientation="MF", extra=""):
+    header = ["ObjectType = Image", "NDims = 3", "BinaryData = True",
+              "CompressedData = " + ("True" if compressed else "False")]
+    pixels = bytes((i * 7) % 256 for i in range(width * height * frames))
+    body = zlib.compress(pixels) if compressed and width else pixels
+    if compressed and width:
+        header.append("CompressedDataSize = %d" % len(body))
+    header += ["DimSize = %d %d %d   " % (width, height, frames), "ElementType = MET_UCHAR",
+               "UltrasoundImageOrientation = " + orientation]
+    for i in range(frames):
+        p = "Seq_Frame%04d_" % i
+        header += [p + "FrameNumber = %d" % (100 + i),
+                   p + "ProbeToTrackerTransform = 1 0 0 %d 0 1 0 2 0 0 1 -3.5e-005 0 0 0 1" % i,
+                   p + "ProbeToTrackerTransformStatus = " + ("OK" if i % 2 == 0 else "INVALID"),
+                   p + "Timestamp = %.6f" % (10 + i / 11.5), p + "ImageStatus = OK"]
+    header += [l for l in extra.split("\n") if l]
+    header.append("ElementDataFile = LOCAL")
+    return ("\n".join(header) + "\n").encode() + body
+
+
+def pose_columns(name):
+    return [name + "_%d%d" % (r, c) for r in range(3) for c in range(4)]
+
+
+def main():
+    out = sys.argv[1]
+    for target in ["sequence_metafile", "points_csv", "lines_csv", "phantom_json", "igstk_xml"]:
+        os.makedirs(os.path.join(out, target), exist_ok=True)
+    d = os.path.join(out, "sequence_metafile")
+    write(os.path.join(d, "raw.igs.mha"), metafile(4, 3, 2, False))
+    write(os.path.join(d, "compressed.igs.mha"), metafile(5, 4, 3, True, "MFA", "Kinds = domain domain list"))
+    write(os.path.join(d, "tracker_only.igs.mha"), metafile(0, 0, 3, False, "XX"))
+    write(os.path.join(d, "unknown_field.igs.mha"), metafile(2, 2, 1, True, "UN", "Seq_Frame0000_Note = hi"))
+
+    d = os.path.join(out, "points_csv")
+    header = ["frame", "label", "u", "v"] + pose_columns("ProbeToTracker")
+    rows = [["0", "", "12.5", "40"] + ["1", "0", "0", "10", "0", "1", "0", "20", "0", "0", "1", "30"],
+            ["3", "\"x, left\"", "1e2", "-2"] + ["0.5"] * 12]
+    write(os.path.join(d, "points.csv"), "\n".join(",".join(r) for r in [header] + rows) + "\n")
+    full = header + pose_columns("PhantomToTracker") + ["TipInTracker_x", "TipInTracker_y", "TipInTracker_z"]
+    write(os.path.join(d, "points_all_columns.csv"), "# comment\n" + ",".join(full) + "\n" +
+          ",".join(["1", "y", "3", "4"] + ["0"] * 24 + ["1", "2", "3"]) + "\n" +
+          ",".join(["2", "", "3", "4"] + ["1"] * 12 + [""] * 15) + "\n")
+
+    d = os.path.join(out, "lines_csv")
+    write(os.path.join(d, "lines.csv"), "frame,accepted,x1,y1,x2,y2,consensus,m,reason\n"
+          "0,1,225,300.5,575,310.25,180,200,\n1,0,,,,,0,200,no_edges\n2,0,225,1,575,2,12,200,low_consensus\n")
+
+    d = os.path.join(out, "phantom_json")
+    write(os.path.join(d, "three_wire.json"), '{ "name": "three-wire", "units": "mm",\n  "wires": [ '
+          '{"name": "x", "from": [0,0,0], "to": [100,0,0]},\n {"name": "y", "from": [0,0,0], "to": [0,100,0]},\n'
+          ' {"name": "z", "from": [0,0,-1.5e2], "to": [0,0,100]} ] }\n')
+
+    d = os.path.join(out, "igstk_xml")
+    table1 = ('<?xml version="1.0" encoding="ISO-8859-1"?>\n\n<precomputed_transform>\n\n'
+              '    <description>\n    US calibration - Crosswire Phantom\n    </description>\n\n'
+              '    <computation_date>\n    2011 Jan 16 15:47:28\n    </computation_date>\n\n'
+              '    <transformation estimation_error="0.4281934697">\n'
+              '    0.1538730166      -0.0058332995      0.0013026667      -92.1328221666\n'
+              '    -0.0004171231      -0.0056774548      0.9993122957      -1.3737261672\n'
+              '    -0.0058393730      -0.1533074177      -0.0370572362      -33.3226485357\n'
+              '    </transformation>\n\n</precomputed_transform>\n')
+    write(os.path.join(d, "table1.xml"), table1)
+    write(os.path.join(d, "rigid.xml"), "<precomputed_transform><description>a &amp; b</description>"
+          "<computation_date>today</computation_date><transformation estimation_error='0.1'>"
+          "0 0 0.7071067812 0.7071067812 1 2 3</transformation></precomputed_transform>")
+
+
+if __name__ == "__main__":
+    main()

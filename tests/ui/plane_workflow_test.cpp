@@ -1,0 +1,91 @@
+// The whole plane workflow through the window, from the demo to an exported XML, checked
+// against the command line on the same simulated data: `uscal simulate`, `uscal
+// detect-lines`, `uscal calibrate` must give the matrix the GUI exported, and `uscal info`
+// must read the GUI's file back with that matrix.
+#include <gtest/gtest.h>
+
+#include <QProcess>
+#include <QPushButton>
+
+#include "core/io/igstk_xml.h"
+#include "core/session/session_file.h"
+#include "tests/test_support.h"
+#include "tests/ui/gui_test_support.h"
+#include "ui/data_source_widget.h"
+#include "ui/export_panel.h"
+#include "ui/scene3d_widget.h"
+
+namespace uscal::ui {
+namespace {
+
+using testing::Find;
+using testing::WaitForState;
+
+// Runs the uscal CLI built beside this test; returns its stdout, fails the test on exit != 0.
+std::string RunUscal(const QStringList& arguments) {
+  QProcess process;
+  process.start(QString(USCAL_BINARY_DIR) + "/app/uscal", arguments);
+  EXPECT_TRUE(process.waitForFinished(300000));
+  const std::string err = process.readAllStandardError().toStdString();
+  EXPECT_EQ(process.exitCode(), 0) << "uscal " << arguments.join(' ').toStdString() << ": " << err;
+  return process.readAllStandardOutput().toStdString();
+}
+
+// The matrix lines `uscal info` prints for a calibration (after "probe_from_image").
+std::string MatrixLines(const std::string& info) {
+  const size_t start = info.find("\nprobe_from_image (");
+  EXPECT_NE(start, std::string::npos) << info;
+  return start == std::string::npos ? "" : info.substr(start);
+}
+
+TEST(PlaneWorkflowTest, DemoToExportedXmlMatchesTheCommandLine) {
+  const std::string dir = ::uscal::testing::TempDir("gui_plane_workflow");
+  const QString gui_xml = QString::fromStdString(dir + "/gui_probe_from_image.xml");
+  MainWindow window;
+  window.controller()->session().SetAutosavePath(dir + "/session.json");
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+
+  // 1. The default data source: the simulated Cambridge scan (seed 1, demo size).
+  QTest::mouseClick(Find<QPushButton>(window, "simulateButton"), Qt::LeftButton);
+  ASSERT_TRUE(WaitForState(window, SessionState::kFramesLoaded));
+  // 2-3. The default ROI and parameters; detect all frames.
+  QTest::mouseClick(Find<QPushButton>(window, "detectAllButton"), Qt::LeftButton);
+  ASSERT_TRUE(WaitForState(window, SessionState::kFeaturesReady))
+      << window.controller()->session().last_error();
+  // 4. Calibrate (off the GUI thread), then the results and the 3-D view have it.
+  QTest::mouseClick(Find<QPushButton>(window, "calibrateButton"), Qt::LeftButton);
+  ASSERT_TRUE(WaitForState(window, SessionState::kCalibrated))
+      << window.controller()->session().last_error();
+  EXPECT_FALSE(window.controller()->session().Scene().scan_planes.empty());
+  // 5. Export (the file dialog is the only part skipped).
+  ASSERT_TRUE(window.export_panel()->ExportTo(gui_xml));
+  EXPECT_EQ(window.controller()->session().state(), SessionState::kExported);
+  EXPECT_EQ(ReadSessionFile(dir + "/session.json").state, "Exported");
+
+  // The same data through the command line.
+  const CalibrationSessionComponent& session = window.controller()->session();
+  const SimulationOptions& simulated = session.document().source.simulation;
+  const RectangleRoi& roi = session.document().roi->rectangle;
+  const QString seq = QString::fromStdString(dir + "/demo.igs.mha");
+  const QString lines = QString::fromStdString(dir + "/demo_lines.csv");
+  const QString cli_xml = QString::fromStdString(dir + "/cli_probe_from_image.xml");
+  RunUscal({"simulate", "--phantom", "cambridge", "--frames", QString::number(simulated.frames),
+            "--seed", QString::number(simulated.seed), "--out", seq});
+  RunUscal({"detect-lines", seq, "--roi",
+            QString("%1,%2,%3,%4").arg(roi.x).arg(roi.y).arg(roi.width).arg(roi.height), "--out",
+            lines});
+  RunUscal({"calibrate", "--phantom", "cambridge", "--sequence", seq, "--lines", lines, "--out",
+            cli_xml});
+
+  const PrecomputedTransform gui = ReadPrecomputedTransformXml(gui_xml.toStdString());
+  const PrecomputedTransform cli = ReadPrecomputedTransformXml(cli_xml.toStdString());
+  EXPECT_MATRIX_NEAR(gui.affine, cli.affine, 1e-9);
+  EXPECT_NEAR(gui.estimation_error, cli.estimation_error, 1e-9);
+  EXPECT_MATRIX_NEAR(gui.affine, session.report()->probe_from_image.Affine(), 1e-9);
+  // `uscal info` reads the GUI's file back with the CLI's matrix.
+  EXPECT_EQ(MatrixLines(RunUscal({"info", gui_xml})), MatrixLines(RunUscal({"info", cli_xml})));
+}
+
+}  // namespace
+}  // namespace uscal::ui

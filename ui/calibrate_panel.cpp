@@ -1,0 +1,109 @@
+#include "ui/calibrate_panel.h"
+
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QVBoxLayout>
+
+namespace uscal::ui {
+
+CalibratePanel::CalibratePanel(SessionController* controller, QWidget* parent)
+    : QWidget(parent), controller_(controller) {
+  method_ = new QLabel(this);
+  method_->setObjectName("calibrationMethod");
+  solver_ = new QComboBox(this);
+  solver_->setObjectName("calibrationSolver");
+  for (CalibrationSolver s : {CalibrationSolver::kLevenbergMarquardt, CalibrationSolver::kClosedForm,
+                              CalibrationSolver::kDetmer}) {
+    solver_->addItem(SolverName(s), static_cast<int>(s));
+  }
+  solver_->setToolTip("lm: Levenberg-Marquardt (seed 000 eq. 6); closed-form: seed 001's "
+                      "analytic solution alone; detmer: constrained least squares (cross-wire)");
+  ransac_ = new QCheckBox("RANSAC (reject outlying frames)", this);
+  ransac_->setObjectName("calibrationRansac");
+  threshold_ = new QDoubleSpinBox(this);
+  threshold_->setObjectName("calibrationThreshold");
+  threshold_->setRange(0.01, 100);
+  threshold_->setSuffix(" mm");
+  threshold_->setKeyboardTracking(false);
+  seed_ = new QSpinBox(this);
+  seed_->setObjectName("calibrationSeed");
+  seed_->setRange(0, 1 << 30);
+  seed_->setKeyboardTracking(false);
+  calibrate_ = new QPushButton("Calibrate", this);
+  calibrate_->setObjectName("calibrateButton");
+  cancel_ = new QPushButton("Cancel", this);
+  cancel_->setObjectName("cancelCalibrationButton");
+  progress_ = new QProgressBar(this);
+  progress_->setObjectName("calibrationProgress");
+
+  auto* form = new QFormLayout;
+  form->addRow("equations", method_);
+  form->addRow("solver", solver_);
+  form->addRow(ransac_);
+  form->addRow("RANSAC threshold", threshold_);
+  form->addRow("RANSAC seed", seed_);
+  auto* run = new QHBoxLayout;
+  run->addWidget(calibrate_, 1);
+  run->addWidget(cancel_);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addLayout(form);
+  layout->addLayout(run);
+  layout->addWidget(progress_);
+
+  connect(solver_, qOverload<int>(&QComboBox::currentIndexChanged), this, &CalibratePanel::SendOptions);
+  connect(ransac_, &QCheckBox::toggled, this, &CalibratePanel::SendOptions);
+  connect(threshold_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+          &CalibratePanel::SendOptions);
+  connect(seed_, qOverload<int>(&QSpinBox::valueChanged), this, &CalibratePanel::SendOptions);
+  connect(calibrate_, &QPushButton::clicked, this, [this] { controller_->session().RequestCalibrate(); });
+  connect(cancel_, &QPushButton::clicked, this, [this] { controller_->session().RequestCancel(); });
+  connect(controller_, &SessionController::documentChanged, this, &CalibratePanel::ShowDocument);
+  connect(controller_, &SessionController::stateChanged, this, &CalibratePanel::ShowState);
+  connect(controller_, &SessionController::progressChanged, this, &CalibratePanel::ShowProgress);
+  ShowDocument();
+  ShowState();
+}
+
+void CalibratePanel::ShowDocument() {
+  const CalibrationOptions options = controller_->session().EffectiveCalibrationOptions();
+  method_->setText(QString("%1 (%2 phantom)")
+                       .arg(MethodName(options.method), QString::fromStdString(options.phantom_name)));
+  const QSignalBlocker b1(solver_), b2(ransac_), b3(threshold_), b4(seed_);
+  solver_->setCurrentIndex(solver_->findData(static_cast<int>(options.solver)));
+  ransac_->setChecked(options.use_ransac);
+  threshold_->setValue(options.ransac.max_error);
+  seed_->setValue(static_cast<int>(options.ransac.seed));
+  threshold_->setEnabled(options.use_ransac && solver_->isEnabled());
+  seed_->setEnabled(options.use_ransac && solver_->isEnabled());
+}
+
+void CalibratePanel::ShowState() {
+  const bool editable = controller_->Accepts(SessionInput::kRequestSetCalibrationOptions);
+  solver_->setEnabled(editable);
+  ransac_->setEnabled(editable);
+  calibrate_->setEnabled(controller_->Accepts(SessionInput::kRequestCalibrate));
+  const bool calibrating = controller_->session().state() == SessionState::kCalibrating;
+  cancel_->setEnabled(calibrating && controller_->Accepts(SessionInput::kRequestCancel));
+  if (calibrating) progress_->setRange(0, 0);  // busy until the first progress report
+  if (!calibrating && progress_->maximum() == 0) progress_->setRange(0, 1);
+  ShowDocument();
+}
+
+void CalibratePanel::SendOptions() {
+  CalibrationOptions options = controller_->session().document().calibration;
+  options.solver = static_cast<CalibrationSolver>(solver_->currentData().toInt());
+  options.use_ransac = ransac_->isChecked();
+  options.ransac.max_error = threshold_->value();
+  options.ransac.seed = static_cast<uint64_t>(seed_->value());
+  if (!controller_->session().RequestSetCalibrationOptions(options)) ShowDocument();
+}
+
+void CalibratePanel::ShowProgress(const QString& stage, qint64 done, qint64 total) {
+  if (controller_->session().state() != SessionState::kCalibrating) return;
+  progress_->setRange(0, total > 0 ? static_cast<int>(total) : 0);
+  progress_->setValue(static_cast<int>(done));
+  progress_->setFormat(stage);
+}
+
+}  // namespace uscal::ui

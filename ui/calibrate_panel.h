@@ -1,0 +1,41 @@
+#pragma once
+// Step 4: the calibration's options, bound to the CalibrationOptions struct the CLI fills
+// from --solver, --ransac, --threshold and --seed; "Calibrate" runs it in the background
+// with progress and cancel. The equations follow from the phantom (plane for single-wall
+// and Cambridge, seed 000 eq. 8).
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QWidget>
+
+#include "ui/session_controller.h"
+
+namespace uscal::ui {
+
+class CalibratePanel : public QWidget {
+  Q_OBJECT
+ public:
+  CalibratePanel(SessionController* controller, QWidget* parent = nullptr);
+
+ private:
+  void ShowDocument();
+  void ShowState();
+  void SendOptions();
+  void ShowProgress(const QString& stage, qint64 done, qint64 total);
+
+  SessionController* controller_;
+  QLabel* method_;
+  QComboBox* solver_;
+  QCheckBox* ransac_;
+  QDoubleSpinBox* threshold_;
+  QSpinBox* seed_;
+  QPushButton* calibrate_;
+  QPushButton* cancel_;
+  QProgressBar* progress_;
+};
+
+}  // namespace uscal::ui

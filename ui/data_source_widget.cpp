@@ -1,0 +1,129 @@
+#include "ui/data_source_widget.h"
+
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QVBoxLayout>
+
+#include "core/simulation/demo_scans.h"
+
+namespace uscal::ui {
+
+namespace {
+
+// The phantoms of seed 000 and seed 001 that a calibration can use, plane phantoms first
+// (the workflow this window completes).
+constexpr SimulatedPhantom kPhantoms[] = {SimulatedPhantom::kCambridge, SimulatedPhantom::kSingleWall,
+                                          SimulatedPhantom::kCrossWire, SimulatedPhantom::kThreeWire,
+                                          SimulatedPhantom::kWire, SimulatedPhantom::kPointer};
+
+}  // namespace
+
+DataSourceWidget::DataSourceWidget(SessionController* controller, QWidget* parent)
+    : QWidget(parent), controller_(controller) {
+  phantom_ = new QComboBox(this);
+  phantom_->setObjectName("phantomChoice");
+  for (SimulatedPhantom p : kPhantoms) phantom_->addItem(PhantomName(p), static_cast<int>(p));
+  seed_ = new QSpinBox(this);
+  seed_->setObjectName("simulationSeed");
+  seed_->setRange(0, 1 << 30);
+  seed_->setValue(1);
+  frames_ = new QSpinBox(this);
+  frames_->setObjectName("simulationFrames");
+  frames_->setRange(0, 5000);
+  frames_->setSpecialValueText("demo size");
+  simulate_ = new QPushButton("Simulated scan", this);
+  simulate_->setObjectName("simulateButton");
+  simulate_->setToolTip("Simulate a tracked scan of the chosen phantom in-process");
+  open_sequence_ = new QPushButton("Open sequence...", this);
+  open_sequence_->setObjectName("openSequenceButton");
+  open_session_ = new QPushButton("Open session...", this);
+  open_session_->setObjectName("openSessionButton");
+  source_ = new QLabel(this);
+  source_->setObjectName("dataSourceLabel");
+  source_->setWordWrap(true);
+
+  auto* form = new QFormLayout;
+  form->addRow("phantom", phantom_);
+  auto* simulation = new QHBoxLayout;
+  simulation->addWidget(new QLabel("seed", this));
+  simulation->addWidget(seed_);
+  simulation->addWidget(new QLabel("frames", this));
+  simulation->addWidget(frames_);
+  form->addRow("simulator", simulation);
+  auto* buttons = new QHBoxLayout;
+  buttons->addWidget(simulate_);
+  buttons->addWidget(open_sequence_);
+  buttons->addWidget(open_session_);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addLayout(form);
+  layout->addLayout(buttons);
+  layout->addWidget(source_);
+
+  connect(simulate_, &QPushButton::clicked, this, &DataSourceWidget::LoadSimulated);
+  connect(open_sequence_, &QPushButton::clicked, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, "Open a tracked sequence", {},
+                                                      "PLUS sequences (*.igs.mha *.igs.mhd *.mha *.mhd)");
+    if (!path.isEmpty()) OpenSequence(path);
+  });
+  connect(open_session_, &QPushButton::clicked, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, "Open a session", {},
+                                                      "uscal sessions (*.json)");
+    if (!path.isEmpty()) OpenSession(path);
+  });
+  connect(phantom_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
+    // With data loaded, the choice says what the frames show (a sequence's phantom).
+    if (controller_->Accepts(SessionInput::kRequestSetPhantom) &&
+        controller_->session().document().phantom != phantom()) {
+      controller_->session().RequestSetPhantom(phantom());
+    }
+  });
+  connect(controller_, &SessionController::stateChanged, this, &DataSourceWidget::ShowState);
+  connect(controller_, &SessionController::documentChanged, this, &DataSourceWidget::ShowDocument);
+  ShowState();
+  ShowDocument();
+}
+
+SimulatedPhantom DataSourceWidget::phantom() const {
+  return static_cast<SimulatedPhantom>(phantom_->currentData().toInt());
+}
+
+void DataSourceWidget::LoadSimulated() {
+  SimulationOptions options = DemoOptions(phantom());
+  options.seed = static_cast<uint64_t>(seed_->value());
+  if (frames_->value() > 0) options.frames = frames_->value();
+  controller_->session().RequestLoadSimulated(options);
+}
+
+void DataSourceWidget::OpenSequence(const QString& path) {
+  controller_->session().RequestLoadSequence(path.toStdString(), phantom());
+}
+
+void DataSourceWidget::OpenSession(const QString& path) {
+  controller_->session().RequestOpenSession(path.toStdString());
+}
+
+void DataSourceWidget::ShowState() {
+  simulate_->setEnabled(controller_->Accepts(SessionInput::kRequestLoadSimulated));
+  open_sequence_->setEnabled(controller_->Accepts(SessionInput::kRequestLoadSequence));
+  open_session_->setEnabled(controller_->Accepts(SessionInput::kRequestOpenSession));
+  ShowDocument();
+}
+
+void DataSourceWidget::ShowDocument() {
+  const CalibrationSessionComponent& session = controller_->session();
+  if (!session.sequence()) {
+    source_->setText(session.state() == SessionState::kLoading ? "Loading..." : "No data loaded.");
+    return;
+  }
+  const QSignalBlocker block(phantom_);
+  phantom_->setCurrentIndex(phantom_->findData(static_cast<int>(session.document().phantom)));
+  source_->setText(QString("%1: %2 frames of %3 x %4 pixels")
+                       .arg(QString::fromStdString(session.document().source.Description()))
+                       .arg(session.frame_count())
+                       .arg(session.sequence()->width)
+                       .arg(session.sequence()->height));
+}
+
+}  // namespace uscal::ui

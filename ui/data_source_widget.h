@@ -1,0 +1,40 @@
+#pragma once
+// Step 1: which phantom the frames show and where they come from: the simulated device
+// (the default, in-process: no files, no hardware), a recorded sequence (.igs.mha/.igs.mhd),
+// or a saved session. Live devices plug in here later (issue 9).
+#include <QComboBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QWidget>
+
+#include "ui/session_controller.h"
+
+namespace uscal::ui {
+
+class DataSourceWidget : public QWidget {
+  Q_OBJECT
+ public:
+  DataSourceWidget(SessionController* controller, QWidget* parent = nullptr);
+
+  SimulatedPhantom phantom() const;
+  // The simulated scan of the chosen phantom, seed and frame count.
+  void LoadSimulated();
+  void OpenSequence(const QString& path);
+  void OpenSession(const QString& path);
+
+ private:
+  void ShowState();
+  void ShowDocument();
+
+  SessionController* controller_;
+  QComboBox* phantom_;
+  QSpinBox* seed_;
+  QSpinBox* frames_;
+  QPushButton* simulate_;
+  QPushButton* open_sequence_;
+  QPushButton* open_session_;
+  QLabel* source_;
+};
+
+}  // namespace uscal::ui

@@ -1,0 +1,43 @@
+#pragma once
+// Walks the plane workflow on the embedded demo (a simulated Cambridge scan, seed 1) up to
+// a chosen step, through the same requests the buttons send, driven by the session's state
+// signals (no waiting loops). `uscal-studio --demo --screenshot FILE --screenshot-step STEP`
+// uses it to picture each step for docs/screenshots; GUI tests use it to get to a step.
+#include <QObject>
+#include <QString>
+#include <optional>
+
+#include "ui/main_window.h"
+
+namespace uscal::ui {
+
+enum class DemoStep { kLoad, kRoi, kDetect, kCalibrate, kScene, kExport };
+
+// "load", "roi", "detect", "calibrate", "scene", "export"; nullopt for anything else.
+std::optional<DemoStep> ParseDemoStep(const QString& text);
+QString DemoStepNames();
+
+class DemoWorkflow : public QObject {
+  Q_OBJECT
+ public:
+  // `export_path` is where the export step writes the IGSTK XML.
+  DemoWorkflow(MainWindow* window, DemoStep target, QString export_path, QObject* parent = nullptr);
+
+  // Loads the demo scan (or starts from the state a restored session reached).
+  void Start();
+
+ signals:
+  // The target step was reached and shown; `ok` is false when a step failed.
+  void finished(bool ok, const QString& message);
+
+ private:
+  void Advance(SessionState state);
+  void Finish(bool ok, const QString& message);
+
+  MainWindow* window_;
+  DemoStep target_;
+  QString export_path_;
+  bool done_ = false;
+};
+
+}  // namespace uscal::ui

@@ -1,0 +1,68 @@
+#include "ui/detection_overlay.h"
+
+#include <cmath>
+
+namespace uscal::ui {
+
+namespace {
+
+const QColor kInlier(60, 230, 90);
+const QColor kOutlier(255, 70, 70);
+const QColor kScanLine(90, 200, 255, 110);
+
+}  // namespace
+
+QString DetectionVerdictText(const LineDetection& detection, double fraction_p) {
+  const QString counts = QString("%1 edge points, consensus %2 of m %3 (needs p\u00b7m = %4)")
+                             .arg(detection.num_edges)
+                             .arg(detection.consensus)
+                             .arg(detection.m)
+                             .arg(std::ceil(fraction_p * detection.m - 1e-9));
+  if (detection.accepted) return "accepted: " + counts;
+  return QString("rejected (%1): %2").arg(QString::fromStdString(detection.reason), counts);
+}
+
+void PaintLineDetection(QPainter* painter, const QTransform& image_to_widget,
+                        const LineDetection& detection, double fraction_p) {
+  painter->save();
+  painter->setRenderHint(QPainter::Antialiasing);
+  QPen scan_pen(kScanLine, 1);
+  scan_pen.setCosmetic(true);
+  for (const ScanLineResult& scan : detection.scan_lines) {
+    painter->setPen(scan_pen);
+    for (const ColumnSpan& span : scan.spans) {
+      painter->drawLine(image_to_widget.map(QLineF(scan.x, span.top, scan.x, span.bottom)));
+    }
+  }
+  if (detection.has_line) {
+    QPen line_pen(detection.accepted ? kInlier : kOutlier, 2,
+                  detection.accepted ? Qt::SolidLine : Qt::DashLine);
+    line_pen.setCosmetic(true);
+    painter->setPen(line_pen);
+    painter->drawLine(image_to_widget.map(QLineF(detection.end1.x(), detection.end1.y(),
+                                                 detection.end2.x(), detection.end2.y())));
+  }
+  for (const ScanLineResult& scan : detection.scan_lines) {
+    if (!scan.has_edge) continue;
+    const QColor colour = scan.inlier ? kInlier : kOutlier;
+    painter->setPen(QPen(colour, 1.5));
+    painter->setBrush(scan.above_threshold ? QBrush(colour) : QBrush(Qt::NoBrush));
+    painter->drawEllipse(image_to_widget.map(QPointF(scan.x, scan.edge_y)), 3.5, 3.5);
+  }
+  // The verdict in the top-left corner, on a dark band so it reads on any image.
+  const QString text = DetectionVerdictText(detection, fraction_p);
+  painter->resetTransform();
+  QFont font = painter->font();
+  font.setBold(true);
+  painter->setFont(font);
+  const QRectF band(6, 6, painter->fontMetrics().horizontalAdvance(text) + 12,
+                    painter->fontMetrics().height() + 6);
+  painter->setPen(Qt::NoPen);
+  painter->setBrush(QColor(0, 0, 0, 170));
+  painter->drawRect(band);
+  painter->setPen(detection.accepted ? kInlier : kOutlier);
+  painter->drawText(band, Qt::AlignCenter, text);
+  painter->restore();
+}
+
+}  // namespace uscal::ui

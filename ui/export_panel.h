@@ -1,0 +1,32 @@
+#pragma once
+// Step 4: write the calibration (IGSTK precomputed_transform XML, PLUS <Transform>, ITK
+// .tfm; formats.md 1.2-1.4), or read one back to view it against the session's data.
+// Enabled from the session's state.
+#include <QComboBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QWidget>
+
+#include "ui/session_controller.h"
+
+namespace uscal::ui {
+
+class ExportPanel : public QWidget {
+  Q_OBJECT
+ public:
+  ExportPanel(SessionController* controller, QWidget* parent = nullptr);
+
+  bool ExportTo(const QString& path);
+  bool ImportFrom(const QString& path);
+
+ private:
+  void ShowState();
+
+  SessionController* controller_;
+  QComboBox* format_;
+  QPushButton* export_;
+  QPushButton* import_;
+  QLabel* exported_;
+};
+
+}  // namespace uscal::ui

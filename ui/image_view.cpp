@@ -1,0 +1,197 @@
+#include "ui/image_view.h"
+
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QWheelEvent>
+#include <algorithm>
+#include <cmath>
+
+#include "ui/detection_overlay.h"
+
+namespace uscal::ui {
+
+ImageView::ImageView(QWidget* parent) : QWidget(parent) {
+  setMinimumSize(320, 240);
+  setMouseTracking(true);
+  setFocusPolicy(Qt::StrongFocus);
+  setAutoFillBackground(false);
+}
+
+void ImageView::SetImage(const GrayImage& image) {
+  const bool same_size = image.width() == image_.width() && image.height() == image_.height();
+  image_ = image;
+  if (image_.empty()) {
+    qimage_ = QImage();
+  } else {
+    // No copy: the QImage reads the sequence's pixels, which image_ keeps alive.
+    qimage_ = QImage(image_.data(), image_.width(), image_.height(), image_.width(),
+                     QImage::Format_Indexed8);
+    RebuildColourTable();
+  }
+  if (!same_size) ResetView();
+  update();
+}
+
+void ImageView::SetRoi(const std::optional<RoiShape>& roi) {
+  editor_.SetShape(roi);
+  update();
+}
+
+void ImageView::SetRoiEditable(bool editable) {
+  roi_editable_ = editable;
+  if (!editable) editor_.SetTool(RoiTool::kEdit);
+  update();
+}
+
+void ImageView::SetRoiTool(RoiTool tool) {
+  editor_.SetTool(tool);
+  setCursor(tool == RoiTool::kEdit ? Qt::ArrowCursor : Qt::CrossCursor);
+  update();
+}
+
+void ImageView::SetDetection(const std::optional<LineDetection>& detection, double fraction_p) {
+  detection_ = detection;
+  fraction_p_ = fraction_p;
+  update();
+}
+
+void ImageView::SetWindowLevel(double window, double level) {
+  window_ = std::clamp(window, 1.0, 512.0);
+  level_ = std::clamp(level, 0.0, 255.0);
+  RebuildColourTable();
+  update();
+  emit windowLevelChanged(window_, level_);
+}
+
+void ImageView::ResetView() {
+  zoom_ = 1;
+  pan_ = QPointF(0, 0);
+  window_ = 255;
+  level_ = 127.5;
+  RebuildColourTable();
+  update();
+}
+
+void ImageView::RebuildColourTable() {
+  if (qimage_.isNull()) return;
+  QVector<QRgb> table(256);
+  const double low = level_ - window_ / 2;
+  for (int i = 0; i < 256; ++i) {
+    const int grey = static_cast<int>(std::clamp((i - low) / window_ * 255.0, 0.0, 255.0));
+    table[i] = qRgb(grey, grey, grey);
+  }
+  qimage_.setColorTable(table);
+}
+
+QTransform ImageView::ImageToWidget() const {
+  if (image_.empty()) return QTransform();
+  const double fit = std::min(width() / static_cast<double>(image_.width()),
+                              height() / static_cast<double>(image_.height()));
+  const double scale = fit * zoom_;
+  // Image centre at the widget centre, plus the pan; pixel centres at integer coordinates.
+  const QPointF centre((image_.width() - 1) / 2.0, (image_.height() - 1) / 2.0);
+  QTransform transform;
+  transform.translate(width() / 2.0 + pan_.x(), height() / 2.0 + pan_.y());
+  transform.scale(scale, scale);
+  transform.translate(-centre.x(), -centre.y());
+  return transform;
+}
+
+Eigen::Vector2d ImageView::WidgetToImage(const QPointF& point) const {
+  const QPointF p = ImageToWidget().inverted().map(point);
+  return {p.x(), p.y()};
+}
+
+double ImageView::GrabRadius() const {
+  const double scale = ImageToWidget().m11();
+  return scale > 0 ? 8.0 / scale : 8.0;
+}
+
+void ImageView::paintEvent(QPaintEvent*) {
+  QPainter painter(this);
+  painter.fillRect(rect(), QColor(20, 20, 24));
+  if (qimage_.isNull()) {
+    painter.setPen(QColor(180, 180, 190));
+    painter.drawText(rect(), Qt::AlignCenter,
+                     "No frames yet: choose the simulated scan or open a sequence (step 1).");
+    return;
+  }
+  const QTransform transform = ImageToWidget();
+  painter.save();
+  painter.setTransform(transform);
+  painter.setRenderHint(QPainter::SmoothPixmapTransform, transform.m11() < 1);
+  painter.drawImage(QRectF(-0.5, -0.5, image_.width(), image_.height()), qimage_);
+  painter.restore();
+  if (detection_) PaintLineDetection(&painter, transform, *detection_, fraction_p_);
+  editor_.Paint(&painter, transform);
+}
+
+void ImageView::mousePressEvent(QMouseEvent* event) {
+  drag_last_ = event->position();
+  if (event->button() == Qt::MiddleButton) {
+    drag_ = Drag::kPan;
+  } else if (event->button() == Qt::RightButton) {
+    drag_ = Drag::kWindowLevel;
+  } else if (event->button() == Qt::LeftButton && roi_editable_ && !image_.empty()) {
+    drag_ = Drag::kRoi;
+    if (editor_.Press(WidgetToImage(event->position()), GrabRadius())) {
+      emit roiEdited(*editor_.shape());
+    }
+  }
+  update();
+}
+
+void ImageView::mouseMoveEvent(QMouseEvent* event) {
+  const QPointF delta = event->position() - drag_last_;
+  drag_last_ = event->position();
+  switch (drag_) {
+    case Drag::kPan: pan_ += delta; break;
+    case Drag::kWindowLevel: SetWindowLevel(window_ + delta.x(), level_ - delta.y()); break;
+    case Drag::kRoi:
+    case Drag::kNone: editor_.Move(WidgetToImage(event->position())); break;
+  }
+  update();
+}
+
+void ImageView::mouseReleaseEvent(QMouseEvent* event) {
+  if (drag_ == Drag::kRoi && event->button() == Qt::LeftButton) {
+    if (editor_.Release(WidgetToImage(event->position()))) {
+      setCursor(Qt::ArrowCursor);
+      emit roiEdited(*editor_.shape());
+    }
+  }
+  drag_ = Drag::kNone;
+  update();
+}
+
+void ImageView::mouseDoubleClickEvent(QMouseEvent* event) {
+  if (event->button() == Qt::LeftButton && roi_editable_ &&
+      editor_.DoubleClick(WidgetToImage(event->position()), GrabRadius())) {
+    setCursor(Qt::ArrowCursor);
+    emit roiEdited(*editor_.shape());
+  }
+  update();
+}
+
+void ImageView::wheelEvent(QWheelEvent* event) {
+  if (image_.empty()) return;
+  // Zoom about the cursor: the image point under it stays under it.
+  const Eigen::Vector2d under = WidgetToImage(event->position());
+  const double factor = std::pow(1.0015, event->angleDelta().y());
+  zoom_ = std::clamp(zoom_ * factor, 0.2, 40.0);
+  const QPointF moved = ImageToWidget().map(QPointF(under.x(), under.y()));
+  pan_ += event->position() - moved;
+  update();
+}
+
+void ImageView::keyPressEvent(QKeyEvent* event) {
+  if (event->key() == Qt::Key_Escape && editor_.drawing()) {
+    editor_.CancelDrawing();
+    update();
+    return;
+  }
+  QWidget::keyPressEvent(event);
+}
+
+}  // namespace uscal::ui

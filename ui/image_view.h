@@ -1,0 +1,71 @@
+#pragma once
+// One B-scan on screen: zoom (wheel, about the cursor), pan (middle drag), window/level
+// (right drag: horizontal = window, vertical = level), the ROI with its editor (left
+// button) and the line detector's overlay. Pixel (u, v) is drawn centred on image
+// coordinate (u, v), as core/ counts pixels.
+#include <QImage>
+#include <QWidget>
+#include <optional>
+
+#include "core/data/gray_image.h"
+#include "core/segmentation/line_detection.h"
+#include "ui/roi_editor.h"
+
+namespace uscal::ui {
+
+class ImageView : public QWidget {
+  Q_OBJECT
+ public:
+  explicit ImageView(QWidget* parent = nullptr);
+
+  void SetImage(const GrayImage& image);
+  void SetRoi(const std::optional<RoiShape>& roi);
+  // The ROI can be edited only when the session accepts a new one.
+  void SetRoiEditable(bool editable);
+  void SetRoiTool(RoiTool tool);
+  void SetDetection(const std::optional<LineDetection>& detection, double fraction_p);
+  void SetWindowLevel(double window, double level);
+  double window() const { return window_; }
+  double level() const { return level_; }
+  // Fit the image to the widget, window/level to the full 8-bit range.
+  void ResetView();
+
+  // Image coordinates <-> widget coordinates with the current zoom and pan.
+  QTransform ImageToWidget() const;
+  Eigen::Vector2d WidgetToImage(const QPointF& point) const;
+  const RoiEditor& roi_editor() const { return editor_; }
+  const std::optional<LineDetection>& detection() const { return detection_; }
+
+ signals:
+  // A finished ROI edit (drawn shape closed, handle or shape released after a drag).
+  void roiEdited(const RoiShape& roi);
+  void windowLevelChanged(double window, double level);
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void mouseDoubleClickEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
+
+ private:
+  void RebuildColourTable();
+  double GrabRadius() const;  // 8 screen pixels, in image pixels
+
+  GrayImage image_;  // shares the sequence's pixels
+  QImage qimage_;
+  std::optional<LineDetection> detection_;
+  double fraction_p_ = 0;
+  RoiEditor editor_;
+  bool roi_editable_ = false;
+  double zoom_ = 1;            // on top of the fit-to-widget scale
+  QPointF pan_{0, 0};          // widget pixels
+  double window_ = 255, level_ = 127.5;
+  enum class Drag { kNone, kPan, kWindowLevel, kRoi };
+  Drag drag_ = Drag::kNone;
+  QPointF drag_last_;
+};
+
+}  // namespace uscal::ui
