@@ -29,6 +29,7 @@ add_library(uscal_devices STATIC
   pedal_report.cpp
   hid_foot_pedal.cpp
   manual_trigger.cpp
+  device_set.cpp
   temporal_calibration.cpp
 )
 target_link_libraries(uscal_devices

@@ -14,6 +14,9 @@ add_library(uscal_ui STATIC
   frame_review_widget.cpp
   image_view.cpp
   line_detector_panel.cpp
+  live_controller.cpp
+  live_source_form.cpp
+  live_view_widget.cpp
   log_panel.cpp
   main_window.cpp
   qt_job_runner.cpp

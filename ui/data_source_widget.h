@@ -1,7 +1,7 @@
 #pragma once
 // Step 1: which phantom the frames show and where they come from: the simulated device
 // (the default, in-process: no files, no hardware), a recorded sequence (.igs.mha/.igs.mhd),
-// or a saved session. Live devices plug in here later (issue 9).
+// or a saved session. Live devices are in the Live tab (ui/live_view_widget.h).
 #include <QComboBox>
 #include <QLabel>
 #include <QPushButton>

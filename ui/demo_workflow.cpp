@@ -3,6 +3,7 @@
 #include <QTimer>
 
 #include "core/simulation/demo_scans.h"
+#include "ui/live_view_widget.h"
 #include "ui/scene3d_widget.h"
 
 namespace uscal::ui {
@@ -11,7 +12,11 @@ namespace {
 
 const std::pair<DemoStep, const char*> kStepNames[] = {
     {DemoStep::kLoad, "load"},           {DemoStep::kRoi, "roi"},     {DemoStep::kDetect, "detect"},
-    {DemoStep::kCalibrate, "calibrate"}, {DemoStep::kScene, "scene"}, {DemoStep::kExport, "export"}};
+    {DemoStep::kCalibrate, "calibrate"}, {DemoStep::kScene, "scene"}, {DemoStep::kExport, "export"},
+    {DemoStep::kLive, "live"}};
+
+// 10 frames/s simulated: three seconds of them.
+constexpr long long kLiveDemoFrames = 30;
 
 }  // namespace
 
@@ -37,6 +42,7 @@ DemoWorkflow::DemoWorkflow(MainWindow* window, DemoStep target, QString export_p
 }
 
 void DemoWorkflow::Start() {
+  if (target_ == DemoStep::kLive) return StartLive();
   CalibrationSessionComponent& session = window_->controller()->session();
   if (session.state() == SessionState::kNoData) {
     session.RequestLoadSimulated(DemoOptions(SimulatedPhantom::kCambridge));
@@ -80,6 +86,28 @@ void DemoWorkflow::Advance(SessionState state) {
       return;
     default: return;
   }
+}
+
+void DemoWorkflow::StartLive() {
+  window_->ShowTab("Live");
+  LiveController* live = window_->live_controller();
+  connect(live, &LiveController::errorOccurred, this,
+          [this](const QString& message) { Finish(false, message); });
+  connect(live, &LiveController::stateChanged, this, [this](AcquisitionState state) {
+    if (state == AcquisitionState::kConnectionFailed) {
+      Finish(false, QString::fromStdString(window_->live_controller()->stats().failure));
+    }
+  });
+  // The picture wants measured rates, which take a couple of seconds of frames (the rates
+  // are over the last two seconds): finish on the first frame after that.
+  connect(live, &LiveController::frameArrived, this, [this] {
+    if (window_->live_controller()->stats().frames_received >= kLiveDemoFrames) {
+      Finish(true, "live view connected to the simulated pair");
+    }
+  });
+  DeviceSetOptions source;
+  source.simulated = PhantomName(SimulatedPhantom::kCambridge);
+  live->RequestConnect(source);
 }
 
 void DemoWorkflow::Finish(bool ok, const QString& message) {

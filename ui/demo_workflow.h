@@ -11,9 +11,10 @@
 
 namespace uscal::ui {
 
-enum class DemoStep { kLoad, kRoi, kDetect, kCalibrate, kScene, kExport };
+// kLive: the Live tab connected to the simulated device pair, frames flowing.
+enum class DemoStep { kLoad, kRoi, kDetect, kCalibrate, kScene, kExport, kLive };
 
-// "load", "roi", "detect", "calibrate", "scene", "export"; nullopt for anything else.
+// "load", "roi", "detect", "calibrate", "scene", "export", "live"; nullopt for anything else.
 std::optional<DemoStep> ParseDemoStep(const QString& text);
 QString DemoStepNames();
 
@@ -32,6 +33,7 @@ class DemoWorkflow : public QObject {
 
  private:
   void Advance(SessionState state);
+  void StartLive();
   void Finish(bool ok, const QString& message);
 
   MainWindow* window_;

@@ -15,6 +15,7 @@
 #include "ui/frame_review_widget.h"
 #include "ui/image_view.h"
 #include "ui/line_detector_panel.h"
+#include "ui/live_view_widget.h"
 #include "ui/log_panel.h"
 #include "ui/results_panel.h"
 #include "ui/scene3d_widget.h"
@@ -33,7 +34,9 @@ QGroupBox* Step(const QString& title, QWidget* content, QWidget* parent) {
 }  // namespace
 
 MainWindow::MainWindow(QWidget* parent)
-    : QMainWindow(parent), controller_(new SessionController(this)) {
+    : QMainWindow(parent),
+      controller_(new SessionController(this)),
+      live_controller_(new LiveController(this)) {
   setWindowTitle("uscal-studio: freehand 3-D ultrasound calibration");
   log_ = new LogPanel(this);  // first, so it sees every line
   banner_ = new QLabel(this);
@@ -104,6 +107,9 @@ QWidget* MainWindow::BuildTabs() {
   tabs_->addTab(results_, "Results");
   tabs_->addTab(scene_view_, "3-D view");
   tabs_->addTab(log_, "Log");
+  live_view_ = new LiveViewWidget(live_controller_, this);
+  live_view_->setObjectName("liveView");
+  tabs_->addTab(live_view_, "Live");
   return tabs_;
 }
 
@@ -114,6 +120,12 @@ void MainWindow::ConnectSignals() {
           [this](const QString& message) { ShowBanner(message, true); });
   connect(controller_, &SessionController::requestRejected, this,
           [this](const QString& message) { ShowBanner(message, false); });
+  // From scanning to calibrating: the finished recording becomes the session's data.
+  connect(live_view_, &LiveViewWidget::openRecordingRequested, this, [this](const QString& path) {
+    if (controller_->session().RequestLoadSequence(path.toStdString(), data_source_->phantom())) {
+      ShowTab("Frames");
+    }
+  });
   connect(frame_browser_, &FrameBrowserWidget::currentFrameChanged, this, &MainWindow::ShowFrame);
   connect(review_, &FrameReviewWidget::frameSelected, frame_browser_,
           &FrameBrowserWidget::SetCurrentFrame);

@@ -2,13 +2,15 @@
 // uscal-studio's window: the plane-phantom workflow in four steps down the left (phantom
 // and data, ROI and line detection, calibration, export), the current frame in the middle
 // (ImageView over FrameBrowserWidget), and on the right the frame review, the results with
-// the residual plot, the 3-D view and the log. The window only wires widgets to the
+// the residual plot, the 3-D view, the log and the live acquisition view (scanning, then
+// "Calibrate this recording" opens the recording in the session). The window only wires widgets to the
 // SessionController: each widget sends requests and enables itself from the session's
 // state; errors and refused requests are shown in words in the banner at the top.
 #include <QLabel>
 #include <QMainWindow>
 #include <QTabWidget>
 
+#include "ui/live_controller.h"
 #include "ui/session_controller.h"
 
 namespace uscal::ui {
@@ -20,6 +22,7 @@ class FrameBrowserWidget;
 class FrameReviewWidget;
 class ImageView;
 class LineDetectorPanel;
+class LiveViewWidget;
 class LogPanel;
 class ResultsPanel;
 class Scene3DWidget;
@@ -37,7 +40,9 @@ class MainWindow : public QMainWindow {
   CalibratePanel* calibrate_panel() { return calibrate_panel_; }
   ExportPanel* export_panel() { return export_panel_; }
   Scene3DWidget* scene_view() { return scene_view_; }
-  // The right-hand tabs: "Frames", "Results", "3-D view", "Log".
+  LiveController* live_controller() { return live_controller_; }
+  LiveViewWidget* live_view() { return live_view_; }
+  // The right-hand tabs: "Frames", "Results", "3-D view", "Log", "Live".
   void ShowTab(const QString& title);
   // What the banner says now (empty when hidden).
   QString banner_text() const;
@@ -53,6 +58,7 @@ class MainWindow : public QMainWindow {
   void ShowBanner(const QString& message, bool is_error);
 
   SessionController* controller_;
+  LiveController* live_controller_;
   DataSourceWidget* data_source_ = nullptr;
   LineDetectorPanel* detector_panel_ = nullptr;
   CalibratePanel* calibrate_panel_ = nullptr;
@@ -63,6 +69,7 @@ class MainWindow : public QMainWindow {
   ResultsPanel* results_ = nullptr;
   Scene3DWidget* scene_view_ = nullptr;
   LogPanel* log_ = nullptr;
+  LiveViewWidget* live_view_ = nullptr;
   QTabWidget* tabs_ = nullptr;
   QLabel* banner_ = nullptr;
   QLabel* state_label_ = nullptr;

@@ -130,7 +130,9 @@ void Scene3DWidget::SetScene(const CalibrationScene& scene) {
                           colours[axis][2], 1.0);
     actor->GetProperty()->SetLineWidth(2);
   }
-  vtk_->renderer->ResetCamera();
+  // Fitted when next painted: the widget may be hidden now (another tab) with a size, and
+  // so an aspect ratio, that is not the one it will be shown with.
+  fit_camera_ = true;
   update();
 }
 
@@ -157,6 +159,10 @@ void Scene3DWidget::resizeGL(int width, int height) {
 }
 
 void Scene3DWidget::paintGL() {
+  if (fit_camera_) {
+    vtk_->renderer->ResetCamera();
+    fit_camera_ = false;
+  }
   vtk_->window->SetReadyForRendering(true);
   vtk_->window->SetIsCurrent(true);
   vtk_->window->Render();

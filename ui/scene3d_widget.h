@@ -33,6 +33,8 @@ class Scene3DWidget : public QOpenGLWidget {
  private:
   void ForwardMouse(QMouseEvent* event, unsigned long vtk_event);
 
+  bool fit_camera_ = false;  // a new scene waits for the camera to be fitted to it
+
   // VTK stays inside the .cpp: no VTK header reaches the rest of ui/.
   struct Vtk;
   std::unique_ptr<Vtk> vtk_;

@@ -1,7 +1,7 @@
 // uscal calibrate: probe_from_image from tracked points or a sequence with its detected
 // lines (cli.md; core/calibration/calibrate.h). Prints the full report, writes the IGSTK
 // XML (estimation_error = RMS residual in mm) and, on request, the report JSON
-// (formats.md 2.5). Exit 3 when the data cannot determine the calibration.
+// (formats.md 2.5) and the printable HTML report (docs/evaluation.md). Exit 3 when the data cannot determine the calibration.
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -10,6 +10,8 @@
 #include "app/cli/commands.h"
 #include "app/cli/exit_codes.h"
 #include "core/calibration/calibrate.h"
+#include "core/evaluation/calibration_residual_map.h"
+#include "core/evaluation/html_report.h"
 #include "core/io/igstk_xml.h"
 #include "core/io/lines_csv.h"
 #include "core/io/phantom_json.h"
@@ -35,6 +37,7 @@ struct CalibrateArguments {
   int height = 0;
   std::string out;
   std::string report;
+  std::string html;
 };
 
 std::optional<CalibrationMethod> MethodOfPhantom(const std::string& phantom) {
@@ -103,6 +106,16 @@ int RunCalibrate(const CalibrateArguments& args) {
   WriteCalibrationXml(report.probe_from_image, report.rms_mm,
                       "US calibration - " + args.phantom + " phantom (uscal, solver " + args.solver + ")", args.out);
   if (!args.report.empty()) WriteFileAtomically(args.report, report.ToJson());
+  if (!args.html.empty()) {
+    EvaluationTables tables;
+    tables.sources = from_points ? std::vector<std::string>{args.points}
+                                 : std::vector<std::string>{args.sequence, args.lines};
+    tables.calibration_residuals = ResidualsInImage(report, data);
+    HtmlReportOptions html;
+    html.image_width = options.image_width;
+    html.image_height = options.image_height;
+    WriteFileAtomically(args.html, RenderCalibrationReportHtml(report, &tables, html));
+  }
   return kExitOk;
 }
 
@@ -124,6 +137,7 @@ void AddCalibrateCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--height", args->height, "image height in pixels, for the corner precision (--points input)");
   cmd->add_option("--out", args->out, "calibration to write (IGSTK precomputed_transform XML)")->required();
   cmd->add_option("--report", args->report, "report JSON to write (formats.md 2.5)");
+  cmd->add_option("--html", args->html, "printable report to write (REPORT.html, self-contained)");
   cmd->callback([args, exit_code] { *exit_code = RunReportingErrors([&] { return RunCalibrate(*args); }); });
 }
 

@@ -2,6 +2,9 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <limits>
+#include <random>
+#include <numeric>
 #include <cmath>
 #include <functional>
 #include <set>
@@ -57,6 +60,7 @@ struct Problem {
   bool has_phantom_pose = false;
   bool reference_is_phantom_sensor = false;
   CalibrationState start;
+  std::vector<CalibrationState> other_starts;  // LM from each too; the smallest final cost wins
   std::vector<char> inliers;  // per observation
   std::vector<int> frames;    // per observation
   // Detmer's solver on the consensus set, from the start (point target only).
@@ -104,6 +108,47 @@ void RequireCount(size_t have, size_t need, const std::string& what, const std::
                             "scan from more depths");
 }
 
+// Without RANSAC, the closed form on all the data is one start among several: on a narrow
+// motion (the single wall, a clamped Cambridge phantom) the lifted linear system of the
+// plane (seed 001, A.1) has near-null directions beyond the true one, its solution can be
+// hundreds of millimetres off, and Levenberg-Marquardt from there can stop in a local
+// minimum (a residual twice the noise). Closed forms on random subsets of the observations
+// give further starts; the one with the smallest sum of squared residuals on all the data
+// is refined; for the plane, LM runs from the best few and the smallest final cost wins
+// (a start near the truth can still be in another basin). Seeded, so reproducible.
+constexpr int kSubsetStarts = 20;
+constexpr size_t kPlaneStarts = 3;
+
+template <typename Estimator>
+std::vector<typename Estimator::Model> BestStarts(const Estimator& estimator,
+                                                  const std::vector<typename Estimator::Datum>& data,
+                                                  uint64_t seed, int sample_size, size_t count,
+                                                  const std::string& method) {
+  std::vector<typename Estimator::Model> starts = estimator.Estimate(data);
+  if (starts.empty()) ThrowNoClosedForm(method);
+  std::mt19937_64 rng(seed);
+  std::vector<size_t> order(data.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::vector<typename Estimator::Datum> subset(sample_size);
+  for (int k = 0; k < kSubsetStarts && data.size() > 2 * static_cast<size_t>(sample_size); ++k) {
+    std::shuffle(order.begin(), order.end(), rng);
+    for (int i = 0; i < sample_size; ++i) subset[i] = data[order[i]];
+    for (auto& model : estimator.Estimate(subset)) starts.push_back(std::move(model));
+  }
+  std::vector<double> residuals;
+  std::vector<std::pair<double, size_t>> cost;
+  for (size_t i = 0; i < starts.size(); ++i) {
+    estimator.Residuals(data, starts[i], &residuals);
+    double sum = 0;
+    for (double r : residuals) sum += r * r;
+    cost.emplace_back(sum, i);
+  }
+  std::sort(cost.begin(), cost.end());
+  std::vector<typename Estimator::Model> best;
+  for (size_t i = 0; i < std::min(count, cost.size()); ++i) best.push_back(starts[cost[i].second]);
+  return best;
+}
+
 // Seed 001's RANSAC recipe: a hypothesis from a small sample, the agreement test, then the
 // least-squares estimate (the same closed form) on the consensus set, repeated until the
 // consensus set stops changing (Chum's locally optimised RANSAC): a hypothesis from a few
@@ -112,12 +157,15 @@ template <typename Estimator>
 typename Estimator::Model ClosedFormStart(const Estimator& estimator,
                                           const std::vector<typename Estimator::Datum>& data,
                                           const CalibrationOptions& options, int default_sample_size,
-                                          const std::string& method, std::vector<char>* inliers) {
+                                          const std::string& method, std::vector<char>* inliers,
+                                          std::vector<typename Estimator::Model>* further_starts = nullptr) {
   if (!options.use_ransac) {
-    const auto models = estimator.Estimate(data);
-    if (models.empty()) ThrowNoClosedForm(method);
     inliers->assign(data.size(), 1);
-    return models.front();
+    std::vector<typename Estimator::Model> starts =
+        BestStarts(estimator, data, options.ransac.seed, default_sample_size,
+                   further_starts != nullptr ? kPlaneStarts : 1, method);
+    if (further_starts != nullptr) further_starts->assign(starts.begin() + 1, starts.end());
+    return starts.front();
   }
   RansacOptions ransac = options.ransac;
   if (ransac.sample_size == 0) ransac.sample_size = default_sample_size;
@@ -244,6 +292,12 @@ CalibrationReport SolveProblem(Problem problem, const CalibrationOptions& option
     ReportProgress(control, "refining", 0, 0);
     RefinementResult refined = RefineCalibration(model, phi, options.max_iterations, control);
     state = model.StateAt(refined.phi);
+    double cost = ConsensusRms(model, refined.phi);
+    for (const CalibrationState& other : problem.other_starts) {
+      const RefinementResult r = RefineCalibration(model, model.Rebase(other), options.max_iterations, control);
+      const double other_cost = ConsensusRms(model, r.phi);
+      if (other_cost < cost) cost = other_cost, refined = r, state = model.StateAt(r.phi);
+    }
     report.iterations = refined.iterations;
     for (int round = 0; options.use_ransac && refined.converged && round < kMaxReclassifications; ++round) {
       const double threshold = std::min(options.ransac.max_error, kAgreementSigmas * ConsensusRms(model, refined.phi));
@@ -337,6 +391,20 @@ CalibrationReport SolveProblem(Problem problem, const CalibrationOptions& option
   report.frames_used = static_cast<int>(used.size());
   report.frames_rejected = static_cast<int>(seen.size() - used.size());
   return report;
+}
+
+CalibrationState PlaneState(const PlaneModel& plane) {
+  CalibrationState state;
+  state.probe_from_image = plane.probe_from_image;
+  // A Phantom frame whose z axis is the plane's normal: rows 0, 1 complete it to a rotation.
+  const Eigen::Vector3d n = plane.normal_in_reference;
+  Eigen::Matrix3d rotation;
+  rotation.row(2) = n.transpose();
+  rotation.row(0) = n.unitOrthogonal().transpose();
+  rotation.row(1) = n.cross(n.unitOrthogonal()).transpose();
+  state.phantom_from_reference.topLeftCorner<3, 3>() = rotation;
+  state.phantom_from_reference(2, 3) = plane.distance;
+  return state;
 }
 
 CalibrationOptions WithMethod(const CalibrationOptions& options, CalibrationMethod method) {
@@ -477,16 +545,10 @@ CalibrationReport CalibratePlane(const PlaneObservations& observations, const Ca
     }
   }
   ReportProgress(control, "closed form", 0, 0);
-  const PlaneModel start = ClosedFormStart(PlaneEstimator(), observations, options, kPlaneSample, "plane", &problem.inliers);
-  problem.start.probe_from_image = start.probe_from_image;
-  // A Phantom frame whose z axis is the plane's normal: rows 0, 1 complete it to a rotation.
-  const Eigen::Vector3d n = start.normal_in_reference;
-  Eigen::Matrix3d rotation;
-  rotation.row(2) = n.transpose();
-  rotation.row(0) = n.unitOrthogonal().transpose();
-  rotation.row(1) = n.cross(n.unitOrthogonal()).transpose();
-  problem.start.phantom_from_reference.topLeftCorner<3, 3>() = rotation;
-  problem.start.phantom_from_reference(2, 3) = start.distance;
+  std::vector<PlaneModel> further;
+  problem.start = PlaneState(
+      ClosedFormStart(PlaneEstimator(), observations, options, kPlaneSample, "plane", &problem.inliers, &further));
+  for (const PlaneModel& model : further) problem.other_starts.push_back(PlaneState(model));
   return SolveProblem(std::move(problem), options, control);
 }
 

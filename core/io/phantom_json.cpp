@@ -57,6 +57,12 @@ PhantomDefinition ParsePhantomDefinition(std::string_view text, const std::strin
     std::string what = e.what();
     const size_t colon = what.find("parse error");
     ThrowInputError(path, LineOfOffset(text, static_cast<std::ptrdiff_t>(e.byte)), "not valid JSON: " + (colon == std::string::npos ? what : what.substr(colon)));
+  } catch (const Json::exception& e) {
+    // Valid syntax the parser still refuses: a number beyond a double ("1e999999",
+    // out_of_range.406; found by fuzzing). Its message has no position.
+    const std::string what = e.what();
+    const size_t bracket = what.find("] ");
+    ThrowInputError(path, 0, "not valid JSON: " + (bracket == std::string::npos ? what : what.substr(bracket + 2)));
   }
   if (!json.is_object()) ThrowInputError(path, 0, "expected a JSON object { \"name\": ..., \"wires\": [...] }");
   PhantomDefinition phantom;

@@ -145,7 +145,7 @@ SimulationTruth ReadSimulationTruth(const std::string& path) {
   json root;
   try {
     root = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for a number beyond a double
     ThrowInputError(path, 0, std::string("not valid JSON (") + e.what() + ")");
   }
   const TruthReader in(path, root);

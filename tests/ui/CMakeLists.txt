@@ -5,6 +5,7 @@ uscal_add_gtest(ui_tests LABELS gui SOURCES
   gui_test_main.cpp
   detector_overlay_test.cpp
   invalid_request_test.cpp
+  live_view_test.cpp
   plane_workflow_test.cpp
   roi_editing_test.cpp
   scene3d_widget_test.cpp

@@ -3,6 +3,7 @@
 // CSV, run the built binary, read back what it wrote, compare with the truth.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -42,10 +43,19 @@ TEST(CalibrateCliTest, CrossWireFromPointsMatchesTheTruth) {
   const SimulatedScan scan = Scan(SimulatedPhantom::kCrossWire);
   WritePointsCsv(testing::PointsFromScan(scan, testing::kClickNoisePixels, 7), dir + "/points.csv");
   const testing::CliRun run = testing::RunUscal(dir, "calibrate --phantom cross-wire --points " + dir + "/points.csv --width 640 --height 480"
-                                      " --out " + dir + "/cal.xml --report " + dir + "/report.json");
+                                      " --out " + dir + "/cal.xml --report " + dir + "/report.json --html " + dir +
+                                      "/report.html");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("Condition numbers"), std::string::npos) << run.out;
   ExpectXmlMatchesTruth(dir, scan);
+  // The printable report: the same RMS as the report JSON, and the image-plane error map.
+  const std::string html = ReadWholeFile(dir + "/report.html");
+  EXPECT_EQ(html.rfind("<!DOCTYPE html>", 0), 0u);
+  EXPECT_NE(html.find("Image-plane error map"), std::string::npos);
+  const nlohmann::json report = nlohmann::json::parse(ReadWholeFile(dir + "/report.json"));
+  char rms[32];
+  std::snprintf(rms, sizeof rms, "%.3f mm", report["rms_mm"].get<double>());
+  EXPECT_NE(html.find(rms), std::string::npos) << rms;
 }
 
 TEST(CalibrateCliTest, CambridgeFromSequenceAndLinesMatchesTheTruth) {

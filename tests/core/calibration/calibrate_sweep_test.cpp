@@ -9,10 +9,9 @@ namespace {
 class MethodSweepTest : public ::testing::TestWithParam<testing::MethodCase> {};
 
 TEST_P(MethodSweepTest, RecoveredWithinThePredictedPrecisionOverOneHundredSeeds) {
-  if (GetParam().method == CalibrationMethod::kPlane) {
-    GTEST_SKIP() << "known defect, issue 4 open: on about 2% of Cambridge seeds and 8% of single-wall seeds "
-                    "(100-199) Levenberg-Marquardt from the closed form stops 25-2000 mm from the truth or "
-                    "needs more than 15 iterations";
+  if (GetParam().phantom == SimulatedPhantom::kSingleWall) {
+    GTEST_SKIP() << "known defect, issue 4 open: on 2 of seeds 100-199 (104, 145) Levenberg-Marquardt stops "
+                    "69 and 107 mm from the truth, and 10 seeds need 31-56 iterations";
   }
   testing::ExpectRecoveredWithinPrediction(GetParam(), 100, 100);
 }

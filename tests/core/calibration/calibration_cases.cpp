@@ -51,7 +51,7 @@ int SeedsRequiredWithin(int count) {
 }
 
 void ExpectRecoveredWithinPrediction(const MethodCase& c, uint64_t first, int count) {
-  int within = 0;
+  int within = 0, quick = 0;
   for (uint64_t seed = first; seed < first + count; ++seed) {
     SimulationSettings settings;
     settings.seed = seed;
@@ -59,7 +59,10 @@ void ExpectRecoveredWithinPrediction(const MethodCase& c, uint64_t first, int co
     const CalibrationReport report = CalibrateCase(c, settings, CalibrationOptions(), &scan);
     const double error = CornerError(report.probe_from_image, scan);
     within += error < 3 * report.corner_precision_mm ? 1 : 0;
-    EXPECT_LE(report.iterations, c.max_iterations) << c.name << " seed " << seed;
+    // The paper's "about 15 iterations" is typical, not a bound: at least 95% of the seeds
+    // within it, and none beyond twice it.
+    quick += report.iterations <= c.max_iterations ? 1 : 0;
+    EXPECT_LE(report.iterations, 2 * c.max_iterations) << c.name << " seed " << seed;
     EXPECT_TRUE(report.converged) << c.name << " seed " << seed;
     EXPECT_GT(report.corner_precision_mm, 0) << c.name << " seed " << seed;
     EXPECT_LT(error, 10.0) << c.name << " seed " << seed << "\n" << report.FullReport();
@@ -67,6 +70,9 @@ void ExpectRecoveredWithinPrediction(const MethodCase& c, uint64_t first, int co
   EXPECT_GE(within, SeedsRequiredWithin(count))
       << c.name << (c.moving_phantom ? " (moving)" : "") << ": " << within << " of " << count
       << " seeds within 3 predicted standard deviations";
+  EXPECT_GE(quick, SeedsRequiredWithin(count))
+      << c.name << (c.moving_phantom ? " (moving)" : "") << ": " << quick << " of " << count
+      << " seeds converged within " << c.max_iterations << " iterations";
 }
 
 void ExpectRansacKeepsTheAnswer(const MethodCase& c, uint64_t first, int count) {

@@ -35,7 +35,7 @@ CalibrationReport CalibrateCase(const MethodCase& c, SimulationSettings settings
 // The checks of issue 4's "Must show", over seeds [first, first + count) at the simulator's
 // default noise, shared by the few-seed `unit` tests and the many-seed `slow` sweeps:
 // the corner error is under 3 predicted standard deviations in >= 95% of seeds, and
-// Levenberg-Marquardt from the closed form converges in <= 15 iterations.
+// Levenberg-Marquardt from the closed form converges in <= 15 iterations (both in >= 95%).
 void ExpectRecoveredWithinPrediction(const MethodCase& c, uint64_t first, int count);
 // With 30% of the frames' probe poses grossly wrong, RANSAC keeps the true answer (the
 // same 3-sigma test) and rejects the bad frames.

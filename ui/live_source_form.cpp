@@ -1,0 +1,105 @@
+#include "ui/live_source_form.h"
+
+#include <QFormLayout>
+
+namespace uscal::ui {
+
+namespace {
+
+struct KindText {
+  LiveSourceKind kind;
+  const char* title;
+  const char* address_label;
+  const char* example;  // what the address field holds when the kind is chosen
+};
+
+constexpr KindText kKinds[] = {
+    {LiveSourceKind::kSimulated, "Simulated ultrasound and tracker", "phantom", "cambridge"},
+    {LiveSourceKind::kPlayback, "Playback of a recording (.igs.mha)", "file", ""},
+    {LiveSourceKind::kFrameGrabber, "Frame grabber (OpenCV)", "device index or file/URL", "0"},
+    {LiveSourceKind::kOpenIgtLink, "OpenIGTLink server (PLUS, Slicer)", "host:port", "127.0.0.1:18944"},
+};
+
+const KindText& TextOf(LiveSourceKind kind) {
+  for (const KindText& text : kKinds) {
+    if (text.kind == kind) return text;
+  }
+  return kKinds[0];
+}
+
+}  // namespace
+
+LiveSourceForm::LiveSourceForm(QWidget* parent) : QWidget(parent) {
+  kind_ = new QComboBox(this);
+  kind_->setObjectName("liveSourceKind");
+  for (const KindText& text : kKinds) kind_->addItem(text.title, static_cast<int>(text.kind));
+  address_ = new QLineEdit(this);
+  address_->setObjectName("liveSourceAddress");
+  tracker_ = new QLineEdit("none", this);
+  tracker_->setObjectName("liveTracker");
+  tracker_->setToolTip("igtl:HOST:PORT (a PLUS Server streaming the tracker) or none");
+  speed_ = new QDoubleSpinBox(this);
+  speed_->setObjectName("liveSpeed");
+  speed_->setRange(0.1, 50);
+  speed_->setValue(1);
+  speed_->setSuffix(" x real time");
+  pedal_ = new QLineEdit(this);
+  pedal_->setObjectName("livePedal");
+  pedal_->setPlaceholderText("VID:PID, e.g. 05f3:00ff (optional)");
+  auto* form = new QFormLayout(this);
+  form->setContentsMargins(0, 0, 0, 0);
+  form->addRow("source", kind_);
+  form->addRow("address", address_);
+  form->addRow("tracker", tracker_);
+  form->addRow("speed", speed_);
+  form->addRow("foot pedal", pedal_);
+  connect(kind_, &QComboBox::currentIndexChanged, this, [this] {
+    address_->setText(TextOf(kind()).example);
+    ShowKind();
+  });
+  address_->setText(TextOf(LiveSourceKind::kSimulated).example);
+  ShowKind();
+}
+
+void LiveSourceForm::SetKind(LiveSourceKind kind) {
+  kind_->setCurrentIndex(kind_->findData(static_cast<int>(kind)));
+  address_->setText(TextOf(kind).example);
+}
+
+LiveSourceKind LiveSourceForm::kind() const {
+  return static_cast<LiveSourceKind>(kind_->currentData().toInt());
+}
+
+void LiveSourceForm::ShowKind() {
+  const LiveSourceKind k = kind();
+  address_->setPlaceholderText(TextOf(k).address_label);
+  tracker_->setEnabled(k == LiveSourceKind::kFrameGrabber && kind_->isEnabled());
+  speed_->setEnabled((k == LiveSourceKind::kSimulated || k == LiveSourceKind::kPlayback) &&
+                     kind_->isEnabled());
+}
+
+void LiveSourceForm::SetEditable(bool editable) {
+  kind_->setEnabled(editable);
+  address_->setEnabled(editable);
+  pedal_->setEnabled(editable);
+  ShowKind();
+}
+
+DeviceSetOptions LiveSourceForm::Options() const {
+  DeviceSetOptions options;
+  const std::string address = address_->text().trimmed().toStdString();
+  switch (kind()) {
+    case LiveSourceKind::kSimulated: options.simulated = address; break;
+    case LiveSourceKind::kPlayback: options.playback = address; break;
+    case LiveSourceKind::kFrameGrabber:
+      options.video = address;
+      options.tracker = tracker_->text().trimmed().toStdString();
+      break;
+    case LiveSourceKind::kOpenIgtLink: options.igtl = address; break;
+  }
+  options.speed = speed_->value();
+  options.pedal = pedal_->text().trimmed().toStdString();
+  return options;
+}
+
+}  // namespace uscal::ui

@@ -1,0 +1,38 @@
+#pragma once
+// The live view's source chooser: the simulated device pair (the default), a recording
+// played back, a frame grabber (capture device index or video file/URL, with an OpenIGTLink
+// tracker or none), or an OpenIGTLink server; optionally a USB HID foot pedal. It fills the
+// DeviceSetOptions that `uscal record`'s flags fill (devices/device_set.h).
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLineEdit>
+#include <QWidget>
+
+#include "devices/device_set.h"
+
+namespace uscal::ui {
+
+enum class LiveSourceKind { kSimulated, kPlayback, kFrameGrabber, kOpenIgtLink };
+
+class LiveSourceForm : public QWidget {
+  Q_OBJECT
+ public:
+  explicit LiveSourceForm(QWidget* parent = nullptr);
+
+  void SetKind(LiveSourceKind kind);  // also resets the address field to the kind's example
+  LiveSourceKind kind() const;
+  DeviceSetOptions Options() const;
+  // The source can be changed only while no devices run.
+  void SetEditable(bool editable);
+
+ private:
+  void ShowKind();
+
+  QComboBox* kind_;
+  QLineEdit* address_;  // phantom name, file, index/URL or HOST:PORT, by kind
+  QLineEdit* tracker_;  // the frame grabber's tracker
+  QDoubleSpinBox* speed_;
+  QLineEdit* pedal_;
+};
+
+}  // namespace uscal::ui

@@ -1,0 +1,265 @@
+#include "ui/live_view_widget.h"
+
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFontDatabase>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QShortcut>
+#include <QStandardPaths>
+#include <QTimer>
+#include <QVBoxLayout>
+
+#include "core/geometry/frames.h"
+#include "ui/image_view.h"
+#include "ui/live_source_form.h"
+
+namespace uscal::ui {
+
+namespace {
+
+constexpr int kFlashMs = 350;
+const char* kIndicatorIdle = "QLabel { background: #e6e6e6; color: #444; padding: 4px; border-radius: 4px; }";
+const char* kIndicatorLit = "QLabel { background: #2ea043; color: white; padding: 4px; border-radius: 4px; "
+                            "font-weight: bold; }";
+
+// "tracker_from_probe (ProbeToTracker) at 12.300 s" and the matrix rows, per tool.
+QString PoseText(const std::vector<ToolPose>& poses) {
+  if (poses.empty()) return "no tracker data yet";
+  QStringList lines;
+  for (const ToolPose& pose : poses) {
+    TransformName name;
+    const QString frames = ParsePlusTransformName(pose.transform, &name)
+                               ? QString::fromStdString(name.TargetFromSource())
+                               : QString::fromStdString(pose.transform);
+    lines << QString("%1 (%2) at %3 s%4")
+                 .arg(frames, QString::fromStdString(pose.transform))
+                 .arg(pose.timestamp, 0, 'f', 3)
+                 .arg(pose.status == TransformStatus::kOk ? "" : "  INVALID (tool not seen)");
+    for (int r = 0; r < 3; ++r) {
+      lines << QString("  %1 %2 %3 %4 mm")
+                   .arg(pose.matrix(r, 0), 8, 'f', 4)
+                   .arg(pose.matrix(r, 1), 8, 'f', 4)
+                   .arg(pose.matrix(r, 2), 8, 'f', 4)
+                   .arg(pose.matrix(r, 3), 9, 'f', 2);
+    }
+  }
+  return lines.join("\n");
+}
+
+QString HealthText(const std::vector<DeviceHealth>& devices) {
+  QStringList lines;
+  for (const DeviceHealth& d : devices) {
+    QString line = QString::fromStdString(d.device) + ": " +
+                   (d.reported ? DeviceStatusName(d.status) : "waiting");
+    if (!d.message.empty()) line += " - " + QString::fromStdString(d.message);
+    lines << line;
+  }
+  return lines.isEmpty() ? "no devices" : lines.join("\n");
+}
+
+QString Rate(const char* what, double hz, const char* unit) {
+  return hz > 0 ? QString("%1: %2 %3").arg(what).arg(hz, 0, 'f', 1).arg(unit)
+                : QString("%1: -").arg(what);
+}
+
+}  // namespace
+
+LiveViewWidget::LiveViewWidget(LiveController* controller, QWidget* parent)
+    : QWidget(parent), controller_(controller) {
+  source_ = new LiveSourceForm(this);
+  connect_ = Button("Connect", "liveConnectButton");
+  disconnect_ = Button("Disconnect", "liveDisconnectButton");
+  record_ = Button("Record", "liveRecordButton");
+  record_->setToolTip("Record every frame continuously (plane phantoms)");
+  capture_mode_ = Button("Capture on trigger", "liveCaptureModeButton");
+  capture_mode_->setToolTip("Record one frame per trigger: Capture, the space bar or the pedal "
+                            "(wire phantoms)");
+  capture_ = Button("Capture (space)", "liveCaptureButton");
+  stop_ = Button("Stop", "liveStopButton");
+  recording_path_ = new QLineEdit(this);
+  recording_path_->setObjectName("liveRecordingPath");
+  choose_path_ = Button("...", "liveChooseRecordingPath");
+  SetRecordingPath(QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation) +
+                   "/uscal-recording.igs.mha");
+  view_ = new ImageView(this);
+  view_->setObjectName("liveImageView");
+  view_->setMinimumSize(320, 240);
+  auto label = [this](const char* name) {
+    auto* l = new QLabel(this);
+    l->setObjectName(name);
+    l->setWordWrap(true);
+    l->setTextInteractionFlags(Qt::TextSelectableByMouse);
+    return l;
+  };
+  state_ = label("liveStateLabel");
+  video_rate_ = label("liveFrameRateLabel");
+  tracker_rate_ = label("liveTrackerRateLabel");
+  counters_ = label("liveCountersLabel");
+  poses_ = label("livePoseReadout");
+  poses_->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
+  poses_->setWordWrap(false);
+  health_ = label("liveHealthLabel");
+  failure_ = label("liveFailureLabel");
+  failure_->setStyleSheet("QLabel { color: #86181d; font-weight: bold; }");
+  trigger_indicator_ = label("liveTriggerIndicator");
+  trigger_indicator_->setStyleSheet(kIndicatorIdle);
+  trigger_indicator_->setText("Triggers (pedal, space bar): 0");
+  message_ = label("liveMessageLabel");
+  open_recording_ = Button("Calibrate this recording", "liveOpenRecordingButton");
+  open_recording_->hide();
+
+  auto* connection = new QHBoxLayout;
+  connection->addWidget(connect_);
+  connection->addWidget(disconnect_);
+  auto* path_row = new QHBoxLayout;
+  path_row->addWidget(new QLabel("record to", this));
+  path_row->addWidget(recording_path_, 1);
+  path_row->addWidget(choose_path_);
+  auto* recording = new QHBoxLayout;
+  recording->addWidget(record_);
+  recording->addWidget(capture_mode_);
+  recording->addWidget(capture_);
+  recording->addWidget(stop_);
+  auto* rates = new QGridLayout;
+  rates->addWidget(state_, 0, 0);
+  rates->addWidget(trigger_indicator_, 0, 1);
+  rates->addWidget(video_rate_, 1, 0);
+  rates->addWidget(tracker_rate_, 1, 1);
+  rates->addWidget(counters_, 2, 0, 1, 2);
+  auto* layout = new QVBoxLayout(this);
+  layout->addWidget(source_);
+  layout->addLayout(connection);
+  layout->addLayout(path_row);
+  layout->addLayout(recording);
+  layout->addWidget(view_, 1);
+  layout->addLayout(rates);
+  layout->addWidget(poses_);
+  layout->addWidget(health_);
+  layout->addWidget(failure_);
+  layout->addWidget(message_);
+  layout->addWidget(open_recording_);
+
+  connect(connect_, &QPushButton::clicked, this, [this] {
+    open_recording_->hide();
+    controller_->RequestConnect(source_->Options());
+  });
+  connect(disconnect_, &QPushButton::clicked, controller_, &LiveController::RequestDisconnect);
+  connect(record_, &QPushButton::clicked, this,
+          [this] { controller_->RequestStartRecording(recording_path_->text().trimmed()); });
+  connect(capture_mode_, &QPushButton::clicked, this,
+          [this] { controller_->RequestStartCapturing(recording_path_->text().trimmed()); });
+  connect(capture_, &QPushButton::clicked, controller_, &LiveController::RequestCapture);
+  connect(stop_, &QPushButton::clicked, controller_, &LiveController::RequestStop);
+  connect(choose_path_, &QPushButton::clicked, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, "Record to", recording_path_->text(),
+                                                      "Tracked sequences (*.igs.mha)");
+    if (!path.isEmpty()) SetRecordingPath(path);
+  });
+  connect(open_recording_, &QPushButton::clicked, this,
+          [this] { emit openRecordingRequested(finished_path_); });
+  // The space bar captures while the live view (or a button in it) has the focus; text
+  // fields keep their spaces.
+  auto* space = new QShortcut(QKeySequence(Qt::Key_Space), this);
+  space->setContext(Qt::WidgetWithChildrenShortcut);
+  connect(space, &QShortcut::activated, controller_, &LiveController::RequestCapture);
+  setFocusPolicy(Qt::StrongFocus);
+
+  connect(controller_, &LiveController::stateChanged, this, [this](AcquisitionState state) {
+    ShowState(state);
+    ShowStats();
+  });
+  connect(controller_, &LiveController::frameArrived, this, &LiveViewWidget::ShowFrame);
+  connect(controller_, &LiveController::messageArrived, this, [this](const QString& line) {
+    ShowMessage(line, false);
+    ShowStats();
+  });
+  connect(controller_, &LiveController::requestRejected, this,
+          [this](const QString& text) { ShowMessage(text, true); });
+  connect(controller_, &LiveController::errorOccurred, this,
+          [this](const QString& text) { ShowMessage(text, true); });
+  connect(controller_, &LiveController::triggered, this, &LiveViewWidget::FlashTrigger);
+  connect(controller_, &LiveController::recordingFinished, this, &LiveViewWidget::OfferRecording);
+  ShowState(controller_->state());
+  ShowStats();
+}
+
+QPushButton* LiveViewWidget::Button(const QString& text, const char* name) {
+  auto* button = new QPushButton(text, this);
+  button->setObjectName(name);
+  return button;
+}
+
+void LiveViewWidget::SetRecordingPath(const QString& path) { recording_path_->setText(path); }
+
+void LiveViewWidget::ShowState(AcquisitionState state) {
+  // The label and the buttons change together, when the transition reaches this thread.
+  state_->setText(QString("State: %1").arg(AcquisitionStateName(state)));
+  EnableButtons();
+}
+
+void LiveViewWidget::EnableButtons() {
+  const LiveController& c = *controller_;
+  connect_->setEnabled(c.Accepts(AcquisitionInput::kRequestConnect));
+  disconnect_->setEnabled(c.Accepts(AcquisitionInput::kRequestDisconnect));
+  record_->setEnabled(c.Accepts(AcquisitionInput::kRequestStartRecording));
+  capture_mode_->setEnabled(c.Accepts(AcquisitionInput::kRequestStartCapturing));
+  capture_->setEnabled(c.Accepts(AcquisitionInput::kRequestCapture));
+  stop_->setEnabled(c.Accepts(AcquisitionInput::kRequestStop));
+  // A new recording's target can be chosen whenever one can start.
+  const bool can_start = record_->isEnabled() || capture_mode_->isEnabled();
+  recording_path_->setEnabled(can_start || connect_->isEnabled());
+  choose_path_->setEnabled(recording_path_->isEnabled());
+  source_->SetEditable(connect_->isEnabled());
+}
+
+void LiveViewWidget::ShowStats() {
+  const AcquisitionStats stats = controller_->stats();
+  video_rate_->setText(Rate("Video", stats.video_rate_hz, "frames/s"));
+  tracker_rate_->setText(Rate("Tracker", stats.tracker_rate_hz, "Hz"));
+  counters_->setText(QString("%1 received, %2 recorded, %3 dropped, %4 without pose%5")
+                         .arg(stats.frames_received)
+                         .arg(stats.frames_recorded)
+                         .arg(stats.frames_dropped)
+                         .arg(stats.frames_without_pose)
+                         .arg(stats.recording_path.empty()
+                                  ? QString()
+                                  : " - recording to " + QString::fromStdString(stats.recording_path)));
+  poses_->setText(PoseText(stats.last_poses));
+  health_->setText(HealthText(stats.devices));
+  failure_->setText(stats.failure.empty() ? QString()
+                                          : "Failure: " + QString::fromStdString(stats.failure));
+  failure_->setVisible(!stats.failure.empty());
+}
+
+void LiveViewWidget::ShowFrame() {
+  const auto& frame = controller_->latest_frame();
+  if (frame) view_->SetImage(frame->image);
+  ShowStats();
+}
+
+void LiveViewWidget::ShowMessage(const QString& text, bool is_error) {
+  message_->setText(text);
+  message_->setStyleSheet(is_error ? "QLabel { background: #fff5d6; color: #6a4b00; padding: 4px; }"
+                                   : "QLabel { color: #333; }");
+}
+
+void LiveViewWidget::FlashTrigger(qint64 triggers) {
+  trigger_indicator_->setText(QString("Triggers (pedal, space bar): %1").arg(triggers));
+  trigger_indicator_->setStyleSheet(kIndicatorLit);
+  const int generation = ++flash_generation_;
+  QTimer::singleShot(kFlashMs, this, [this, generation] {
+    if (generation == flash_generation_) trigger_indicator_->setStyleSheet(kIndicatorIdle);
+  });
+}
+
+void LiveViewWidget::OfferRecording(const QString& path, qint64 frames) {
+  if (frames <= 0 || !QFileInfo::exists(path)) return;  // no frame: no file
+  finished_path_ = path;
+  open_recording_->setText(QString("Calibrate this recording: %1 (%2 frames)")
+                               .arg(QFileInfo(path).fileName())
+                               .arg(frames));
+  open_recording_->show();
+}
+
+}  // namespace uscal::ui

@@ -1,0 +1,70 @@
+#pragma once
+// The "Live" tab of uscal-studio (issue 9): choose a source, connect, watch the video with
+// each tool's pose (tracker_from_<tool>, with its PLUS name), the video and tracker rates,
+// the received / recorded / dropped counters, the state, each device's health and a failure
+// in words; record continuously or capture one frame per trigger (Capture button, space bar,
+// foot pedal; the indicator flashes on each trigger); when a recording ends, open it in the
+// calibration session. Buttons are enabled from LiveController::Accepts(input) on every
+// state change; the widget only sends requests and shows what the component reports.
+#include <QLabel>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QWidget>
+
+#include "ui/live_controller.h"
+
+namespace uscal::ui {
+
+class ImageView;
+class LiveSourceForm;
+
+class LiveViewWidget : public QWidget {
+  Q_OBJECT
+ public:
+  LiveViewWidget(LiveController* controller, QWidget* parent = nullptr);
+
+  LiveSourceForm* source_form() { return source_; }
+  ImageView* image_view() { return view_; }
+  // The recording's target (default: uscal-recording.igs.mha in the documents folder).
+  void SetRecordingPath(const QString& path);
+
+ signals:
+  // "Calibrate this recording" was pressed for the recording at `path`.
+  void openRecordingRequested(const QString& path);
+
+ private:
+  void ShowState(AcquisitionState state);
+  void EnableButtons();
+  void ShowStats();
+  void ShowFrame();
+  void ShowMessage(const QString& text, bool is_error);
+  void FlashTrigger(qint64 triggers);
+  void OfferRecording(const QString& path, qint64 frames);
+  QPushButton* Button(const QString& text, const char* name);
+
+  LiveController* controller_;
+  LiveSourceForm* source_;
+  QPushButton* connect_;
+  QPushButton* disconnect_;
+  QPushButton* record_;
+  QPushButton* capture_mode_;
+  QPushButton* capture_;
+  QPushButton* stop_;
+  QLineEdit* recording_path_;
+  QPushButton* choose_path_;
+  ImageView* view_;
+  QLabel* state_;
+  QLabel* video_rate_;
+  QLabel* tracker_rate_;
+  QLabel* counters_;
+  QLabel* poses_;
+  QLabel* health_;
+  QLabel* failure_;
+  QLabel* trigger_indicator_;
+  QLabel* message_;
+  QPushButton* open_recording_;
+  QString finished_path_;
+  int flash_generation_ = 0;  // the newest flash's, so an older reset does not end it early
+};
+
+}  // namespace uscal::ui
