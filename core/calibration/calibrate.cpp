@@ -334,6 +334,7 @@ CalibrationReport SolveProblem(Problem problem, const CalibrationOptions& option
   Eigen::VectorXd residuals;
   JacobianMatrix jacobian;
   model.Evaluate(phi, &residuals, &jacobian);
+  jacobian = TriangularFactor(jacobian);  // the same J^T J; the SVDs below are then 14 x 14
   report.condition_numbers = ComputeConditionNumbers(model, jacobian);
   // The image axes are known only when the calibration's rotation is among what the data
   // determine.

@@ -95,36 +95,40 @@ void CalibrationModel::Evaluate(const ParameterVector& phi, double* residuals,
   }
   const Eigen::Vector3d phantom_translation = phi.segment<3>(kPhantomX);
 
+  // Once per evaluation, not per equation: the phantom's rotation, and each probe angle's
+  // derivative applied to the image axes (in_plane only has x and y).
+  const Eigen::Matrix3d phantom_rotation = phantom_delta * base_rotation;
+  std::array<Eigen::Matrix<double, 3, 2>, 3> probe_d_xy;
+  for (int k = 0; k < 3; ++k) probe_d_xy[k] = probe_d[k].leftCols<2>();
   int row = 0;
   for (const CalibrationEquation& e : equations_) {
-    const Eigen::Vector3d in_plane(phi[kSx] * e.pixel.x(), phi[kSy] * e.pixel.y(), 0);
-    const Eigen::Vector3d in_probe = probe_rotation * in_plane + probe_translation;
+    const Eigen::Vector2d in_plane(phi[kSx] * e.pixel.x(), phi[kSy] * e.pixel.y());
+    const Eigen::Vector3d in_probe = probe_rotation.leftCols<2>() * in_plane + probe_translation;
     const Eigen::Vector3d in_reference = e.reference_rotation * in_probe + e.reference_translation;
     Eigen::Vector3d q = in_reference;
     Eigen::Vector3d in_base = in_reference;
-    Eigen::Matrix3d to_q = e.reference_rotation;  // d q / d in_probe
     if (has_phantom_pose_) {
       in_base = base_rotation * in_reference + base_translation;
       q = phantom_delta * in_base + phantom_translation;
-      to_q = phantom_delta * base_rotation * e.reference_rotation;
     }
     const Eigen::Vector3d difference = q - e.offset;
     for (int r = 0; r < e.rows; ++r) residuals[row + r] = e.projection.row(r).dot(difference);
     if (jacobian != nullptr) {
-      Eigen::Matrix<double, 3, kNumCalibrationParameters> dq =
-          Eigen::Matrix<double, 3, kNumCalibrationParameters>::Zero();
-      dq.col(kSx) = to_q * probe_rotation.col(0) * e.pixel.x();
-      dq.col(kSy) = to_q * probe_rotation.col(1) * e.pixel.y();
-      dq.middleCols<3>(kProbeX) = to_q;
-      for (int k = 0; k < 3; ++k) dq.col(kProbeAlpha + k) = to_q * (probe_d[k] * in_plane);
-      if (has_phantom_pose_) {
-        dq.middleCols<3>(kPhantomX).setIdentity();
-        for (int k = 0; k < 3; ++k) dq.col(kPhantomAlpha + k) = phantom_d[k] * in_base;
-      }
+      // d q / d in_probe, seen through each projection row: the chain rule's common factor.
+      const Eigen::Matrix3d to_q = has_phantom_pose_ ? Eigen::Matrix3d(phantom_rotation * e.reference_rotation)
+                                                     : e.reference_rotation;
       for (int r = 0; r < e.rows; ++r) {
-        Eigen::Map<Eigen::Matrix<double, 1, kNumCalibrationParameters>>(
-            jacobian + static_cast<size_t>(row + r) * kNumCalibrationParameters) =
-            e.projection.row(r) * dq;
+        const Eigen::RowVector3d projection = e.projection.row(r);
+        const Eigen::RowVector3d w = projection * to_q;
+        double* j = jacobian + static_cast<size_t>(row + r) * kNumCalibrationParameters;
+        j[kSx] = w.dot(probe_rotation.col(0)) * e.pixel.x();
+        j[kSy] = w.dot(probe_rotation.col(1)) * e.pixel.y();
+        for (int k = 0; k < 3; ++k) j[kProbeX + k] = w[k];
+        for (int k = 0; k < 3; ++k) j[kProbeAlpha + k] = w.dot(probe_d_xy[k] * in_plane);
+        for (int k = 0; k < 3; ++k) {
+          j[kPhantomX + k] = has_phantom_pose_ ? projection[k] : 0.0;
+          j[kPhantomAlpha + k] = has_phantom_pose_ ? projection.dot(phantom_d[k] * in_base) : 0.0;
+        }
       }
     }
     row += e.rows;

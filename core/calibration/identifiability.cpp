@@ -1,6 +1,7 @@
 #include "core/calibration/identifiability.h"
 
 #include <Eigen/Geometry>
+#include <Eigen/QR>
 #include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
@@ -39,6 +40,12 @@ Eigen::MatrixXd ScaledColumns(const JacobianMatrix& jacobian, const std::vector<
 
 double ConditionNumber(const Eigen::MatrixXd& m) {
   if (m.cols() == 0 || m.rows() < m.cols()) return std::numeric_limits<double>::infinity();
+  // A parameter the equations do not contain (the plane's x, y, alpha): sigma_min is exactly
+  // zero, which the SVD of a square R only approaches to rounding (a tall J's pivoted QR, the
+  // SVD's preconditioner, finds it exactly).
+  for (int c = 0; c < m.cols(); ++c) {
+    if (m.col(c).isZero(0)) return std::numeric_limits<double>::infinity();
+  }
   const Eigen::VectorXd s = Eigen::JacobiSVD<Eigen::MatrixXd>(m).singularValues();
   const double smallest = s[s.size() - 1];
   return smallest > 0 ? s[0] / smallest : std::numeric_limits<double>::infinity();
@@ -51,6 +58,12 @@ std::string Number(double value) {
 }
 
 }  // namespace
+
+JacobianMatrix TriangularFactor(const JacobianMatrix& jacobian) {
+  if (jacobian.rows() <= kNumCalibrationParameters) return jacobian;
+  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(jacobian);
+  return qr.matrixQR().topRows<kNumCalibrationParameters>().triangularView<Eigen::Upper>();
+}
 
 ConditionNumbers ComputeConditionNumbers(const CalibrationModel& model,
                                          const JacobianMatrix& jacobian) {

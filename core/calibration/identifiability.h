@@ -18,6 +18,11 @@ struct ConditionNumbers {
   double scaled = 0;
 };
 
+// The functions below see the Jacobian only through J^T J (singular values, right singular
+// vectors, column norms), so they take either the m x 14 J or R of its thin QR J = Q R
+// (14 x 14): one QR then makes each of their SVDs one of R, not of the tall J.
+JacobianMatrix TriangularFactor(const JacobianMatrix& jacobian);
+
 ConditionNumbers ComputeConditionNumbers(const CalibrationModel& model,
                                          const JacobianMatrix& jacobian);
 

@@ -2,6 +2,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/QR>
+#include <cmath>
 
 namespace uscal {
 namespace {
@@ -28,15 +29,19 @@ bool SolveLinearLeastSquares(const Eigen::MatrixXd& a, const Eigen::VectorXd& b,
 }
 
 bool SolveHomogeneousLeastSquares(const Eigen::MatrixXd& a, Eigen::VectorXd* x) {
-  const int n = static_cast<int>(a.cols());
-  if (a.rows() < n - 1 || n < 2) return false;
-  const Eigen::VectorXd scale = InverseColumnNorms(a);
-  const Eigen::MatrixXd scaled = a * scale.asDiagonal();
-  // The right singular vectors of the scaled A are the eigenvectors of its Gram matrix.
-  // With unit columns its condition number is modest, so squaring it costs few digits,
-  // and the solve is ten times faster than an SVD (it runs in every RANSAC trial).
-  const Eigen::MatrixXd gram = scaled.transpose() * scaled;
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(gram);
+  return SolveHomogeneousLeastSquaresFromGram(a.transpose() * a, a.rows(), x);
+}
+
+bool SolveHomogeneousLeastSquaresFromGram(const Eigen::MatrixXd& gram, Eigen::Index rows, Eigen::VectorXd* x) {
+  const int n = static_cast<int>(gram.cols());
+  if (rows < n - 1 || n < 2) return false;
+  // Column norms of A are the square roots of the Gram matrix's diagonal.
+  Eigen::VectorXd scale(n);
+  for (int c = 0; c < n; ++c) scale[c] = gram(c, c) > 0 ? 1 / std::sqrt(gram(c, c)) : 1;
+  // The right singular vectors of the scaled A are the eigenvectors of its Gram matrix
+  // D A^T A D. With unit columns its condition number is modest, so squaring it costs few
+  // digits, and the solve is ten times faster than an SVD (it runs in every RANSAC trial).
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(scale.asDiagonal() * gram * scale.asDiagonal());
   if (eigen.info() != Eigen::Success) return false;
   const Eigen::VectorXd& values = eigen.eigenvalues();  // ascending
   if (!(values[1] > values[n - 1] * 1e-20)) return false;

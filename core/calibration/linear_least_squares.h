@@ -16,4 +16,8 @@ bool SolveLinearLeastSquares(const Eigen::MatrixXd& a, const Eigen::VectorXd& b,
 // has more than one dimension) or A has too few rows.
 bool SolveHomogeneousLeastSquares(const Eigen::MatrixXd& a, Eigen::VectorXd* x);
 
+// The same from A's Gram matrix A^T A and A's number of rows, for callers that accumulate
+// A^T A row by row instead of storing the tall A.
+bool SolveHomogeneousLeastSquaresFromGram(const Eigen::MatrixXd& gram, Eigen::Index rows, Eigen::VectorXd* x);
+
 }  // namespace uscal

@@ -78,23 +78,34 @@ std::vector<PlaneModel> PlaneEstimator::Estimate(const std::vector<Datum>& sampl
   if (sample.empty() || rows == 0) return {};
   position_mean /= static_cast<double>(sample.size());
   pixel_mean /= rows;
-  Eigen::MatrixXd a(rows, 31);
-  int row = 0;
+  // A^T A of the 31 columns above, accumulated frame by frame: a point's row is
+  // [c0 rho, c1 rho, rho, tau] with c = (u', v', 1), rho the pose's rotation row by row and
+  // tau = (t_i', 1), so a frame adds S(k, l) rho rho^T, S(k, 2) rho tau^T and S(2, 2) tau tau^T,
+  // S being the sum of c c^T over its points; the m x 31 A is never stored.
+  Eigen::MatrixXd gram = Eigen::MatrixXd::Zero(31, 31);
   for (size_t i = 0; i < sample.size(); ++i) {
+    if (sample[i].points.empty()) continue;
     const Eigen::Matrix4d& pose = poses[i];
-    const Eigen::Matrix3d r = pose.topLeftCorner<3, 3>();
+    Eigen::Matrix<double, 9, 1> rho;
+    for (int p = 0; p < 3; ++p) rho.segment<3>(3 * p) = pose.block<1, 3>(p, 0).transpose();
+    Eigen::Vector4d tau;
+    tau << pose.topRightCorner<3, 1>() - position_mean, 1;
+    Eigen::Matrix3d s = Eigen::Matrix3d::Zero();
     for (const Eigen::Vector2d& pixel : sample[i].points) {
-      const double coefficient[3] = {pixel.x() - pixel_mean.x(), pixel.y() - pixel_mean.y(), 1.0};
-      for (int k = 0; k < 3; ++k) {
-        for (int p = 0; p < 3; ++p) a.block<1, 3>(row, 9 * k + 3 * p) = coefficient[k] * r.row(p);
-      }
-      a.block<1, 3>(row, 27) = (pose.topRightCorner<3, 1>() - position_mean).transpose();
-      a(row, 30) = 1;
-      ++row;
+      const Eigen::Vector3d c(pixel.x() - pixel_mean.x(), pixel.y() - pixel_mean.y(), 1.0);
+      s += c * c.transpose();
     }
+    const Eigen::Matrix<double, 9, 9> rho_rho = rho * rho.transpose();
+    const Eigen::Matrix<double, 9, 4> rho_tau = rho * tau.transpose();
+    for (int k = 0; k < 3; ++k) {
+      for (int l = 0; l < 3; ++l) gram.block<9, 9>(9 * k, 9 * l) += s(k, l) * rho_rho;
+      gram.block<9, 4>(9 * k, 27) += s(k, 2) * rho_tau;
+    }
+    gram.block<4, 4>(27, 27) += s(2, 2) * tau * tau.transpose();
   }
+  gram.block<4, 27>(27, 0) = gram.block<27, 4>(0, 27).transpose();
   Eigen::VectorXd x;
-  if (!SolveHomogeneousLeastSquares(a, &x)) return {};
+  if (!SolveHomogeneousLeastSquaresFromGram(gram, rows, &x)) return {};
   const double norm = x.segment<3>(27).norm();
   if (!(norm > 0)) return {};
   x /= norm;  // |n| = 1; the sign only flips n and d together

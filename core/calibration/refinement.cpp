@@ -58,9 +58,10 @@ RefinementResult RefineCalibration(const CalibrationModel& model, const Paramete
   ceres::Solver::Options options;
   options.minimizer_type = ceres::TRUST_REGION;
   options.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
-  // A few hundred to a few thousand rows by at most 14 columns: dense QR is exact enough
-  // and fastest; one thread, since a solve takes well under a millisecond.
-  options.linear_solver_type = ceres::DENSE_QR;
+  // A few hundred to a few thousand rows by at most 14 columns, scaled by eq. 15 so that
+  // J^T J is well conditioned: the normal equations lose no digit that matters and cost a
+  // third of a QR of the tall J; one thread, since a solve takes well under a millisecond.
+  options.linear_solver_type = ceres::DENSE_NORMAL_CHOLESKY;
   options.num_threads = 1;
   // The columns are already scaled by eq. 15; Ceres's own Jacobi scaling would redo it.
   options.jacobi_scaling = false;

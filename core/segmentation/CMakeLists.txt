@@ -8,4 +8,6 @@ target_sources(uscal_core PRIVATE
   line_detector.cpp
   line_overlay.cpp
   line_detection_job.cpp
-  point_target_detector.cpp)
+  point_target_detector.cpp
+  line_detection_scoring.cpp
+  point_target_scoring.cpp)

@@ -15,9 +15,15 @@ std::pair<double, double> RobustLocationScale(std::vector<float>* values) {
   auto middle = values->begin() + values->size() / 2;
   std::nth_element(values->begin(), middle, values->end());
   const double median = *middle;
-  for (float& v : *values) v = static_cast<float>(std::abs(v - median));
+  double sum = 0;
+  for (float& v : *values) sum += v = static_cast<float>(std::abs(v - median));
   std::nth_element(values->begin(), middle, values->end());
-  return {median, 1.4826 * *middle};
+  // A mostly black ROI (a real scanner's water shows as 0, e.g. PLUS's N-wire recording)
+  // has a median absolute deviation of 0 although its speckle varies: fall back to the mean
+  // absolute deviation (times 1.2533, the same sigma for Gaussian data), zero only when the
+  // whole ROI is flat.
+  const double mad = *middle;
+  return {median, mad > 0 ? 1.4826 * mad : 1.2533 * sum / values->size()};
 }
 
 // Offset of a parabola's vertex through (-1, a), (0, b), (1, c), b the largest.

@@ -100,6 +100,10 @@ void BScanRenderer::Deposit(float* echo, const Eigen::Vector2d& at_mm,
                             const Eigen::Vector2d& direction, double amplitude, double length_mm,
                             double decay_mm) const {
   // Steps of at most a pixel, each splatted bilinearly so sub-pixel positions survive.
+  // Each step stands for the stretch [k, k + 1) steps of the pulse and is deposited at its
+  // middle: a deposit is a unit of brightness spread over a pixel's width around it, so one
+  // at the stretch's start would make the echo begin half a step before the reflector
+  // (the leading edge the line detector finds came out 0.5 px toward the probe).
   const int w = probe_.width(), h = probe_.height();
   const double length_px = length_mm / probe_.sy();
   const int steps = std::max(1, static_cast<int>(std::ceil(length_px)));
@@ -107,7 +111,7 @@ void BScanRenderer::Deposit(float* echo, const Eigen::Vector2d& at_mm,
   const Eigen::Vector2d step = direction * (length_px / steps);
   for (int k = 0; k < steps; ++k) {
     const double strength = amplitude * std::exp(-k * (length_mm / steps) / decay_mm);
-    const Eigen::Vector2d p = start + k * step;
+    const Eigen::Vector2d p = start + (k + 0.5) * step;
     const int u0 = static_cast<int>(std::floor(p.x())), v0 = static_cast<int>(std::floor(p.y()));
     if (u0 < -1 || v0 < -1 || u0 >= w || v0 >= h) continue;
     const double fu = p.x() - u0, fv = p.y() - v0;

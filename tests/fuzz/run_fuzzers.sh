@@ -13,11 +13,14 @@ python3 "$here/make_seed_corpus.py" "$build/corpus-seed"
 mkdir -p "$build/fuzz-logs" "$build/fuzz-artifacts" /dev/shm/uscal-fuzz
 for t in "${targets[@]}"; do
   mkdir -p "$build/corpus/$t" "$build/fuzz-artifacts/$t"
+  stamp="$build/fuzz-logs/$t.start"
+  touch "$stamp"
   # The metafile target writes each input to a file: keep those in memory.
   TMPDIR=/dev/shm/uscal-fuzz "$build/tests/fuzz/fuzz_$t" -max_total_time="$seconds" -max_len=8192 \
     -timeout=10 -print_final_stats=1 -artifact_prefix="$build/fuzz-artifacts/$t/" \
     "$build/corpus/$t" "$build/corpus-seed/$t" > "$build/fuzz-logs/$t.log" 2>&1 || true
   runs=$(grep -o 'stat::number_of_executed_units: [0-9]*' "$build/fuzz-logs/$t.log" | awk '{print $2}')
-  found=$(ls "$build/fuzz-artifacts/$t" | wc -l)
+  # Only this run's findings; earlier ones stay in the folder (and in tests/core/io/regressions).
+  found=$(find "$build/fuzz-artifacts/$t" -type f -newer "$stamp" | wc -l)
   echo "$t: ${runs:-?} executions in ${seconds} s, ${found} artifacts"
 done

@@ -70,7 +70,7 @@ TEST(BScanRenderer, CambridgeLeadingEdgeIsTheTruePlane) {
     const SimulatedScan scan = Simulate(PlaneScan(SimulatedPhantom::kCambridge, seed));
     // Nearly level bars: the edge is where the echo starts, within a quarter of the pulse
     // length (1.8 px). What remains is the log compression, which makes the partly covered
-    // first pixel of the echo's rising flank almost as bright as the rest (about -1.1 px).
+    // first pixel of the echo's rising flank almost as bright as the rest (about -0.7 px).
     const std::vector<double> level = EdgeOffsets(scan, 0.2);
     ASSERT_GT(level.size(), 100u);
     EXPECT_NEAR(Mean(level), 0, 0.25 * 0.6 / (40.0 / 480)) << "seed " << seed;
