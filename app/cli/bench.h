@@ -9,6 +9,12 @@ namespace uscal::cli {
 // Prints "key: value unit" on stdout.
 void PrintFigure(const std::string& key, double value, const std::string& unit);
 
+// The default input of the benchmarks that read a recording.
+inline constexpr const char* kWaterTank = "WaterTankBottomTranslationCombined.igs.mha";
+// shared/data/<kWaterTank> beside an ancestor of the binary (build trees live in the clone) or
+// of the working directory; "" if none.
+std::string FindWaterTank();
+
 // Declarations are added here, one line per benchmark, e.g.
 // void AddBenchIo(CLI::App& bench, int* exit_code);
 void AddBenchIo(CLI::App& bench, int* exit_code);

@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <filesystem>
 
 #include "app/cli/bench.h"
 #include "app/cli/commands.h"
@@ -8,6 +9,19 @@ namespace uscal::cli {
 void PrintFigure(const std::string& key, double value, const std::string& unit) {
   std::printf("%s: %.6g %s\n", key.c_str(), value, unit.c_str());
   std::fflush(stdout);
+}
+
+std::string FindWaterTank() {
+  std::error_code error;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
+  for (const std::filesystem::path& start : {exe.parent_path(), std::filesystem::current_path()}) {
+    for (std::filesystem::path dir = start; !dir.empty(); dir = dir.parent_path()) {
+      const std::filesystem::path candidate = dir / "shared" / "data" / kWaterTank;
+      if (std::filesystem::exists(candidate, error)) return candidate.string();
+      if (dir == dir.parent_path()) break;
+    }
+  }
+  return "";
 }
 
 void AddBenchCommand(CLI::App& app, int* exit_code) {

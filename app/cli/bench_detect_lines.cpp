@@ -10,7 +10,6 @@
 #include <ctime>
 #include <cstdint>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <string>
 #include <thread>
@@ -27,22 +26,11 @@
 namespace uscal::cli {
 namespace {
 
-constexpr const char* kWaterTank = "WaterTankBottomTranslationCombined.igs.mha";
-
 struct BenchDetectLinesArguments {
   std::string file;
   int num_scan_lines = 40;
   double seconds = 1.0;  // least time per figure
 };
-
-// shared/data/<kWaterTank> in the working directory or any of its ancestors; "" if none.
-std::string FindWaterTank() {
-  for (std::filesystem::path dir = std::filesystem::current_path();; dir = dir.parent_path()) {
-    const std::filesystem::path candidate = dir / "shared" / "data" / kWaterTank;
-    if (std::filesystem::exists(candidate)) return candidate.string();
-    if (dir == dir.parent_path()) return "";
-  }
-}
 
 std::vector<GrayImage> LoadFrames(const std::string& path, std::string* source) {
   std::vector<GrayImage> images;

@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -21,27 +20,10 @@
 namespace uscal::cli {
 namespace {
 
-constexpr const char* kWaterTank = "WaterTankBottomTranslationCombined.igs.mha";
-
 struct BenchIoArguments {
   std::string file;
   int repeats = 3;
 };
-
-// shared/data/<kWaterTank> beside an ancestor of the binary (build trees live in the clone) or
-// of the working directory; "" if none.
-std::string FindWaterTank() {
-  std::error_code error;
-  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
-  for (const std::filesystem::path& start : {exe.parent_path(), std::filesystem::current_path()}) {
-    for (std::filesystem::path dir = start; !dir.empty(); dir = dir.parent_path()) {
-      const std::filesystem::path candidate = dir / "shared" / "data" / kWaterTank;
-      if (std::filesystem::exists(candidate, error)) return candidate.string();
-      if (dir == dir.parent_path()) break;
-    }
-  }
-  return "";
-}
 
 double Seconds(const std::chrono::steady_clock::time_point& start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

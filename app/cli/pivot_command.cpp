@@ -9,8 +9,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/exit_codes.h"
 #include "core/calibration/pivot_calibration.h"
-#include "core/io/csv_table.h"
-#include "core/io/pose_columns.h"
+#include "core/io/poses_csv.h"
 #include "core/io/sequence_metafile.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
@@ -28,19 +27,6 @@ struct PivotArguments {
   uint64_t seed = 0;
   std::string out;
 };
-
-std::vector<Eigen::Matrix4d> PosesFromCsv(const std::string& path) {
-  const CsvTable table(ReadWholeFile(path), path);
-  std::vector<int> columns;
-  for (const std::string& name : PoseColumnNames("ToolToTracker")) columns.push_back(table.Column(name));
-  std::vector<Eigen::Matrix4d> poses;
-  for (const CsvRow& row : table.rows()) {
-    std::vector<double> twelve;
-    for (int column : columns) twelve.push_back(table.Number(row, column));
-    poses.push_back(PoseFromRows(twelve));
-  }
-  return poses;
-}
 
 std::vector<Eigen::Matrix4d> PosesFromSequence(const std::string& path, const std::string& tool) {
   const TrackedSequence sequence = ReadSequenceMetafile(path);
@@ -70,7 +56,7 @@ int RunPivot(const PivotArguments& args) {
   options.ransac.seed = args.seed;
   const std::string source = args.poses.empty() ? args.sequence : args.poses;
   const std::vector<Eigen::Matrix4d> poses =
-      args.poses.empty() ? PosesFromSequence(args.sequence, args.tool) : PosesFromCsv(args.poses);
+      args.poses.empty() ? PosesFromSequence(args.sequence, args.tool) : ReadPosesCsv(args.poses);
   const PivotReport report = CalibratePivot(poses, options, source);
   std::fputs(report.FullReport().c_str(), stdout);
   WriteFileAtomically(args.out, report.ToJson());

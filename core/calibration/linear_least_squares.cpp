@@ -49,4 +49,13 @@ bool SolveHomogeneousLeastSquaresFromGram(const Eigen::MatrixXd& gram, Eigen::In
   return x->allFinite();
 }
 
+std::optional<ProbeFromImage> ProbeFromImageUnknowns(const Eigen::VectorXd& x) {
+  if (x.size() < 9 || !(x.segment<3>(0).norm() > 0) || !(x.segment<3>(3).norm() > 0)) return std::nullopt;
+  Matrix34 affine = Matrix34::Zero();
+  affine.col(0) = x.segment<3>(0);
+  affine.col(1) = x.segment<3>(3);
+  affine.col(3) = x.segment<3>(6);
+  return ProbeFromImage::FromAffine(affine);
+}
+
 }  // namespace uscal

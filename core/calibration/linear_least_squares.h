@@ -3,6 +3,9 @@
 // each with its columns scaled to unit norm first: the unknowns mix pixels, millimetres and
 // direction cosines, and unscaled columns would make the solve lose digits for no reason.
 #include <Eigen/Core>
+#include <optional>
+
+#include "core/geometry/probe_from_image.h"
 
 namespace uscal {
 
@@ -19,5 +22,10 @@ bool SolveHomogeneousLeastSquares(const Eigen::MatrixXd& a, Eigen::VectorXd* x);
 // The same from A's Gram matrix A^T A and A's number of rows, for callers that accumulate
 // A^T A row by row instead of storing the tall A.
 bool SolveHomogeneousLeastSquaresFromGram(const Eigen::MatrixXd& gram, Eigen::Index rows, Eigen::VectorXd* x);
+
+// The closed forms' common first nine unknowns, x = (sx r1, sy r2, t), as a calibration:
+// seed 001's projection of (r1, r2) to the nearest rotation (ProbeFromImage::FromAffine).
+// Empty when a scaled column is zero (no direction to project).
+std::optional<ProbeFromImage> ProbeFromImageUnknowns(const Eigen::VectorXd& x);
 
 }  // namespace uscal

@@ -34,12 +34,10 @@ void Polish(const std::vector<PlaneObservation>& sample, const std::vector<Eigen
       }
     }
     Eigen::VectorXd x;
-    if (!SolveLinearLeastSquares(a, b, &x) || x.segment<3>(0).norm() <= 0 || x.segment<3>(3).norm() <= 0) return;
-    Matrix34 affine = Matrix34::Zero();
-    affine.col(0) = x.segment<3>(0);
-    affine.col(1) = x.segment<3>(3);
-    affine.col(3) = x.segment<3>(6);
-    model->probe_from_image = ProbeFromImage::FromAffine(affine);
+    if (!SolveLinearLeastSquares(a, b, &x)) return;
+    const std::optional<ProbeFromImage> probe_from_image = ProbeFromImageUnknowns(x);
+    if (!probe_from_image) return;
+    model->probe_from_image = *probe_from_image;
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
     std::vector<Eigen::Vector3d> mapped;
     for (size_t i = 0; i < sample.size(); ++i) {

@@ -20,12 +20,9 @@ std::vector<PointTargetModel> PointTargetEstimator::Estimate(const std::vector<D
   }
   Eigen::VectorXd x;
   if (!SolveLinearLeastSquares(a, b, &x)) return {};
-  Matrix34 affine = Matrix34::Zero();
-  affine.col(0) = x.segment<3>(0);
-  affine.col(1) = x.segment<3>(3);
-  affine.col(3) = x.segment<3>(6);
-  if (affine.col(0).norm() <= 0 || affine.col(1).norm() <= 0) return {};
-  return {PointTargetModel{ProbeFromImage::FromAffine(affine), x.segment<3>(9)}};
+  const std::optional<ProbeFromImage> probe_from_image = ProbeFromImageUnknowns(x);
+  if (!probe_from_image) return {};
+  return {PointTargetModel{*probe_from_image, x.segment<3>(9)}};
 }
 
 void PointTargetEstimator::Residuals(const std::vector<Datum>& data, const Model& model,

@@ -18,12 +18,9 @@ std::vector<ProbeFromImage> PointerEstimator::Estimate(const std::vector<Datum>&
   }
   Eigen::VectorXd x;
   if (!SolveLinearLeastSquares(a, b, &x)) return {};
-  Matrix34 affine = Matrix34::Zero();
-  affine.col(0) = x.segment<3>(0);
-  affine.col(1) = x.segment<3>(3);
-  affine.col(3) = x.segment<3>(6);
-  if (affine.col(0).norm() <= 0 || affine.col(1).norm() <= 0) return {};
-  return {ProbeFromImage::FromAffine(affine)};
+  const std::optional<ProbeFromImage> probe_from_image = ProbeFromImageUnknowns(x);
+  if (!probe_from_image) return {};
+  return {*probe_from_image};
 }
 
 void PointerEstimator::Residuals(const std::vector<Datum>& data, const Model& model,

@@ -11,6 +11,7 @@ target_sources(uscal_core PRIVATE
   sequence_recorder.cpp
   csv_table.cpp
   pose_columns.cpp
+  poses_csv.cpp
   points_csv.cpp
   lines_csv.cpp
   phantom_json.cpp

@@ -88,6 +88,8 @@ void ExpectRansacKeepsTheAnswer(const MethodCase& c, uint64_t first, int count) 
     const CalibrationReport report = CalibrateCase(c, settings, options, &scan);
     const double error = CornerError(report.probe_from_image, scan);
     within += error < 3 * report.corner_precision_mm ? 1 : 0;
+    // Per seed only a guard against a gross failure (an outlier kept): the 3-sigma rate below
+    // is the test, and 1 mm of slack keeps one unlucky seed from failing the guard as well.
     EXPECT_LT(error, 3 * report.corner_precision_mm + 1.0) << c.name << " seed " << seed << "\n" << report.FullReport();
     // Most grossly wrong frames are rejected (a few land near the truth by chance).
     int outliers_kept = 0;

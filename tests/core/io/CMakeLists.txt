@@ -9,6 +9,7 @@ uscal_add_gtest(core_io_tests LABELS unit SOURCES
   sequence_recorder_test.cpp
   vtk_metaimage_check_test.cpp
   points_csv_test.cpp
+  poses_csv_test.cpp
   lines_csv_test.cpp
   phantom_json_test.cpp
   igstk_xml_test.cpp
