@@ -5,13 +5,21 @@ find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel RenderingCor
   RenderingOpenGL2 InteractionStyle)
 set(CMAKE_AUTOMOC ON)
 add_library(uscal_ui STATIC
+  annotation_demo.cpp
+  annotation_panel.cpp
+  annotation_view.cpp
+  annotation_workspace.cpp
   calibrate_panel.cpp
   data_source_widget.cpp
   demo_workflow.cpp
   detection_overlay.cpp
+  evaluation_controller.cpp
+  evaluation_panel.cpp
   export_panel.cpp
   frame_browser_widget.cpp
   frame_review_widget.cpp
+  frame_status_strip.cpp
+  histogram_chart_widget.cpp
   image_view.cpp
   line_detector_panel.cpp
   live_controller.cpp
@@ -19,7 +27,9 @@ add_library(uscal_ui STATIC
   live_view_widget.cpp
   log_panel.cpp
   main_window.cpp
+  pivot_panel.cpp
   qt_job_runner.cpp
+  residual_list_widget.cpp
   residual_chart_widget.cpp
   results_panel.cpp
   roi_editor.cpp

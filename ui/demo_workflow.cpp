@@ -1,9 +1,14 @@
 #include "ui/demo_workflow.h"
 
+#include <QSplitter>
 #include <QTimer>
 
+#include "core/evaluation/studio_demo_files.h"
 #include "core/simulation/demo_scans.h"
+#include "ui/annotation_demo.h"
+#include "ui/evaluation_panel.h"
 #include "ui/live_view_widget.h"
+#include "ui/pivot_panel.h"
 #include "ui/scene3d_widget.h"
 
 namespace uscal::ui {
@@ -13,7 +18,13 @@ namespace {
 const std::pair<DemoStep, const char*> kStepNames[] = {
     {DemoStep::kLoad, "load"},           {DemoStep::kRoi, "roi"},     {DemoStep::kDetect, "detect"},
     {DemoStep::kCalibrate, "calibrate"}, {DemoStep::kScene, "scene"}, {DemoStep::kExport, "export"},
-    {DemoStep::kLive, "live"}};
+    {DemoStep::kLive, "live"},           {DemoStep::kPivot, "pivot"}, {DemoStep::kEvaluate, "evaluate"},
+    {DemoStep::kAnnotate, "annotate"},   {DemoStep::kResiduals, "residuals"},
+    {DemoStep::kWalkthrough, "walkthrough"}};
+
+bool IsAnnotationStep(DemoStep step) {
+  return step == DemoStep::kAnnotate || step == DemoStep::kResiduals || step == DemoStep::kWalkthrough;
+}
 
 // 10 frames/s simulated: three seconds of them.
 constexpr long long kLiveDemoFrames = 30;
@@ -43,6 +54,9 @@ DemoWorkflow::DemoWorkflow(MainWindow* window, DemoStep target, QString export_p
 
 void DemoWorkflow::Start() {
   if (target_ == DemoStep::kLive) return StartLive();
+  if (target_ == DemoStep::kPivot) return StartPivot();
+  if (target_ == DemoStep::kEvaluate) return StartEvaluate();
+  if (IsAnnotationStep(target_)) return StartAnnotation();
   CalibrationSessionComponent& session = window_->controller()->session();
   if (session.state() == SessionState::kNoData) {
     session.RequestLoadSimulated(DemoOptions(SimulatedPhantom::kCambridge));
@@ -52,7 +66,7 @@ void DemoWorkflow::Start() {
 }
 
 void DemoWorkflow::Advance(SessionState state) {
-  if (done_) return;
+  if (done_ || IsAnnotationStep(target_)) return;  // AnnotationDemo drives those
   CalibrationSessionComponent& session = window_->controller()->session();
   switch (state) {
     case SessionState::kFramesLoaded:
@@ -108,6 +122,54 @@ void DemoWorkflow::StartLive() {
   DeviceSetOptions source;
   source.simulated = PhantomName(SimulatedPhantom::kCambridge);
   live->RequestConnect(source);
+}
+
+void DemoWorkflow::StartPivot() {
+  window_->ShowTab("Pivot");
+  demo_files_ = std::make_unique<QTemporaryDir>();
+  const QString path = demo_files_->filePath("stylus_pivot.igs.mha");
+  WritePivotDemoSequence(path.toStdString(), 1);
+  EvaluationController* controller = window_->evaluation_controller();
+  connect(controller, &EvaluationController::pivotFinished, this, [this, controller] {
+    const bool ok = controller->pivot().report().has_value();
+    Finish(ok, ok ? "pivot calibrated" : QString::fromStdString(controller->pivot().job().last_error()));
+  });
+  if (!window_->pivot_panel()->CalibrateFile(path)) Finish(false, "the pivot calibration did not start");
+}
+
+void DemoWorkflow::StartEvaluate() {
+  window_->ShowTab("Evaluation");
+  // The picture wants the tables and histograms wide: the divider dragged to the left, as a
+  // user would.
+  if (auto* splitter = window_->centralWidget()->findChild<QSplitter*>(QString(),
+                                                                       Qt::FindDirectChildrenOnly)) {
+    splitter->setSizes({420, 330, 850});
+  }
+  demo_files_ = std::make_unique<QTemporaryDir>();
+  const EvaluationDemoFiles files = WriteEvaluationDemoFiles(demo_files_->path().toStdString(), 1);
+  EvaluationPanel* panel = window_->evaluation_panel();
+  QStringList calibrations;
+  for (const std::string& path : files.calibrations) calibrations << QString::fromStdString(path);
+  panel->SetMeasure(EvaluationMeasure::kPrecision);
+  panel->SetCalibrationFiles(calibrations);
+  EvaluationController* controller = window_->evaluation_controller();
+  connect(controller, &EvaluationController::evaluationFinished, this, [this, controller] {
+    const bool ok = controller->evaluation().report().has_value();
+    Finish(ok, ok ? "evaluated" : QString::fromStdString(controller->evaluation().job().last_error()));
+  });
+  if (!panel->Evaluate()) Finish(false, "the evaluation did not start");
+}
+
+void DemoWorkflow::StartAnnotation() {
+  const AnnotationDemo::Goal goal = target_ == DemoStep::kAnnotate    ? AnnotationDemo::Goal::kAnnotate
+                                    : target_ == DemoStep::kResiduals ? AnnotationDemo::Goal::kResiduals
+                                                                      : AnnotationDemo::Goal::kWalkthrough;
+  auto* demo = new AnnotationDemo(window_, goal, this);
+  connect(demo, &AnnotationDemo::finished, this, [this](bool ok, const QString& message) {
+    done_ = true;
+    emit finished(ok, message);
+  });
+  demo->Start();
 }
 
 void DemoWorkflow::Finish(bool ok, const QString& message) {

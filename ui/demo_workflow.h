@@ -5,16 +5,25 @@
 // uses it to picture each step for docs/screenshots; GUI tests use it to get to a step.
 #include <QObject>
 #include <QString>
+#include <QTemporaryDir>
+#include <memory>
 #include <optional>
 
 #include "ui/main_window.h"
 
 namespace uscal::ui {
 
-// kLive: the Live tab connected to the simulated device pair, frames flowing.
-enum class DemoStep { kLoad, kRoi, kDetect, kCalibrate, kScene, kExport, kLive };
+// kLive: the Live tab connected to the simulated device pair, frames flowing. kPivot and
+// kEvaluate: the Pivot and Evaluation tabs on simulated files written by the core into a
+// temporary folder (core/evaluation/studio_demo_files.h).
+// kAnnotate, kResiduals, kWalkthrough: the simulated cross-wire scan annotated (AnnotationDemo).
+enum class DemoStep {
+  kLoad, kRoi, kDetect, kCalibrate, kScene, kExport, kLive, kPivot, kEvaluate,
+  kAnnotate, kResiduals, kWalkthrough
+};
 
-// "load", "roi", "detect", "calibrate", "scene", "export", "live"; nullopt for anything else.
+// "load", "roi", "detect", "calibrate", "scene", "export", "live", "pivot", "evaluate";
+// nullopt for anything else.
 std::optional<DemoStep> ParseDemoStep(const QString& text);
 QString DemoStepNames();
 
@@ -34,12 +43,16 @@ class DemoWorkflow : public QObject {
  private:
   void Advance(SessionState state);
   void StartLive();
+  void StartPivot();
+  void StartEvaluate();
+  void StartAnnotation();
   void Finish(bool ok, const QString& message);
 
   MainWindow* window_;
   DemoStep target_;
   QString export_path_;
   bool done_ = false;
+  std::unique_ptr<QTemporaryDir> demo_files_;  // the pivot and evaluation steps' inputs
 };
 
 }  // namespace uscal::ui

@@ -42,6 +42,8 @@ class ImageView : public QWidget {
   void windowLevelChanged(double window, double level);
 
  protected:
+  // The frame as drawn (window/level applied), for views that draw more of it.
+  const QImage& shown_image() const { return qimage_; }
   void paintEvent(QPaintEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;

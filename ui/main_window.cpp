@@ -4,12 +4,16 @@
 #include <QHBoxLayout>
 #include <QScrollArea>
 #include <QSplitter>
+#include <QStackedWidget>
 #include <QStatusBar>
 #include <QVBoxLayout>
 
+#include "ui/annotation_panel.h"
+#include "ui/annotation_workspace.h"
 #include "ui/calibrate_panel.h"
 #include "ui/data_source_widget.h"
 #include "ui/detection_overlay.h"
+#include "ui/evaluation_panel.h"
 #include "ui/export_panel.h"
 #include "ui/frame_browser_widget.h"
 #include "ui/frame_review_widget.h"
@@ -17,6 +21,8 @@
 #include "ui/line_detector_panel.h"
 #include "ui/live_view_widget.h"
 #include "ui/log_panel.h"
+#include "ui/pivot_panel.h"
+#include "ui/residual_list_widget.h"
 #include "ui/results_panel.h"
 #include "ui/scene3d_widget.h"
 
@@ -36,7 +42,8 @@ QGroupBox* Step(const QString& title, QWidget* content, QWidget* parent) {
 MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
       controller_(new SessionController(this)),
-      live_controller_(new LiveController(this)) {
+      live_controller_(new LiveController(this)),
+      evaluation_controller_(new EvaluationController(this)) {
   setWindowTitle("uscal-studio: freehand 3-D ultrasound calibration");
   log_ = new LogPanel(this);  // first, so it sees every line
   banner_ = new QLabel(this);
@@ -68,12 +75,21 @@ MainWindow::MainWindow(QWidget* parent)
 QWidget* MainWindow::BuildSteps() {
   data_source_ = new DataSourceWidget(controller_, this);
   detector_panel_ = new LineDetectorPanel(controller_, this);
+  // Point-target phantoms annotate in step 2 instead (the workspace is built with the centre).
+  annotation_workspace_ = new AnnotationWorkspace(controller_, this);
+  annotation_workspace_->setObjectName("annotationWorkspace");
+  annotation_panel_ = new AnnotationPanel(controller_, annotation_workspace_, this);
+  annotation_panel_->setObjectName("annotationPanel");
+  step2_pages_ = new QStackedWidget(this);
+  step2_pages_->addWidget(detector_panel_);
+  step2_pages_->addWidget(annotation_panel_);
   calibrate_panel_ = new CalibratePanel(controller_, this);
   export_panel_ = new ExportPanel(controller_, this);
   auto* steps = new QWidget(this);
   auto* layout = new QVBoxLayout(steps);
   layout->addWidget(Step("1. Phantom and data", data_source_, steps));
-  layout->addWidget(Step("2. ROI and line detection", detector_panel_, steps));
+  step2_box_ = Step("2. ROI and line detection", step2_pages_, steps);
+  layout->addWidget(step2_box_);
   layout->addWidget(Step("3. Calibrate", calibrate_panel_, steps));
   layout->addWidget(Step("4. Export or import", export_panel_, steps));
   layout->addStretch(1);
@@ -91,7 +107,10 @@ QWidget* MainWindow::BuildCentre() {
   auto* centre = new QWidget(this);
   auto* layout = new QVBoxLayout(centre);
   layout->setContentsMargins(0, 0, 0, 0);
-  layout->addWidget(image_view_, 1);
+  centre_pages_ = new QStackedWidget(this);
+  centre_pages_->addWidget(image_view_);
+  centre_pages_->addWidget(annotation_workspace_);
+  layout->addWidget(centre_pages_, 1);
   layout->addWidget(frame_browser_);
   return centre;
 }
@@ -105,11 +124,20 @@ QWidget* MainWindow::BuildTabs() {
   tabs_->setObjectName("resultTabs");
   tabs_->addTab(review_, "Frames");
   tabs_->addTab(results_, "Results");
+  residual_list_ = new ResidualListWidget(this);
+  residual_list_->setObjectName("residualList");
+  tabs_->addTab(residual_list_, "Residuals");
   tabs_->addTab(scene_view_, "3-D view");
   tabs_->addTab(log_, "Log");
   live_view_ = new LiveViewWidget(live_controller_, this);
   live_view_->setObjectName("liveView");
   tabs_->addTab(live_view_, "Live");
+  pivot_panel_ = new PivotPanel(evaluation_controller_, controller_, this);
+  pivot_panel_->setObjectName("pivotPanel");
+  tabs_->addTab(pivot_panel_, "Pivot");
+  evaluation_panel_ = new EvaluationPanel(evaluation_controller_, controller_, this);
+  evaluation_panel_->setObjectName("evaluationPanel");
+  tabs_->addTab(evaluation_panel_, "Evaluation");
   return tabs_;
 }
 
@@ -127,6 +155,13 @@ void MainWindow::ConnectSignals() {
     }
   });
   connect(frame_browser_, &FrameBrowserWidget::currentFrameChanged, this, &MainWindow::ShowFrame);
+  connect(annotation_workspace_, &AnnotationWorkspace::currentFrameChanged, frame_browser_,
+          &FrameBrowserWidget::SetCurrentFrame);
+  connect(residual_list_, &ResidualListWidget::frameSelected, frame_browser_,
+          &FrameBrowserWidget::SetCurrentFrame);
+  connect(controller_, &SessionController::annotationResultsChanged, this, [this] {
+    residual_list_->SetRunningCalibration(controller_->session().running_calibration());
+  });
   connect(review_, &FrameReviewWidget::frameSelected, frame_browser_,
           &FrameBrowserWidget::SetCurrentFrame);
   connect(image_view_, &ImageView::roiEdited, this, [this](const RoiShape& roi) {
@@ -147,7 +182,10 @@ void MainWindow::ConnectSignals() {
 void MainWindow::OnStateChanged(SessionState state) {
   state_label_->setText("Session: " + controller_->StateName());
   image_view_->SetRoiEditable(controller_->Accepts(SessionInput::kRequestSetRoi));
-  if (state == SessionState::kFeaturesReady) tabs_->setCurrentWidget(review_);
+  // Annotating passes through FeaturesReady at every click: the tab stays where it is.
+  if (state == SessionState::kFeaturesReady && !controller_->session().annotating()) {
+    tabs_->setCurrentWidget(review_);
+  }
   if (state == SessionState::kCalibrated) {
     scene_view_->SetScene(controller_->session().Scene());
     tabs_->setCurrentWidget(results_);
@@ -168,8 +206,20 @@ void MainWindow::OnDocumentChanged() {
   ShowFrame(frame_browser_->current_frame());
 }
 
+void MainWindow::ShowWorkflowStep2() {
+  const bool annotating = controller_->session().annotating();
+  step2_pages_->setCurrentWidget(annotating ? static_cast<QWidget*>(annotation_panel_) : detector_panel_);
+  // The step is as tall as the page shown, not as the tallest page.
+  annotation_panel_->setSizePolicy(QSizePolicy::Preferred, annotating ? QSizePolicy::Preferred : QSizePolicy::Ignored);
+  detector_panel_->setSizePolicy(QSizePolicy::Preferred, annotating ? QSizePolicy::Ignored : QSizePolicy::Preferred);
+  centre_pages_->setCurrentWidget(annotating ? static_cast<QWidget*>(annotation_workspace_) : image_view_);
+  step2_box_->setTitle(annotating ? "2. Annotate the targets" : "2. ROI and line detection");
+}
+
 void MainWindow::ShowFrame(int frame) {
   const CalibrationSessionComponent& session = controller_->session();
+  ShowWorkflowStep2();
+  if (session.annotating()) return annotation_workspace_->SetCurrentFrame(frame);
   const auto sequence = session.sequence();
   if (!sequence || frame < 0 || frame >= session.frame_count()) {
     image_view_->SetImage(GrayImage());

@@ -17,6 +17,7 @@ SessionController::SessionController(QObject* parent) : QObject(parent), session
     emit progressChanged(QString::fromStdString(progress.stage), progress.done, progress.total);
   };
   events.document_changed = [this] { emit documentChanged(); };
+  events.annotation_results_changed = [this] { emit annotationResultsChanged(); };
   session_.SetEvents(std::move(events));
 }
 

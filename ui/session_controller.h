@@ -30,6 +30,8 @@ class SessionController : public QObject {
   void errorOccurred(const QString& message);
   void progressChanged(const QString& stage, qint64 done, qint64 total);
   void documentChanged();
+  // New point-target suggestions or a new running calibration.
+  void annotationResultsChanged();
 
  private:
   QtJobRunner runner_;  // declared first: destroyed after the component that uses it

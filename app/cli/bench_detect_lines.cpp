@@ -14,6 +14,9 @@
 #include <string>
 #include <thread>
 #include <vector>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "app/cli/bench.h"
 #include "app/cli/exit_codes.h"
@@ -81,12 +84,26 @@ Rate FramesPerSecond(size_t frames, double seconds, Pass pass) {
   return {done / elapsed, done / (ThreadCpuSeconds() - cpu_start)};
 }
 
-// Every pixel once: the sum of all bytes (kept, so the compiler cannot drop the reads).
+// Every pixel once: the sum of all bytes (kept, so the compiler cannot drop the reads). An
+// optimised read, so that "no more than one full read" is a fair bar: SSE2's sum of absolute
+// differences adds 16 bytes per instruction (a plain byte loop widened to 64 bits is limited
+// by the widening, at half this speed, not by memory).
 std::atomic<uint64_t> g_byte_sum{0};
 void ReadEveryPixel(const GrayImage& image) {
-  uint64_t sum = 0;
   const uint8_t* p = image.data();
-  for (size_t i = 0; i < image.size_bytes(); ++i) sum += p[i];
+  const size_t n = image.size_bytes();
+  size_t i = 0;
+  uint64_t sum = 0;
+#if defined(__SSE2__)
+  __m128i wide = _mm_setzero_si128();
+  for (; i + 16 <= n; i += 16) {
+    const __m128i bytes = _mm_loadu_si128(reinterpret_cast<const __m128i*>(p + i));
+    wide = _mm_add_epi64(wide, _mm_sad_epu8(bytes, _mm_setzero_si128()));
+  }
+  sum = static_cast<uint64_t>(_mm_cvtsi128_si64(wide)) +
+        static_cast<uint64_t>(_mm_cvtsi128_si64(_mm_unpackhi_epi64(wide, wide)));
+#endif
+  for (; i < n; ++i) sum += p[i];
   g_byte_sum += sum;
 }
 

@@ -6,6 +6,8 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "app/cli/commands.h"
 #include "app/cli/exit_codes.h"
@@ -103,9 +105,13 @@ int RunCalibrate(const CalibrateArguments& args) {
 
   const CalibrationReport report = Calibrate(data, options);
   std::fputs(report.FullReport().c_str(), stdout);
-  WriteCalibrationXml(report.probe_from_image, report.rms_mm,
-                      "US calibration - " + args.phantom + " phantom (uscal, solver " + args.solver + ")", args.out);
-  if (!args.report.empty()) WriteFileAtomically(args.report, report.ToJson());
+  // Every output is rendered first and written as one: a bad --html folder leaves no XML.
+  std::vector<std::pair<std::string, std::string>> outputs;
+  outputs.emplace_back(args.out, CalibrationXmlText(report.probe_from_image, report.rms_mm,
+                                                    "US calibration - " + args.phantom + " phantom (uscal, solver " +
+                                                        args.solver + ")",
+                                                    args.out));
+  if (!args.report.empty()) outputs.emplace_back(args.report, report.ToJson());
   if (!args.html.empty()) {
     EvaluationTables tables;
     tables.sources = from_points ? std::vector<std::string>{args.points}
@@ -114,8 +120,9 @@ int RunCalibrate(const CalibrateArguments& args) {
     HtmlReportOptions html;
     html.image_width = options.image_width;
     html.image_height = options.image_height;
-    WriteFileAtomically(args.html, RenderCalibrationReportHtml(report, &tables, html));
+    outputs.emplace_back(args.html, RenderCalibrationReportHtml(report, &tables, html));
   }
+  WriteFilesAtomically(outputs);
   return kExitOk;
 }
 

@@ -1,23 +1,20 @@
 // uscal evaluate {precision|reconstruction|accuracy|validate} (cli.md): the seeds' precision
-// and accuracy measures (core/evaluation) on calibrations read from IGSTK XML files, printed,
-// and with --html a printable report (JSON beside it, or where --json says).
+// and accuracy measures on calibrations read from files, printed, and with --html a printable
+// report (JSON beside it, or where --json says). The flags fill EvaluationOptions; the work is
+// RunEvaluation (core/evaluation/evaluation_run.h), which the studio's Evaluation tab runs too.
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <memory>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "app/cli/commands.h"
 #include "app/cli/exit_codes.h"
-#include "core/evaluation/evaluated_calibration.h"
-#include "core/evaluation/distances_csv.h"
-#include "core/evaluation/evaluation_tables.h"
-#include "core/evaluation/html_report.h"
-#include "core/io/phantom_json.h"
-#include "core/io/points_csv.h"
+#include "core/evaluation/evaluation_run.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
 
@@ -62,8 +59,9 @@ std::vector<double> ParseNumbers(const std::string& text, size_t count, const st
   return numbers;
 }
 
-std::pair<int, int> ImageSize(const std::string& text, int default_width, int default_height) {
-  if (text.empty()) return {default_width, default_height};
+// --image-size W,H; 0 x 0 when not given (each measure has its default).
+std::pair<int, int> ImageSize(const std::string& text) {
+  if (text.empty()) return {0, 0};
   const std::vector<double> size = ParseNumbers(text, 2, "--image-size", "W,H");
   if (size[0] < 2 || size[1] < 2 || size[0] > 16384 || size[1] > 16384 ||
       size[0] != std::floor(size[0]) || size[1] != std::floor(size[1])) {
@@ -81,41 +79,23 @@ std::string JsonPathFor(const ReportFlags& flags) {
   return (has_extension ? flags.html.substr(0, dot) : flags.html) + ".json";
 }
 
-nlohmann::json CalibrationJson(const CalibrationFileSummary& c) {
-  const Eigen::Matrix4d m = c.probe_from_image.Matrix4();
-  std::vector<double> numbers;
-  for (int r = 0; r < 4; ++r) {
-    for (int k = 0; k < 4; ++k) numbers.push_back(m(r, k));
-  }
-  return {{"source", c.source},
-          {"description", c.description},
-          {"computation_date", c.computation_date},
-          {"estimation_error_mm", c.estimation_error_mm},
-          {"probe_from_image", numbers}};
-}
-
-void WriteReports(const ReportFlags& flags, const std::string& title, const std::string& command,
-                  const std::vector<CalibrationFileSummary>& calibrations,
-                  const EvaluationTables& tables, int image_width, int image_height) {
+// Prints the report and writes the files the flags ask for (atomically).
+int PrintAndWrite(const EvaluationReport& report, const ReportFlags& flags) {
+  std::printf("%s", report.FullReport().c_str());
   if (!flags.html.empty()) {
-    HtmlReportOptions options;
-    options.title = title;
-    options.command_line = command;
-    options.image_width = image_width;
-    options.image_height = image_height;
-    WriteFileAtomically(flags.html, RenderEvaluationReportHtml(calibrations, tables, options));
+    WriteFileAtomically(flags.html, report.ToHtml());
     std::printf("wrote %s\n", flags.html.c_str());
   }
   const std::string json_path = JsonPathFor(flags);
   if (!json_path.empty()) {
-    nlohmann::json j;
-    j["title"] = title;
-    j["calibrations"] = nlohmann::json::array();
-    for (const CalibrationFileSummary& c : calibrations) j["calibrations"].push_back(CalibrationJson(c));
-    j["evaluation"] = tables.ToJson();
-    WriteFileAtomically(json_path, j.dump(2) + "\n");
+    WriteFileAtomically(json_path, report.ToJson());
     std::printf("wrote %s\n", json_path.c_str());
   }
+  return kExitOk;
+}
+
+void SetImageSize(const ReportFlags& flags, EvaluationOptions* options) {
+  std::tie(options->image_width, options->image_height) = ImageSize(flags.image_size);
 }
 
 // --- precision ---------------------------------------------------------------------------
@@ -130,36 +110,19 @@ int RunPrecision(const PrecisionArguments& args) {
   if (args.calibrations.size() < 2) {
     throw InputError("uscal evaluate precision: give at least two calibration files");
   }
-  CalibrationPrecisionOptions precision;
+  EvaluationOptions options;
+  options.measure = EvaluationMeasure::kPrecision;
+  options.calibration_files = args.calibrations;
   if (!args.corner.empty()) {
     const std::vector<double> corner = ParseNumbers(args.corner, 2, "--corner", "U,V");
-    precision.corner = {corner[0], corner[1]};
+    options.precision.corner = {corner[0], corner[1]};
   }
   std::string why;
-  if (!precision.IsValid(&why)) throw InputError("--corner: " + why);
-  const auto [width, height] =
-      ImageSize(args.report.image_size, static_cast<int>(precision.corner.x()) + 1,
-                static_cast<int>(precision.corner.y()) + 1);
-  std::vector<CalibrationFileSummary> files;
-  std::vector<ProbeFromImage> calibrations;
-  EvaluationTables tables;
-  for (const std::string& path : args.calibrations) {
-    files.push_back(ReadCalibrationForEvaluation(path));
-    calibrations.push_back(files.back().probe_from_image);
-    tables.sources.push_back(path);
-  }
-  tables.calibration_precision = EvaluateCalibrationPrecision(calibrations, precision);
-  CalibrationDifferenceOptions difference;
-  difference.width = width;
-  difference.height = height;
-  if (!difference.IsValid(&why)) throw InputError("--image-size: " + why);
-  tables.calibration_difference = EvaluateCalibrationDifference(calibrations, difference);
-  std::printf("%s%s", tables.calibration_precision->FullReport().c_str(),
-              tables.calibration_difference->FullReport().c_str());
-  WriteReports(args.report, "Calibration precision",
-               "uscal evaluate precision (" + std::to_string(files.size()) + " calibrations)",
-               files, tables, width, height);
-  return kExitOk;
+  if (!options.precision.IsValid(&why)) throw InputError("--corner: " + why);
+  SetImageSize(args.report, &options);
+  options.command_line =
+      "uscal evaluate precision (" + std::to_string(args.calibrations.size()) + " calibrations)";
+  return PrintAndWrite(RunEvaluation(options), args.report);
 }
 
 // --- reconstruction, accuracy, validate: one calibration and a points CSV -----------------
@@ -176,40 +139,31 @@ struct PointsArguments {
   ReportFlags report;
 };
 
+EvaluationOptions PointsOptions(const PointsArguments& args, EvaluationMeasure measure) {
+  EvaluationOptions options;
+  options.measure = measure;
+  options.calibration_files = {args.calibration};
+  options.points_file = args.points;
+  SetImageSize(args.report, &options);
+  options.command_line = std::string("uscal evaluate ") + EvaluationMeasureName(measure) +
+                         " --calibration " + args.calibration + " --points " + args.points;
+  return options;
+}
+
 int RunReconstruction(const PointsArguments& args) {
-  const CalibrationFileSummary file = ReadCalibrationForEvaluation(args.calibration);
-  const TrackedPoints points = ReadPointsCsv(args.points);
-  EvaluationTables tables;
-  tables.sources = {args.calibration, args.points};
-  tables.reconstruction_precision = EvaluateReconstructionPrecision(points, file.probe_from_image);
-  std::printf("%s", tables.reconstruction_precision->FullReport().c_str());
-  const auto [width, height] = ImageSize(args.report.image_size, 0, 0);
-  WriteReports(args.report, "Reconstruction precision",
-               "uscal evaluate reconstruction --calibration " + args.calibration + " --points " +
-                   args.points,
-               {file}, tables, width, height);
-  return kExitOk;
+  return PrintAndWrite(RunEvaluation(PointsOptions(args, EvaluationMeasure::kReconstruction)),
+                       args.report);
 }
 
 int RunAccuracy(const PointsArguments& args) {
-  const CalibrationFileSummary file = ReadCalibrationForEvaluation(args.calibration);
-  const TrackedPoints points = ReadPointsCsv(args.points);
-  const std::vector<KnownDistance> distances = ReadDistancesCsv(args.distances);
-  EvaluationTables tables;
-  tables.sources = {args.calibration, args.points, args.distances};
-  tables.reconstruction_accuracy =
-      EvaluateReconstructionAccuracy(points, distances, file.probe_from_image);
-  std::printf("%s", tables.reconstruction_accuracy->FullReport().c_str());
-  const auto [width, height] = ImageSize(args.report.image_size, 0, 0);
-  WriteReports(args.report, "Reconstruction accuracy",
-               "uscal evaluate accuracy --calibration " + args.calibration + " --points " +
-                   args.points + " --distances " + args.distances,
-               {file}, tables, width, height);
-  return kExitOk;
+  EvaluationOptions options = PointsOptions(args, EvaluationMeasure::kAccuracy);
+  options.distances_file = args.distances;
+  options.command_line += " --distances " + args.distances;
+  return PrintAndWrite(RunEvaluation(options), args.report);
 }
 
-ValidationTarget TargetFromFlags(const PointsArguments& args) {
-  ValidationTarget target;
+void SetTargetFromFlags(const PointsArguments& args, EvaluationOptions* options) {
+  ValidationTarget& target = options->target;
   if (args.phantom == "point") {
     target.kind = ValidationTarget::Kind::kPoint;
     if (!args.target.empty()) {
@@ -221,7 +175,6 @@ ValidationTarget TargetFromFlags(const PointsArguments& args) {
       throw InputError("--phantom wire needs --phantom-def DEF.json (the wires, formats.md 2.3)");
     }
     target.kind = ValidationTarget::Kind::kWire;
-    target.wires = ReadPhantomDefinition(args.phantom_def);
   } else if (args.phantom == "plane") {
     if (args.plane.empty()) {
       throw InputError("--phantom plane needs --plane NX,NY,NZ,D (the points x with N.x = D, mm)");
@@ -233,32 +186,17 @@ ValidationTarget TargetFromFlags(const PointsArguments& args) {
   } else {
     throw InputError("--phantom '" + args.phantom + "' is not one of point|wire|plane");
   }
-  return target;
+  options->phantom_definition_file = args.phantom_def;
 }
 
 int RunValidate(const PointsArguments& args) {
-  const ValidationTarget target = TargetFromFlags(args);
-  ValidationOptions options;
-  options.best_fraction = args.best_fraction;
+  EvaluationOptions options = PointsOptions(args, EvaluationMeasure::kValidation);
+  SetTargetFromFlags(args, &options);
+  options.validation.best_fraction = args.best_fraction;
   std::string why;
-  if (!options.IsValid(&why)) throw InputError("--best-fraction: " + why);
-  const CalibrationFileSummary file = ReadCalibrationForEvaluation(args.calibration);
-  const TrackedPoints points = ReadPointsCsv(args.points);
-  EvaluationTables tables;
-  tables.sources = {args.calibration, args.points};
-  if (!args.phantom_def.empty()) tables.sources.push_back(args.phantom_def);
-  try {
-    tables.validation = ValidateCalibration(points, file.probe_from_image, target, options);
-  } catch (const InputError& e) {
-    throw InputError(args.points + ": " + e.what());  // the rows are the points file's
-  }
-  std::printf("%s", tables.validation->FullReport().c_str());
-  const auto [width, height] = ImageSize(args.report.image_size, 0, 0);
-  WriteReports(args.report, "Validation on an independent set",
-               "uscal evaluate validate --calibration " + args.calibration + " --points " +
-                   args.points + " --phantom " + args.phantom,
-               {file}, tables, width, height);
-  return kExitOk;
+  if (!options.validation.IsValid(&why)) throw InputError("--best-fraction: " + why);
+  options.command_line += " --phantom " + args.phantom;
+  return PrintAndWrite(RunEvaluation(options), args.report);
 }
 
 CLI::App* AddPointsCommand(CLI::App* evaluate, const char* name, const char* help,

@@ -11,6 +11,7 @@
 #include "core/calibration/pivot_calibration.h"
 #include "core/io/poses_csv.h"
 #include "core/io/sequence_metafile.h"
+#include "core/io/tool_poses.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
 
@@ -28,19 +29,6 @@ struct PivotArguments {
   std::string out;
 };
 
-std::vector<Eigen::Matrix4d> PosesFromSequence(const std::string& path, const std::string& tool) {
-  const TrackedSequence sequence = ReadSequenceMetafile(path);
-  const TransformName name{tool, "Tracker"};
-  std::vector<Eigen::Matrix4d> poses;
-  bool present = false;
-  for (const TrackedFrame& frame : sequence.frames) {
-    present = present || frame.FindTransform(name) != nullptr;
-    if (const std::optional<Eigen::Matrix4d> pose = frame.Pose(name)) poses.push_back(*pose);
-  }
-  if (!present) throw InputError(path + ": no " + name.PlusName() + "Transform in any frame (see --tool)");
-  return poses;
-}
-
 int RunPivot(const PivotArguments& args) {
   if (args.sequence.empty() == args.poses.empty()) throw InputError("give either --sequence SEQ or --poses POSES.csv");
   PivotOptions options;
@@ -56,7 +44,9 @@ int RunPivot(const PivotArguments& args) {
   options.ransac.seed = args.seed;
   const std::string source = args.poses.empty() ? args.sequence : args.poses;
   const std::vector<Eigen::Matrix4d> poses =
-      args.poses.empty() ? PosesFromSequence(args.sequence, args.tool) : ReadPosesCsv(args.poses);
+      args.poses.empty() ? ToolPosesFromSequence(ReadSequenceMetafile(args.sequence), args.tool,
+                                                 args.sequence)
+                         : ReadPosesCsv(args.poses);
   const PivotReport report = CalibratePivot(poses, options, source);
   std::fputs(report.FullReport().c_str(), stdout);
   WriteFileAtomically(args.out, report.ToJson());

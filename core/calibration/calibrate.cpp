@@ -29,7 +29,7 @@ namespace {
 constexpr int kPointTargetSample = 8;   // minimum 4
 constexpr int kPointerSample = 6;       // minimum 3
 constexpr int kWireSample = 10;         // minimum 5
-constexpr int kPlaneSample = 20;        // minimum 15
+constexpr int kPlaneSample = 10;        // minimum 7
 
 constexpr ParameterMask kProbeOnly = {true, true, true, true, true, true, true, true,
                                       false, false, false, false, false, false};
@@ -60,7 +60,6 @@ struct Problem {
   bool has_phantom_pose = false;
   bool reference_is_phantom_sensor = false;
   CalibrationState start;
-  std::vector<CalibrationState> other_starts;  // LM from each too; the smallest final cost wins
   std::vector<char> inliers;  // per observation
   std::vector<int> frames;    // per observation
   // Detmer's solver on the consensus set, from the start (point target only).
@@ -108,45 +107,40 @@ void RequireCount(size_t have, size_t need, const std::string& what, const std::
                             "scan from more depths");
 }
 
-// Without RANSAC, the closed form on all the data is one start among several: on a narrow
-// motion (the single wall, a clamped Cambridge phantom) the lifted linear system of the
-// plane (seed 001, A.1) has near-null directions beyond the true one, its solution can be
-// hundreds of millimetres off, and Levenberg-Marquardt from there can stop in a local
-// minimum (a residual twice the noise). Closed forms on random subsets of the observations
-// give further starts; the one with the smallest sum of squared residuals on all the data
-// is refined; for the plane, LM runs from the best few and the smallest final cost wins
-// (a start near the truth can still be in another basin). Seeded, so reproducible.
+// Without RANSAC, the closed form on all the data is one start among several for the point
+// and wire methods: closed forms on random subsets of the observations give further starts,
+// and the one with the smallest sum of squared residuals on all the data is refined. Seeded,
+// so reproducible. The plane's closed form needs none: it minimises over the plane's normal
+// on a grid of the hemisphere (plane_estimator.h), and the subsets' starts and three
+// Levenberg-Marquardt runs it replaced still ended 69 and 107 mm off on 2 of 100 single-wall
+// seeds, a local minimum the lift's start led into.
 constexpr int kSubsetStarts = 20;
-constexpr size_t kPlaneStarts = 3;
+constexpr int kNoSubsetStarts = 0;
 
 template <typename Estimator>
-std::vector<typename Estimator::Model> BestStarts(const Estimator& estimator,
-                                                  const std::vector<typename Estimator::Datum>& data,
-                                                  uint64_t seed, int sample_size, size_t count,
-                                                  const std::string& method) {
+typename Estimator::Model BestStart(const Estimator& estimator, const std::vector<typename Estimator::Datum>& data,
+                                    uint64_t seed, int sample_size, int subset_starts, const std::string& method) {
   std::vector<typename Estimator::Model> starts = estimator.Estimate(data);
   if (starts.empty()) ThrowNoClosedForm(method);
   std::mt19937_64 rng(seed);
   std::vector<size_t> order(data.size());
   std::iota(order.begin(), order.end(), 0);
   std::vector<typename Estimator::Datum> subset(sample_size);
-  for (int k = 0; k < kSubsetStarts && data.size() > 2 * static_cast<size_t>(sample_size); ++k) {
+  for (int k = 0; k < subset_starts && data.size() > 2 * static_cast<size_t>(sample_size); ++k) {
     std::shuffle(order.begin(), order.end(), rng);
     for (int i = 0; i < sample_size; ++i) subset[i] = data[order[i]];
     for (auto& model : estimator.Estimate(subset)) starts.push_back(std::move(model));
   }
   std::vector<double> residuals;
-  std::vector<std::pair<double, size_t>> cost;
+  double best_cost = std::numeric_limits<double>::infinity();
+  size_t best = 0;
   for (size_t i = 0; i < starts.size(); ++i) {
     estimator.Residuals(data, starts[i], &residuals);
     double sum = 0;
     for (double r : residuals) sum += r * r;
-    cost.emplace_back(sum, i);
+    if (sum < best_cost) best_cost = sum, best = i;
   }
-  std::sort(cost.begin(), cost.end());
-  std::vector<typename Estimator::Model> best;
-  for (size_t i = 0; i < std::min(count, cost.size()); ++i) best.push_back(starts[cost[i].second]);
-  return best;
+  return starts[best];
 }
 
 // Seed 001's RANSAC recipe: a hypothesis from a small sample, the agreement test, then the
@@ -157,15 +151,11 @@ template <typename Estimator>
 typename Estimator::Model ClosedFormStart(const Estimator& estimator,
                                           const std::vector<typename Estimator::Datum>& data,
                                           const CalibrationOptions& options, int default_sample_size,
-                                          const std::string& method, std::vector<char>* inliers,
-                                          std::vector<typename Estimator::Model>* further_starts = nullptr) {
+                                          int subset_starts, const std::string& method,
+                                          std::vector<char>* inliers) {
   if (!options.use_ransac) {
     inliers->assign(data.size(), 1);
-    std::vector<typename Estimator::Model> starts =
-        BestStarts(estimator, data, options.ransac.seed, default_sample_size,
-                   further_starts != nullptr ? kPlaneStarts : 1, method);
-    if (further_starts != nullptr) further_starts->assign(starts.begin() + 1, starts.end());
-    return starts.front();
+    return BestStart(estimator, data, options.ransac.seed, default_sample_size, subset_starts, method);
   }
   RansacOptions ransac = options.ransac;
   if (ransac.sample_size == 0) ransac.sample_size = default_sample_size;
@@ -292,12 +282,6 @@ CalibrationReport SolveProblem(Problem problem, const CalibrationOptions& option
     ReportProgress(control, "refining", 0, 0);
     RefinementResult refined = RefineCalibration(model, phi, options.max_iterations, control);
     state = model.StateAt(refined.phi);
-    double cost = ConsensusRms(model, refined.phi);
-    for (const CalibrationState& other : problem.other_starts) {
-      const RefinementResult r = RefineCalibration(model, model.Rebase(other), options.max_iterations, control);
-      const double other_cost = ConsensusRms(model, r.phi);
-      if (other_cost < cost) cost = other_cost, refined = r, state = model.StateAt(r.phi);
-    }
     report.iterations = refined.iterations;
     for (int round = 0; options.use_ransac && refined.converged && round < kMaxReclassifications; ++round) {
       const double threshold = std::min(options.ransac.max_error, kAgreementSigmas * ConsensusRms(model, refined.phi));
@@ -433,7 +417,7 @@ CalibrationReport CalibratePointTarget(const TrackedPoints& points, const Calibr
                                               ReferenceFromProbe(points[i].tracker_from_probe, points[i].tracker_from_phantom)));
   }
   ReportProgress(control, "closed form", 0, 0);
-  const PointTargetModel start = ClosedFormStart(PointTargetEstimator(), points, options, kPointTargetSample, "point-target", &problem.inliers);
+  const PointTargetModel start = ClosedFormStart(PointTargetEstimator(), points, options, kPointTargetSample, kSubsetStarts, "point-target", &problem.inliers);
   problem.start.probe_from_image = start.probe_from_image;
   problem.start.phantom_from_reference.topRightCorner<3, 1>() = -start.target_in_reference;
   problem.detmer = [&points, &options](const std::vector<char>& inliers, const CalibrationState& from) {
@@ -473,7 +457,7 @@ CalibrationReport CalibratePointer(const TrackedPoints& points, const Calibratio
     problem.equations.push_back(e);
   }
   ReportProgress(control, "closed form", 0, 0);
-  problem.start.probe_from_image = ClosedFormStart(PointerEstimator(), points, options, kPointerSample, "pointer", &problem.inliers);
+  problem.start.probe_from_image = ClosedFormStart(PointerEstimator(), points, options, kPointerSample, kSubsetStarts, "pointer", &problem.inliers);
   return SolveProblem(std::move(problem), options, control);
 }
 
@@ -511,7 +495,7 @@ CalibrationReport CalibrateWirePhantom(const TrackedPoints& points, const Phanto
   } else {
     RequireCount(points.size(), WirePhantomEstimator::kMinNumSamples, "points", "wire-phantom");
     problem.start.probe_from_image =
-        ClosedFormStart(WirePhantomEstimator(phantom), points, options, kWireSample, "wire-phantom", &problem.inliers);
+        ClosedFormStart(WirePhantomEstimator(phantom), points, options, kWireSample, kSubsetStarts, "wire-phantom", &problem.inliers);
   }
   return SolveProblem(std::move(problem), options, control);
 }
@@ -546,10 +530,8 @@ CalibrationReport CalibratePlane(const PlaneObservations& observations, const Ca
     }
   }
   ReportProgress(control, "closed form", 0, 0);
-  std::vector<PlaneModel> further;
-  problem.start = PlaneState(
-      ClosedFormStart(PlaneEstimator(), observations, options, kPlaneSample, "plane", &problem.inliers, &further));
-  for (const PlaneModel& model : further) problem.other_starts.push_back(PlaneState(model));
+  problem.start = PlaneState(ClosedFormStart(PlaneEstimator(), observations, options, kPlaneSample, kNoSubsetStarts,
+                                             "plane", &problem.inliers));
   return SolveProblem(std::move(problem), options, control);
 }
 

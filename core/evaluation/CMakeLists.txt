@@ -21,4 +21,7 @@ target_sources(uscal_core PRIVATE
   point_views.cpp
   prager_reproduction.cpp
   prager_reproduction_text.cpp
-  evaluated_calibration.cpp)
+  evaluated_calibration.cpp
+  evaluation_run.cpp
+  evaluation_histograms.cpp
+  studio_demo_files.cpp)

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/evaluation/evaluation_histograms.h"
 #include "core/evaluation/html_text.h"
 #include "core/evaluation/svg_plot.h"
 
@@ -11,6 +12,10 @@ namespace {
 
 std::string Figure(const std::string& svg, const std::string& caption) {
   return "<figure>" + svg + "<figcaption>" + HtmlEscape(caption) + "</figcaption></figure>\n";
+}
+
+std::string HistogramFigure(const EvaluationHistogram& h) {
+  return Figure(SvgHistogram(h.histogram, h.labels, h.marker, h.marker_label), h.caption);
 }
 
 std::string Count(int64_t n) { return FormatText("%lld", static_cast<long long>(n)); }
@@ -54,10 +59,7 @@ std::string CalibrationPrecisionSection(const CalibrationPrecisionReport& r) {
               .AddRow({"calibration precision", Count(r.summary.count), Mm(r.summary.mean),
                        Mm(r.summary.max), Mm(r.summary.std_dev), Mm(r.summary.median)})
               .Render();
-  html += Figure(SvgHistogram(MakeHistogram(r.distances_mm, 20),
-                              {"|\u0394Rx| (mm)", "pairs of calibrations"},
-                              r.summary.mean, "mean"),
-                 "Distribution of the corner's displacement between pairs of calibrations.");
+  html += HistogramFigure(PrecisionHistogram(r));
   return HtmlSection("Calibration precision (seed 000, Table 4)", html);
 }
 
@@ -88,9 +90,7 @@ std::string ReconstructionPrecisionSection(const ReconstructionPrecisionReport& 
         "Correlations x-y %.2f, x-z %.2f, y-z %.2f.",
         c.rms_location_uncertainty, c.correlation_xy, c.correlation_xz, c.correlation_yz));
   }
-  html += Figure(SvgHistogram(MakeHistogram(r.distances_mm, 24),
-                              {"|\u0394Tx| (mm)", "pairs of views"}, r.summary.mean, "mean"),
-                 "Distance between the reconstructions of the same point seen from two views.");
+  html += HistogramFigure(ReconstructionPrecisionHistogram(r));
   return HtmlSection("Reconstruction precision (seed 000, Table 5; seed 002, Table 2)", html);
 }
 
@@ -111,9 +111,7 @@ std::string ReconstructionAccuracySection(const ReconstructionAccuracyReport& r)
                   Mm(p.errors.std_dev), Mm(p.errors.min), Mm(p.errors.max)});
   }
   html += pairs.Render();
-  html += Figure(SvgHistogram(MakeHistogram(r.errors_mm, 24), {"distance error (mm)", "estimates"},
-                              r.summary.mean, "mean"),
-                 "Measured minus true distance, all estimates.");
+  html += HistogramFigure(AccuracyHistogram(r));
   return HtmlSection("Reconstruction accuracy (seed 000, Table 6)", html);
 }
 
@@ -141,9 +139,7 @@ std::string ValidationSection(const ValidationReport& r, const std::string& titl
     index.push_back(r.points[i].frame >= 0 ? r.points[i].frame : static_cast<double>(i));
     uv.emplace_back(r.points[i].u, r.points[i].v);
   }
-  html += Figure(SvgHistogram(MakeHistogram(errors, 24), {"3-D error (mm)", "points"},
-                              r.error_3d.mean, "mean"),
-                 "Distribution of the 3-D errors.");
+  html += HistogramFigure(ValidationHistogram(r));
   html += Figure(SvgScatter(index, errors, {}, {"frame", "3-D error (mm)"}),
                  "3-D error of each point, by frame.");
   const auto [w, h] = MapSize(r, image_width, image_height);
@@ -163,9 +159,7 @@ std::string CalibrationDifferenceSection(const CalibrationDifferenceReport& r) {
               .AddRow({Count(r.summary.count), Mm(r.summary.median), Mm(r.summary.std_dev),
                        Mm(r.summary.mean), Mm(r.summary.min), Mm(r.summary.max)})
               .Render();
-  html += Figure(SvgHistogram(r.histogram, {"distance (mm)", "image points"}, r.summary.median,
-                              "median"),
-                 "Distances between corresponding image points mapped by two calibrations.");
+  html += HistogramFigure(DifferenceHistogram(r));
   html += Figure(SvgImageGridMap(r.mean_map, "mm"),
                  "Where in the image the calibrations disagree (mean over the pairs).");
   return HtmlSection("Calibration difference (seed 001)", html);

@@ -12,6 +12,7 @@ target_sources(uscal_core PRIVATE
   csv_table.cpp
   pose_columns.cpp
   poses_csv.cpp
+  tool_poses.cpp
   points_csv.cpp
   lines_csv.cpp
   phantom_json.cpp

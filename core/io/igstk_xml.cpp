@@ -233,15 +233,29 @@ std::optional<std::tm> ParseIgstkDate(const std::string& text) {
   return std::nullopt;
 }
 
-void WriteCalibrationXml(const ProbeFromImage& probe_from_image, double rms_mm,
-                         const std::string& description, const std::string& path) {
+namespace {
+
+PrecomputedTransform CalibrationTransform(const ProbeFromImage& probe_from_image, double rms_mm,
+                                          const std::string& description) {
   PrecomputedTransform transform;
   transform.description = description;
   transform.computation_date = IgstkDateNow();
   transform.estimation_error = rms_mm;
   transform.kind = PrecomputedTransform::kAffine;
   transform.affine = probe_from_image.Affine();
-  WritePrecomputedTransformXml(transform, path);
+  return transform;
+}
+
+}  // namespace
+
+void WriteCalibrationXml(const ProbeFromImage& probe_from_image, double rms_mm,
+                         const std::string& description, const std::string& path) {
+  WritePrecomputedTransformXml(CalibrationTransform(probe_from_image, rms_mm, description), path);
+}
+
+std::string CalibrationXmlText(const ProbeFromImage& probe_from_image, double rms_mm,
+                               const std::string& description, const std::string& path) {
+  return PrecomputedTransformXmlText(CalibrationTransform(probe_from_image, rms_mm, description), path);
 }
 
 }  // namespace uscal

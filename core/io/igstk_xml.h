@@ -45,5 +45,9 @@ std::optional<std::tm> ParseIgstkDate(const std::string& text);
 // A calibration as an affine precomputed_transform dated now.
 void WriteCalibrationXml(const ProbeFromImage& probe_from_image, double rms_mm,
                          const std::string& description, const std::string& path);
+// The same document as text, for writing it together with other files (`path` names it in
+// messages).
+std::string CalibrationXmlText(const ProbeFromImage& probe_from_image, double rms_mm,
+                               const std::string& description, const std::string& path);
 
 }  // namespace uscal

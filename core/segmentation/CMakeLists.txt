@@ -5,6 +5,7 @@ target_sources(uscal_core PRIVATE
   line_estimator.cpp
   line_detector_options.cpp
   line_detection.cpp
+  pair_line_search.cpp
   line_detector.cpp
   line_overlay.cpp
   line_detection_job.cpp

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "core/robust/ransac.h"
+#include "core/segmentation/pair_line_search.h"
 
 namespace uscal {
 
@@ -95,20 +95,16 @@ LineDetection LineDetector::Detect(const GrayImage& image) const {
     return detection;
   }
 
-  // Every pair, as the paper does: with max_trials = nC2 the RANSAC is exhaustive.
-  RansacOptions ransac_options;
-  ransac_options.max_error = options_.distance;
-  ransac_options.max_trials = static_cast<int>(edges.size() * (edges.size() - 1) / 2);
-  const LineEstimator estimator;
-  const auto ransac = Ransac<LineEstimator>(ransac_options, estimator).Estimate(edges);
-  // No model only if all edge points shared one column (the columns are distinct); a default
-  // model must never reach the acceptance test.
-  if (!ransac.success) {
+  // Every pair, as the paper does (exhaustive, stopping once a line holds every point).
+  const PairLineConsensus ransac = BestLineThroughPairs(edges, options_.distance);
+  // No line only if all edge points shared one column (the columns are distinct); a default
+  // line must never reach the acceptance test.
+  if (!ransac.found) {
     detection.reason = kReasonNoEdges;
     return detection;
   }
-  detection.consensus = ransac.num_inliers;
-  detection.m = MaximumConsensus(ransac.model);
+  detection.consensus = ransac.consensus;
+  detection.m = MaximumConsensus(ransac.line);
   std::vector<Eigen::Vector2d> consensus_set;
   for (size_t j = 0; j < edges.size(); ++j) {
     if (!ransac.inlier_mask[j]) continue;
@@ -121,7 +117,7 @@ LineDetection LineDetector::Detect(const GrayImage& image) const {
     detection.line = LineEstimator::FitLeastSquares(consensus_set).front();
   } else {
     detection.reason = kReasonLowConsensus;
-    detection.line = ransac.model;
+    detection.line = ransac.line;
   }
   const auto ends = options_.roi.LineEnds(detection.line.origin, detection.line.direction);
   if (!ends) {

@@ -3,7 +3,7 @@
 // ultrasound images", Fig. 14):
 //  1. n vertical scan lines at regular intervals across the ROI; on each, the first strong
 //     dark-to-light edge inside the ROI (ScanLineEdgeFinder, eq. 11-12);
-//  2. RANSAC over all nC2 pairs of edge points (Ransac<LineEstimator>, exhaustive);
+//  2. RANSAC over all nC2 pairs of edge points (BestLineThroughPairs, exhaustive);
 //     consensus = the points at most d above or below the line;
 //  3. acceptance: consensus >= p * m, where m is the number of scan lines whose span inside
 //     the ROI the line crosses (not always n: Fig. 14's points 1, 10 and 11); "at least a

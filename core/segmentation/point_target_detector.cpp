@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
-
 
 namespace uscal {
 namespace {
@@ -32,6 +32,20 @@ double ParabolaPeak(double a, double b, double c) {
   return curvature < 0 ? 0.5 * (a - c) / curvature : 0.0;
 }
 
+// The middle of the run of `row` around `peak` that stays at least half way between the
+// peak's value and `background`, its ends interpolated to a fraction of a pixel.
+double HalfMaximumCentre(const float* row, int width, int peak, float background) {
+  const float level = 0.5f * (row[peak] + background);
+  const auto end = [&](int step) {
+    int c = peak;
+    while (c + step >= 0 && c + step < width && row[c + step] >= level) c += step;
+    if (c + step < 0 || c + step >= width) return static_cast<double>(c);
+    // row[c] >= level > row[c + step]: where the straight line between them crosses it.
+    return c + step * static_cast<double>(row[c] - level) / (row[c] - row[c + step]);
+  };
+  return 0.5 * (end(-1) + end(+1));
+}
+
 }  // namespace
 
 bool PointTargetDetectorOptions::IsValid(std::string* why) const {
@@ -40,14 +54,34 @@ bool PointTargetDetectorOptions::IsValid(std::string* why) const {
   if (!(min_roundness >= 0 && min_roundness <= 1)) return *why = "min_roundness must be in [0, 1]", false;
   if (!(min_separation >= 1)) return *why = "min_separation must be >= 1 pixel", false;
   if (!(tail_reach >= 0)) return *why = "tail_reach must be >= 0", false;
+  if (!(edge_sigma >= 0.5 && edge_sigma <= 10)) return *why = "edge_sigma must be in [0.5, 10] pixels", false;
+  if (!(dot_edge_reach >= 1 && dot_edge_reach <= 100)) return *why = "dot_edge_reach must be in [1, 100] pixels", false;
+  if (!(cross_edge_reach >= 1 && cross_edge_reach <= 100)) return *why = "cross_edge_reach must be in [1, 100] pixels", false;
   if (max_candidates < 1) return *why = "max_candidates must be >= 1", false;
   return true;
 }
 
-PointTargetDetector::PointTargetDetector(PointTargetDetectorOptions options)
-    : options_(std::move(options)) {
+namespace {
+const PointTargetDetectorOptions& Validated(const PointTargetDetectorOptions& options) {
   std::string why;
-  if (!options_.IsValid(&why)) throw std::invalid_argument("point target options: " + why);
+  if (!options.IsValid(&why)) throw std::invalid_argument("point target options: " + why);
+  return options;
+}
+}  // namespace
+
+PointTargetDetector::PointTargetDetector(PointTargetDetectorOptions options)
+    : options_(Validated(options)),
+      // No threshold: the largest local maximum of s' in the window, the steepest rise.
+      edge_finder_(options_.edge_sigma, std::numeric_limits<float>::infinity()) {}
+
+double PointTargetDetector::LeadingEdge(const GrayImage& image, double u, int peak_row, double reach) const {
+  const int column = std::clamp(static_cast<int>(std::lround(u)), 0, image.width() - 1);
+  const int first = std::max(0, peak_row - static_cast<int>(std::ceil(reach)));
+  const int last = std::min(image.height() - 1, peak_row + 1);  // the peak itself is a candidate
+  std::vector<float> scratch;
+  const ScanLineEdge edge = edge_finder_.Find(image.row(first) + column, image.width(), last - first + 1, &scratch);
+  // A bright blob always rises above its peak; a column with no rise keeps the peak.
+  return edge.found ? first + edge.y : peak_row;
 }
 
 std::vector<PointTargetCandidate> PointTargetDetector::Detect(const GrayImage& image,
@@ -97,6 +131,11 @@ std::vector<PointTargetCandidate> PointTargetDetector::Detect(const GrayImage& i
   const auto [median, spread] = RobustLocationScale(&roi_values);
   if (!(spread > 0)) return {};  // a flat ROI: nothing stands out
 
+  // The smoothed image's typical level (water and speckle), for the half-maximum runs.
+  std::vector<float> levels(smooth.begin<float>(), smooth.end<float>());
+  std::nth_element(levels.begin(), levels.begin() + levels.size() / 2, levels.end());
+  const float background = levels[levels.size() / 2];
+
   // Local maxima over a disc of min_separation.
   const int radius = static_cast<int>(std::ceil(options_.min_separation));
   cv::Mat dilated;
@@ -133,12 +172,12 @@ std::vector<PointTargetCandidate> PointTargetDetector::Detect(const GrayImage& i
     kept.push_back(peak);
 
     PointTargetCandidate candidate;
-    candidate.u = left + peak.c +
-                  ParabolaPeak(response.at<float>(peak.r, peak.c - 1), peak.value,
-                               response.at<float>(peak.r, peak.c + 1));
-    candidate.v = top + peak.r +
-                          ParabolaPeak(response.at<float>(peak.r - 1, peak.c), peak.value,
-                                       response.at<float>(peak.r + 1, peak.c));
+    const bool cross = options_.shape == PointTargetDetectorOptions::Shape::kCross;
+    candidate.u = left + (cross ? peak.c + ParabolaPeak(response.at<float>(peak.r, peak.c - 1), peak.value,
+                                                         response.at<float>(peak.r, peak.c + 1))
+                                : HalfMaximumCentre(smooth.ptr<float>(peak.r), box.width, peak.c, background));
+    candidate.v = LeadingEdge(image, candidate.u, top + peak.r,
+                              cross ? options_.cross_edge_reach : options_.dot_edge_reach);
     candidate.score = (peak.value - median) / spread;
     candidate.confidence = candidate.score / (candidate.score + options_.min_score);
     candidates.push_back(candidate);

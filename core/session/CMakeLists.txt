@@ -1,8 +1,14 @@
 # Sources of core/session are added here with target_sources(uscal_core PRIVATE ...).
 target_sources(uscal_core PRIVATE
+  annotated_points.cpp
+  annotation_history.cpp
   batch_job_component.cpp
   calibration_scene.cpp
   calibration_session_component.cpp
+  coalesced_job.cpp
+  evaluation_component.cpp
+  frame_annotation.cpp
+  pivot_calibration_component.cpp
   machine_diagrams.cpp
   roi_shape.cpp
   session_document.cpp

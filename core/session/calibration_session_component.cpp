@@ -1,5 +1,7 @@
 #include "core/session/calibration_session_component.h"
 
+#include <cmath>
+#include <cstdio>
 #include <ctime>
 #include <utility>
 
@@ -7,6 +9,7 @@
 #include "core/io/igstk_xml.h"
 #include "core/io/itk_tfm.h"
 #include "core/io/plus_transform.h"
+#include "core/io/points_csv.h"
 #include "core/io/sequence_metafile.h"
 #include "core/segmentation/line_detector.h"
 #include "core/session/session_file.h"
@@ -68,12 +71,16 @@ const char* RequestWords(I input) {
     case I::kRequestCalibrate: return "Calibrating";
     case I::kRequestExport: return "Exporting the calibration";
     case I::kRequestImportCalibration: return "Importing a calibration";
+    case I::kRequestAnnotate: return "Annotating";
+    case I::kRequestExportPoints: return "Exporting the points";
+    case I::kRequestImportPoints: return "Importing points";
+    case I::kRequestSetStylusTip: return "Setting the stylus tip";
     default: return nullptr;  // outcomes of jobs, not requests
   }
 }
 
 // Why a state refuses requests, and what to do.
-const char* StateAdvice(S state, I input) {
+const char* StateAdvice(S state, I input, bool point_targets) {
   switch (state) {
     case S::kLoading: return "wait until the data has loaded";
     case S::kDetecting: return "wait for the line detection to finish, or cancel it";
@@ -84,6 +91,9 @@ const char* StateAdvice(S state, I input) {
   }
   if (input == I::kRequestCancel) return "nothing is running";
   if (state == S::kNoData) return "load a sequence or the simulated scan first";
+  if (state == S::kFramesLoaded && point_targets) {
+    return "annotate frames first (click the target, or Enter to accept the suggestion)";
+  }
   if (state == S::kFramesLoaded) return "detect the lines first (Detect all)";
   if (state == S::kFeaturesReady && input == I::kRequestExport) return "calibrate first";
   return "this step is not available at this point of the workflow";
@@ -142,6 +152,22 @@ CalibrationSessionComponent::Table() {
   }
   table.push_back({S::kImporting, I::kImportSucceeded, S::kCalibrated, nullptr});
   table.push_back({S::kImporting, I::kImportFailed, S::kFeaturesReady, nullptr});
+  // Clicked points are the features of point targets: the first edit makes them ready, and
+  // any edit makes a calibration stale. Exporting them changes nothing.
+  for (I edit : {I::kRequestAnnotate, I::kRequestImportPoints}) {
+    table.push_back({S::kFramesLoaded, edit, S::kFeaturesReady, nullptr});
+    table.push_back({S::kFeaturesReady, edit, S::kFeaturesReady, nullptr});
+    for (S s : kResultStates) table.push_back({s, edit, S::kFeaturesReady, clear_result});
+  }
+  for (S s : kDataStates) table.push_back({s, I::kRequestExportPoints, s, nullptr});
+  // The tip may come before the data (a pivot calibration first); a new tip makes a pointer
+  // calibration stale.
+  for (S s : {S::kNoData, S::kFramesLoaded, S::kFeaturesReady}) {
+    table.push_back({s, I::kRequestSetStylusTip, s, nullptr});
+  }
+  for (S s : kResultStates) {
+    table.push_back({s, I::kRequestSetStylusTip, S::kFeaturesReady, clear_result});
+  }
   return table;
 }
 
@@ -184,18 +210,24 @@ CalibrationSessionComponent::CalibrationSessionComponent(JobRunner* runner, uint
                 {I::kExportFailed, "ExportFailed"},
                 {I::kRequestImportCalibration, "RequestImportCalibration"},
                 {I::kImportSucceeded, "ImportSucceeded"},
-                {I::kImportFailed, "ImportFailed"}},
+                {I::kImportFailed, "ImportFailed"},
+                {I::kRequestAnnotate, "RequestAnnotate"},
+                {I::kRequestExportPoints, "RequestExportPoints"},
+                {I::kRequestImportPoints, "RequestImportPoints"},
+                {I::kRequestSetStylusTip, "RequestSetStylusTip"}},
                Table()),
       load_job_("LoadJob", runner),
       detection_job_("DetectionJob", runner),
       calibration_job_("CalibrationJob", runner),
+      suggestion_job_("SuggestionJob", runner, /*cancel_running=*/true),
+      running_job_("RunningCalibrationJob", runner, /*cancel_running=*/false),
       sample_random_(sample_seed) {
   machine_.SetTransitionObserver([this](S from, I input, S to) {
     if (events_.state_changed) events_.state_changed(from, input, to);
   });
   machine_.SetRejectionObserver([this](S state, I input) {
     if (events_.request_rejected) {
-      events_.request_rejected({state, input, RejectionAdvice(state, input)});
+      events_.request_rejected({state, input, RejectionAdvice(state, input, annotating())});
     }
   });
   const auto forward_progress = [this](const JobProgress& progress) {
@@ -204,12 +236,14 @@ CalibrationSessionComponent::CalibrationSessionComponent(JobRunner* runner, uint
   load_job_.SetProgressObserver(forward_progress);
   detection_job_.SetProgressObserver(forward_progress);
   calibration_job_.SetProgressObserver(forward_progress);
+  suggestion_job_.SetProgressObserver(forward_progress);
 }
 
-std::string CalibrationSessionComponent::RejectionAdvice(SessionState state, SessionInput input) {
+std::string CalibrationSessionComponent::RejectionAdvice(SessionState state, SessionInput input,
+                                                         bool point_targets) {
   const char* words = RequestWords(input);
   const std::string what = words != nullptr ? words : "This step";
-  return what + " is not possible now: " + StateAdvice(state, input) + ".";
+  return what + " is not possible now: " + StateAdvice(state, input, point_targets) + ".";
 }
 
 void CalibrationSessionComponent::SetAutosavePath(const std::string& path) {
@@ -325,12 +359,17 @@ void CalibrationSessionComponent::FinishLoad(const JobOutcome& outcome) {
   sequence_ = std::make_shared<const TrackedSequence>(std::move(loaded->sequence));
   truth_ = std::move(loaded->truth);
   detections_.clear();
+  ++data_generation_;
+  history_.Clear();
+  last_edited_frame_ = -1;
+  running_ = RunningCalibration();
   // A new data source starts a new document; the detector's parameters carry over.
   SessionDocument document;
   document.source = loaded->source;
   document.phantom = load_phantom_;
   document.line_detector = document_.line_detector;
   document.calibration.ransac.max_error = DefaultRansacThreshold(MethodFor(load_phantom_));
+  document.tip_in_stylus = document_.tip_in_stylus;
   if (pending_restore_) document = std::move(*pending_restore_);
   pending_restore_.reset();
   if (!document.roi || !document.roi->ToRegion().FitsInImage(sequence_->width, sequence_->height)) {
@@ -338,14 +377,22 @@ void CalibrationSessionComponent::FinishLoad(const JobOutcome& outcome) {
   }
   if (document.sample_frame >= frame_count()) document.sample_frame = 0;
   const bool has_lines = RestoredLinesFit(document);
+  if (!document.annotations.empty() && document.annotations.rbegin()->first >= frame_count()) {
+    Fail("the session's annotations refer to frame " +
+         std::to_string(document.annotations.rbegin()->first) + " but the data has " +
+         std::to_string(frame_count()) + " frames; annotate again");
+    document.annotations.clear();
+  }
+  const bool has_features = has_lines || ProgressOf(document.annotations, frame_count()).points > 0;
   // A restored session that had a calibration gets it again by calibrating the same
   // features with the same options (and seed): the same result, with its full report.
   const bool had_result = document.result.has_value();
   document_ = std::move(document);
   machine_.Process(I::kLoadSucceeded);
-  if (has_lines) machine_.Process(I::kFeaturesRestored);
-  Changed();
-  if (has_lines && had_result) RequestCalibrate();
+  if (has_features) machine_.Process(I::kFeaturesRestored);
+  StartSuggestions();
+  AnnotationsChanged();
+  if (has_features && had_result) RequestCalibrate();
 }
 
 bool CalibrationSessionComponent::RestoredLinesFit(SessionDocument& document) {
@@ -370,7 +417,9 @@ bool CalibrationSessionComponent::RequestSetPhantom(SimulatedPhantom phantom) {
   document_.phantom = phantom;
   // The RANSAC threshold follows the residual's dimension (calibration_options.h).
   document_.calibration.ransac.max_error = DefaultRansacThreshold(MethodFor(phantom));
-  Changed();
+  KeepAnnotatedFeatures();
+  if (suggested_frames_ == 0) StartSuggestions();
+  AnnotationsChanged();
   return true;
 }
 
@@ -385,6 +434,8 @@ bool CalibrationSessionComponent::RequestSetRoi(RoiShape roi) {
   }
   if (!machine_.Process(I::kRequestSetRoi)) return false;
   document_.roi = std::move(roi);
+  KeepAnnotatedFeatures();
+  StartSuggestions();  // the suggestions are searched inside the ROI
   Changed();
   return true;
 }
@@ -399,6 +450,7 @@ bool CalibrationSessionComponent::RequestSetDetectorOptions(const LineDetectorOp
   if (!machine_.Process(I::kRequestSetDetectorOptions)) return false;
   document_.line_detector = options;
   document_.line_detector.roi = RegionOfInterest();
+  KeepAnnotatedFeatures();
   Changed();
   return true;
 }
@@ -457,6 +509,11 @@ bool CalibrationSessionComponent::RequestDetectLines() {
   std::string why;
   std::optional<LineDetectorOptions> options;
   if (machine_.Accepts(I::kRequestDetectLines)) {
+    if (annotating()) {
+      return Fail(std::string("the ") + PhantomName(document_.phantom) +
+                  " phantom's targets are clicked, not detected: annotate the frames "
+                  "(Enter accepts a suggestion)");
+    }
     options = DetectorOptions(&why);
     if (!options) return Fail("line detector: " + why);
   }
@@ -570,7 +627,7 @@ bool CalibrationSessionComponent::RequestSetCalibrationOptions(const Calibration
   }
   if (!machine_.Process(I::kRequestSetCalibrationOptions)) return false;
   document_.calibration = options;
-  Changed();
+  AnnotationsChanged();
   return true;
 }
 
@@ -579,19 +636,7 @@ bool CalibrationSessionComponent::RequestCalibrate() {
   const CalibrationOptions options = EffectiveCalibrationOptions();
   if (machine_.Accepts(I::kRequestCalibrate)) {
     std::string why;
-    if (!options.IsValid(&why)) return Fail("calibration settings: " + why);
-    if (options.method != CalibrationMethod::kPlane) {
-      return Fail(std::string("the ") + PhantomName(document_.phantom) +
-                  " phantom is calibrated from points clicked by hand, which this version of "
-                  "uscal-studio cannot annotate yet; use `uscal calibrate --points` or a plane "
-                  "phantom (single-wall, cambridge)");
-    }
-    try {
-      data.planes = PlaneObservationsFromLines(*sequence_, document_.EffectiveLines(),
-                                               "the detected lines");
-    } catch (const InputError& e) {
-      return Fail(e.what());
-    }
+    if (!CalibrationInput(&data, &why)) return Fail(why);
   }
   if (!machine_.Process(I::kRequestCalibrate)) return false;
   auto report = std::make_shared<CalibrationReport>();
@@ -707,6 +752,332 @@ bool CalibrationSessionComponent::RequestImportCalibration(const std::string& pa
   machine_.Process(I::kImportSucceeded);
   Changed();
   return true;
+}
+
+// --- Point targets: annotation ------------------------------------------------------------
+
+bool CalibrationSessionComponent::IsAnnotatedPhantom(SimulatedPhantom phantom) {
+  return MethodFor(phantom) != CalibrationMethod::kPlane;
+}
+
+namespace {
+
+// The wire phantom's definition: the simulation's, or the built-in three-wire phantom.
+std::optional<PhantomDefinition> WirePhantomOf(const SessionDocument& document) {
+  if (MethodFor(document.phantom) != CalibrationMethod::kWirePhantom) return std::nullopt;
+  if (document.source.kind == DataSourceKind::kSimulated) return document.source.simulation.phantom_definition;
+  if (document.phantom == SimulatedPhantom::kThreeWire) return BuiltInThreeWirePhantom();
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::vector<std::string> CalibrationSessionComponent::WireNames() const {
+  std::vector<std::string> names;
+  if (const auto phantom = WirePhantomOf(document_)) {
+    for (const Wire& wire : phantom->wires) names.push_back(wire.name);
+  }
+  return names;
+}
+
+std::optional<PointTargetCandidate> CalibrationSessionComponent::Suggestion(int frame) const {
+  if (frame < 0 || frame >= static_cast<int>(suggestions_.size())) return std::nullopt;
+  return suggestions_[frame];
+}
+
+AnnotatedTrackedPoints CalibrationSessionComponent::AnnotatedPoints() const {
+  if (!sequence_) return {};
+  const bool pointer = MethodFor(document_.phantom) == CalibrationMethod::kPointer;
+  return TrackedPointsFromAnnotations(*sequence_, document_.annotations,
+                                      pointer ? document_.tip_in_stylus : std::nullopt);
+}
+
+bool CalibrationSessionComponent::CalibrationInput(CalibrationData* data, std::string* why) const {
+  const CalibrationOptions options = EffectiveCalibrationOptions();
+  if (!options.IsValid(why)) {
+    *why = "calibration settings: " + *why;
+    return false;
+  }
+  try {
+    if (options.method == CalibrationMethod::kPlane) {
+      data->planes = PlaneObservationsFromLines(*sequence_, document_.EffectiveLines(),
+                                                "the detected lines");
+      return true;
+    }
+    if (options.method == CalibrationMethod::kPointer && !document_.tip_in_stylus) {
+      *why = "the pointer method needs the stylus tip (in the Stylus frame): run the pivot "
+             "calibration first";
+      return false;
+    }
+    if (options.method == CalibrationMethod::kWirePhantom) {
+      const auto phantom = WirePhantomOf(document_);
+      if (!phantom) {
+        *why = "a wire phantom read from a sequence needs its definition; use the three-wire "
+               "phantom or `uscal calibrate --phantom wire --phantom-def`";
+        return false;
+      }
+      data->phantom = *phantom;
+    }
+    data->points = AnnotatedPoints().points;
+  } catch (const InputError& e) {
+    *why = e.what();
+    return false;
+  }
+  if (data->points.empty()) {
+    *why = "no annotated points yet: click the target on some frames (Enter accepts a suggestion)";
+    return false;
+  }
+  return true;
+}
+
+bool CalibrationSessionComponent::CheckFrame(int frame) {
+  if (frame >= 0 && frame < frame_count()) return true;
+  return Fail("there is no frame " + std::to_string(frame) + " (the data has " +
+              std::to_string(frame_count()) + " frames)");
+}
+
+bool CalibrationSessionComponent::CheckLabel(const std::string& label) {
+  const std::vector<std::string> wires = WireNames();
+  if (wires.empty()) {
+    if (label.empty()) return true;
+    return Fail(std::string("the ") + PhantomName(document_.phantom) +
+                " phantom has no wires to label a point with ('" + label + "')");
+  }
+  for (const std::string& wire : wires) {
+    if (wire == label) return true;
+  }
+  std::string names;
+  for (const std::string& wire : wires) names += (names.empty() ? "" : ", ") + wire;
+  return Fail(label.empty() ? "choose the wire this dot lies on (" + names + ")"
+                            : "'" + label + "' is not a wire of the phantom (" + names + ")");
+}
+
+bool CalibrationSessionComponent::Edit(int frame, const FrameAnnotation& after) {
+  if (!machine_.Process(I::kRequestAnnotate)) return false;
+  history_.Apply(&document_.annotations, frame, after);
+  last_edited_frame_ = frame;
+  AnnotationsChanged();
+  return true;
+}
+
+bool CalibrationSessionComponent::RequestAnnotate(int frame, double u, double v,
+                                                  const std::string& label) {
+  if (!machine_.Accepts(I::kRequestAnnotate)) return machine_.Process(I::kRequestAnnotate);
+  if (!CheckFrame(frame) || !CheckLabel(label)) return false;
+  // Pixel centres are at integers, so the image covers [-0.5, width - 0.5).
+  if (!std::isfinite(u) || !std::isfinite(v) || u < -0.5 || v < -0.5 ||
+      u >= sequence_->width - 0.5 || v >= sequence_->height - 0.5) {
+    return Fail("the point (" + std::to_string(u) + ", " + std::to_string(v) +
+                ") is outside the image");
+  }
+  FrameAnnotation after = document_.annotations.count(frame) ? document_.annotations.at(frame)
+                                                             : FrameAnnotation();
+  after.Place({label, u, v, false});
+  return Edit(frame, after);
+}
+
+bool CalibrationSessionComponent::RequestAcceptSuggestion(int frame) {
+  if (!machine_.Accepts(I::kRequestAnnotate)) return machine_.Process(I::kRequestAnnotate);
+  if (!CheckFrame(frame)) return false;
+  const std::optional<PointTargetCandidate> suggestion = Suggestion(frame);
+  if (!suggestion) {
+    return Fail("frame " + std::to_string(frame) +
+                (suggested_frames_ < frame_count() ? " has no suggestion yet (they are being computed)"
+                                                   : " has no suggestion: click the target or skip the frame"));
+  }
+  const std::string label = WireOfFrame(document_.wire_ranges, frame);
+  if (!CheckLabel(label)) return false;
+  FrameAnnotation after = document_.annotations.count(frame) ? document_.annotations.at(frame)
+                                                             : FrameAnnotation();
+  after.Place({label, suggestion->u, suggestion->v, true});
+  return Edit(frame, after);
+}
+
+bool CalibrationSessionComponent::RequestSkipFrame(int frame) {
+  if (!machine_.Accepts(I::kRequestAnnotate)) return machine_.Process(I::kRequestAnnotate);
+  if (!CheckFrame(frame)) return false;
+  FrameAnnotation skipped;
+  skipped.skipped = true;
+  return Edit(frame, skipped);
+}
+
+bool CalibrationSessionComponent::RequestClearFrame(int frame) {
+  if (!machine_.Accepts(I::kRequestAnnotate)) return machine_.Process(I::kRequestAnnotate);
+  if (!CheckFrame(frame)) return false;
+  return Edit(frame, FrameAnnotation());
+}
+
+bool CalibrationSessionComponent::RequestUndo() {
+  if (machine_.Accepts(I::kRequestAnnotate) && !history_.CanUndo()) return Fail("nothing to undo");
+  if (!machine_.Process(I::kRequestAnnotate)) return false;
+  last_edited_frame_ = *history_.Undo(&document_.annotations);
+  AnnotationsChanged();
+  return true;
+}
+
+bool CalibrationSessionComponent::RequestRedo() {
+  if (machine_.Accepts(I::kRequestAnnotate) && !history_.CanRedo()) return Fail("nothing to redo");
+  if (!machine_.Process(I::kRequestAnnotate)) return false;
+  last_edited_frame_ = *history_.Redo(&document_.annotations);
+  AnnotationsChanged();
+  return true;
+}
+
+bool CalibrationSessionComponent::RequestSetWire(int first_frame, const std::string& wire) {
+  if (!machine_.Accepts(I::kRequestAnnotate)) return machine_.Process(I::kRequestAnnotate);
+  if (!CheckFrame(first_frame) || !CheckLabel(wire)) return false;
+  machine_.Process(I::kRequestAnnotate);
+  document_.wire_ranges[first_frame] = wire;
+  Changed();
+  return true;
+}
+
+bool CalibrationSessionComponent::RequestExportPoints(const std::string& path) {
+  if (!machine_.Process(I::kRequestExportPoints)) return false;
+  try {
+    WritePointsCsv(AnnotatedPoints().points, path);
+  } catch (const InputError& e) {
+    return Fail(std::string("exporting the points failed: ") + e.what() +
+                " (choose another folder or name)");
+  }
+  LogInfo("CalibrationSession: points written to " + path);
+  return true;
+}
+
+bool CalibrationSessionComponent::RequestImportPoints(const std::string& path) {
+  FrameAnnotations imported;
+  if (machine_.Accepts(I::kRequestImportPoints)) {
+    try {
+      imported = AnnotationsFromTrackedPoints(ReadPointsCsv(path), *sequence_, path);
+    } catch (const InputError& e) {
+      return Fail(std::string("importing points failed: ") + e.what());
+    }
+  }
+  if (!machine_.Process(I::kRequestImportPoints)) return false;
+  // Every frame the import changes is one command, so undo walks back through them.
+  std::vector<int> frames;
+  for (const auto& entry : document_.annotations) frames.push_back(entry.first);
+  for (const auto& entry : imported) frames.push_back(entry.first);
+  for (int frame : frames) {
+    const auto it = imported.find(frame);
+    history_.Apply(&document_.annotations, frame, it != imported.end() ? it->second : FrameAnnotation());
+  }
+  last_edited_frame_ = imported.empty() ? -1 : imported.begin()->first;
+  AnnotationsChanged();
+  return true;
+}
+
+bool CalibrationSessionComponent::RequestSetStylusTip(const Eigen::Vector3d& tip_in_stylus) {
+  if (machine_.Accepts(I::kRequestSetStylusTip) && !tip_in_stylus.allFinite()) {
+    return Fail("the stylus tip must be three finite numbers (mm)");
+  }
+  if (!machine_.Process(I::kRequestSetStylusTip)) return false;
+  document_.tip_in_stylus = tip_in_stylus;
+  AnnotationsChanged();
+  return true;
+}
+
+void CalibrationSessionComponent::AnnotationsChanged() {
+  ScheduleRunningCalibration();
+  Changed();
+}
+
+void CalibrationSessionComponent::KeepAnnotatedFeatures() {
+  if (annotating() && machine_.state() == S::kFramesLoaded && Progress().points > 0) {
+    machine_.Process(I::kFeaturesRestored);
+  }
+}
+
+PointTargetDetectorOptions CalibrationSessionComponent::point_detector_options() const {
+  PointTargetDetectorOptions options = point_detector_options_;
+  if (document_.phantom == SimulatedPhantom::kCrossWire) options.shape = PointTargetDetectorOptions::Shape::kCross;
+  return options;
+}
+
+void CalibrationSessionComponent::StartSuggestions() {
+  suggestions_.assign(frame_count(), std::nullopt);
+  suggested_frames_ = 0;
+  ++suggestion_request_;
+  if (!sequence_ || !annotating() || !document_.roi) {
+    suggestion_job_.Cancel();
+    return;
+  }
+  suggestion_job_.Request([this] {
+    auto found = std::make_shared<std::vector<std::optional<PointTargetCandidate>>>();
+    const std::shared_ptr<const TrackedSequence> sequence = sequence_;
+    const RegionOfInterest roi = document_.roi->ToRegion();
+    const PointTargetDetectorOptions options = point_detector_options();
+    const uint64_t request = suggestion_request_;
+    BatchJobComponent::Work work = [found, sequence, roi, options](JobControl* control) {
+      const PointTargetDetector detector(options);
+      const int64_t total = static_cast<int64_t>(sequence->frames.size());
+      for (const TrackedFrame& frame : sequence->frames) {
+        if (Cancelled(control)) return JobOutcome::Cancelled();
+        const std::vector<PointTargetCandidate> candidates = detector.Detect(frame.image, roi);
+        found->push_back(candidates.empty() ? std::nullopt : std::optional(candidates.front()));
+        ReportProgress(control, "finding suggestions", static_cast<int64_t>(found->size()), total);
+      }
+      return JobOutcome::Succeeded();
+    };
+    // A run that finished although a newer request cancelled it searched other data or
+    // another ROI: dropped.
+    BatchJobComponent::Finish finish = [this, found, request](const JobOutcome& outcome) {
+      if (outcome.kind != JobOutcome::Kind::kSucceeded || request != suggestion_request_) return;
+      suggestions_ = std::move(*found);
+      suggested_frames_ = static_cast<int>(suggestions_.size());
+      if (events_.annotation_results_changed) events_.annotation_results_changed();
+    };
+    return std::make_pair(std::move(work), std::move(finish));
+  });
+}
+
+void CalibrationSessionComponent::ScheduleRunningCalibration() {
+  if (!sequence_ || !annotating()) return;
+  const int point_count = Progress().points;
+  if (point_count < kMinRunningCalibrationPoints) {
+    running_ = RunningCalibration();
+    running_.status = "the running calibration starts at " +
+                      std::to_string(kMinRunningCalibrationPoints) + " points (" +
+                      std::to_string(point_count) + " so far)";
+    if (events_.annotation_results_changed) events_.annotation_results_changed();
+    return;
+  }
+  running_job_.Request([this] {
+    auto data = std::make_shared<CalibrationData>();
+    auto report = std::make_shared<CalibrationReport>();
+    std::string why;
+    const bool ready = CalibrationInput(data.get(), &why);
+    const CalibrationOptions options = EffectiveCalibrationOptions();
+    const uint64_t generation = data_generation_;
+    BatchJobComponent::Work work = [ready, why, data, options, report](JobControl* control) {
+      if (!ready) return JobOutcome::Failed(why);
+      *report = Calibrate(*data, options, control);
+      return report->cancelled ? JobOutcome::Cancelled() : JobOutcome::Succeeded();
+    };
+    BatchJobComponent::Finish finish = [this, data, report, generation](const JobOutcome& outcome) {
+      // Out of date: other data, or undone below the minimum meanwhile (status already set).
+      if (generation != data_generation_ || Progress().points < kMinRunningCalibrationPoints) return;
+      running_ = RunningCalibration();
+      if (outcome.kind != JobOutcome::Kind::kSucceeded) {
+        running_.status = "no running calibration: " + outcome.message;
+      } else {
+        // One residual per observation, and here every observation is one point.
+        const TrackedPoints& points = data->points;
+        for (size_t i = 0; i < points.size() && i < report->residuals.size(); ++i) {
+          running_.residuals.push_back({points[i].frame, points[i].label, points[i].u, points[i].v,
+                                        report->residuals[i].residual_mm,
+                                        report->residuals[i].inlier});
+        }
+        char status[96];
+        std::snprintf(status, sizeof(status), "RMS %.2f mm over %d points", report->rms_mm,
+                      static_cast<int>(points.size()));
+        running_.status = status;
+        running_.report = std::move(*report);
+      }
+      if (events_.annotation_results_changed) events_.annotation_results_changed();
+    };
+    return std::make_pair(std::move(work), std::move(finish));
+  });
 }
 
 }  // namespace uscal

@@ -14,6 +14,13 @@
 //   Exported; changing the ROI or detector settings goes back to FramesLoaded, toggling a
 //   frame back to FeaturesReady (docs/state-machines/CalibrationSession.svg has them all).
 //
+// Point-target phantoms (cross-wire, three-wire and wire phantoms, pointer; issue 8) have no
+// lines to detect: their features are points clicked by hand (RequestAnnotate and its
+// siblings), which take FramesLoaded to FeaturesReady. Each click is autosaved; the
+// point-target detector's suggestions are computed for every frame in the background, and
+// once enough points exist a running calibration after each change (in the background,
+// coalesced) gives every point its residual, so a wrong click stands out.
+//
 // Every change of the session document is autosaved (when a path is set), atomically, so
 // a crash loses nothing; RequestOpenSession restores a saved session to the furthest step
 // it had reached. Driven from one thread (the owner's); observers run on it.
@@ -24,11 +31,16 @@
 #include <string>
 #include <vector>
 
+#include "core/calibration/calibrate.h"
 #include "core/calibration/calibration_report.h"
 #include "core/data/tracked_frame.h"
 #include "core/segmentation/line_detection.h"
+#include "core/segmentation/point_target_detector.h"
+#include "core/session/annotated_points.h"
+#include "core/session/annotation_history.h"
 #include "core/session/batch_job_component.h"
 #include "core/session/calibration_scene.h"
+#include "core/session/coalesced_job.h"
 #include "core/session/job_runner.h"
 #include "core/session/session_document.h"
 #include "core/simulation/simulator.h"
@@ -77,6 +89,12 @@ enum class SessionInput {
   kRequestImportCalibration,
   kImportSucceeded,
   kImportFailed,
+  // Point targets (issue 8): any change of the annotations (a click, a suggestion accepted,
+  // skip, clear, undo, redo, the wire of a frame range).
+  kRequestAnnotate,
+  kRequestExportPoints,
+  kRequestImportPoints,
+  kRequestSetStylusTip,
 };
 
 // Calibration files the session writes and reads (formats.md 1.2-1.4): IGSTK's
@@ -98,6 +116,32 @@ struct SessionEvents {
   std::function<void(const JobProgress&)> progress;
   // The document or the results changed (the UI refreshes what it shows).
   std::function<void()> document_changed;
+  // New suggestions or a new running calibration (point targets).
+  std::function<void()> annotation_results_changed;
+};
+
+// One annotated point's residual in the running calibration: where it is in the image and
+// how far (mm) it lies from where the calibration puts the target.
+struct PointResidual {
+  int frame = 0;
+  std::string label;
+  double u = 0, v = 0;
+  double residual_mm = 0;
+  bool inlier = true;
+};
+
+// The calibration recomputed after each change of the annotations, for quality on the fly.
+struct RunningCalibration {
+  // "RMS 0.62 mm over 40 points", or why there is none ("needs 10 points, has 6").
+  std::string status;
+  std::optional<CalibrationReport> report;
+  std::vector<PointResidual> residuals;  // by frame, as the points
+
+  // A residual this many times the RMS is what a wrong click looks like: the clicks' own
+  // spread sets the scale, so there is no threshold in mm to tune.
+  static constexpr double kStandsOutFactor = 3;
+  // Residuals above this stand out (0 without a calibration).
+  double stands_out_above_mm() const { return report ? kStandsOutFactor * report->rms_mm : 0; }
 };
 
 class CalibrationSessionComponent {
@@ -145,6 +189,28 @@ class CalibrationSessionComponent {
   bool RequestCalibrate();
   // Writes the calibration (atomically); a failure returns to Calibrated with an error.
   bool RequestExport(const std::string& path, CalibrationFileFormat format);
+  // --- Point targets (annotation, issue 8). Each edit is one undoable command and is
+  // autosaved. `label` is the wire's name for wire phantoms and empty otherwise; (u, v) are
+  // pixels at sub-pixel precision inside the image.
+  bool RequestAnnotate(int frame, double u, double v, const std::string& label);
+  // The detector's suggestion for `frame`, on the frame's wire. Refused (error) when the
+  // frame has no suggestion (yet).
+  bool RequestAcceptSuggestion(int frame);
+  // No target visible on `frame`.
+  bool RequestSkipFrame(int frame);
+  bool RequestClearFrame(int frame);
+  bool RequestUndo();
+  bool RequestRedo();
+  // Wire phantoms: frames from `first_frame` on (to the next range) show wire `wire`.
+  bool RequestSetWire(int first_frame, const std::string& wire);
+  // The annotated points with their poses as the points CSV (formats.md 2.1), atomically.
+  bool RequestExportPoints(const std::string& path);
+  // Replaces the annotations by a points CSV's rows (of this data: frames and poses must
+  // match the sequence); one undoable command per changed frame.
+  bool RequestImportPoints(const std::string& path);
+  // The pointer method's stylus tip (mm, Stylus frame), e.g. from a pivot calibration.
+  bool RequestSetStylusTip(const Eigen::Vector3d& tip_in_stylus);
+
   // Reads a calibration (IGSTK or PLUS XML, or ITK .tfm, told apart by name and content)
   // to view it (3-D view, parameters) against the session's data; it replaces the
   // session's calibration. A bad file is an error (back to FeaturesReady).
@@ -178,8 +244,36 @@ class CalibrationSessionComponent {
   CalibrationOptions EffectiveCalibrationOptions() const;
   const std::string& last_error() const { return last_error_; }
 
-  // Advice for a request `input` rejected in `state`, in words.
-  static std::string RejectionAdvice(SessionState state, SessionInput input);
+  // --- Point targets. ---
+  // Cross-wire, three-wire, wire, pointer and pivot: clicked, not detected.
+  static bool IsAnnotatedPhantom(SimulatedPhantom phantom);
+  bool annotating() const { return IsAnnotatedPhantom(document_.phantom); }
+  // The wires a dot may lie on (wire phantoms; empty otherwise).
+  std::vector<std::string> WireNames() const;
+  // The detector's best candidate on `frame` (nullopt: none, or not computed yet).
+  std::optional<PointTargetCandidate> Suggestion(int frame) const;
+  // Frames whose suggestion has been computed (all of them once the batch has finished).
+  int suggested_frame_count() const { return suggested_frames_; }
+  // The suggestions' detector options for the session's phantom (a cross-wire's crossing is
+  // found as a cross, every other target as a dot).
+  PointTargetDetectorOptions point_detector_options() const;
+  bool CanUndo() const { return history_.CanUndo(); }
+  bool CanRedo() const { return history_.CanRedo(); }
+  // The frame the last edit, undo or redo changed (-1 before any).
+  int last_edited_frame() const { return last_edited_frame_; }
+  AnnotationProgress Progress() const { return ProgressOf(document_.annotations, frame_count()); }
+  // What a calibration (or an export) of the annotations uses.
+  AnnotatedTrackedPoints AnnotatedPoints() const;
+  const RunningCalibration& running_calibration() const { return running_; }
+  bool running_calibration_busy() const { return running_job_.busy(); }
+  // The running calibration needs at least this many points: with fewer, the fit follows
+  // every click and a wrong one would not stand out.
+  static constexpr int kMinRunningCalibrationPoints = 10;
+
+  // Advice for a request `input` rejected in `state`, in words; `point_targets`: the
+  // session's phantom is annotated (its features are clicks, not lines).
+  static std::string RejectionAdvice(SessionState state, SessionInput input,
+                                     bool point_targets = false);
 
  private:
   using S = SessionState;
@@ -196,12 +290,27 @@ class CalibrationSessionComponent {
   void FinishDetection(const JobOutcome& outcome, std::vector<LineDetection>* detected);
   void ClearResult();
   void FinishCalibration(const JobOutcome& outcome, CalibrationReport* report);
+  // What Calibrate() needs for the session's method; false (and why) when not ready.
+  bool CalibrationInput(CalibrationData* data, std::string* why) const;
+  // Argument checks of the annotation requests; false after Fail().
+  bool CheckFrame(int frame);
+  bool CheckLabel(const std::string& label);
+  // Applies one edit as an undoable command (when the machine accepts kRequestAnnotate).
+  bool Edit(int frame, const FrameAnnotation& after);
+  void AnnotationsChanged();  // schedules the running calibration, then Changed()
+  // After a settings change sent a point-target session back to FramesLoaded: its clicks
+  // are still its features.
+  void KeepAnnotatedFeatures();
+  void StartSuggestions();
+  void ScheduleRunningCalibration();
 
   JobRunner* runner_;
   Machine machine_;
   BatchJobComponent load_job_;
   BatchJobComponent detection_job_;
   BatchJobComponent calibration_job_;
+  CoalescedJob suggestion_job_;
+  CoalescedJob running_job_;
   SessionEvents events_;
   std::string autosave_path_;
   std::mt19937_64 sample_random_;
@@ -211,6 +320,16 @@ class CalibrationSessionComponent {
   std::optional<SimulationTruth> truth_;
   std::vector<LineDetection> detections_;
   std::optional<CalibrationReport> report_;
+  AnnotationHistory history_;
+  int last_edited_frame_ = -1;
+  PointTargetDetectorOptions point_detector_options_;
+  std::vector<std::optional<PointTargetCandidate>> suggestions_;  // by frame
+  int suggested_frames_ = 0;
+  RunningCalibration running_;
+  // Counts loads: a background result computed for older data is dropped.
+  uint64_t data_generation_ = 0;
+  // Counts requests for suggestions: only the newest one's result is kept.
+  uint64_t suggestion_request_ = 0;
   // Set by RequestOpenSession: applied once its data source has loaded.
   std::optional<SessionDocument> pending_restore_;
   std::string last_error_;

@@ -11,6 +11,7 @@
 
 #include "core/calibration/calibration_options.h"
 #include "core/data/line_record.h"
+#include "core/session/frame_annotation.h"
 #include "core/segmentation/line_detector_options.h"
 #include "core/session/roi_shape.h"
 #include "core/simulation/simulation_options.h"
@@ -47,6 +48,13 @@ struct SessionDocument {
   LineRecords lines;
   // Frames the user accepted or rejected by hand, overriding the detector's verdict.
   std::map<int, bool> accepted_by_hand;
+  // Point-target phantoms (cross-wire, wire phantoms, pointer): what was clicked on each
+  // frame, and the wire of each frame range (wire phantoms).
+  FrameAnnotations annotations;
+  WireRanges wire_ranges;
+  // The pointer method's tip in the Stylus frame (mm), from a pivot calibration: with each
+  // frame's StylusToTracker it gives TipInTracker. Carried over to new data.
+  std::optional<Eigen::Vector3d> tip_in_stylus;
   // Solver, RANSAC and its seed; method, phantom name and image size are set from the
   // session when a calibration starts.
   CalibrationOptions calibration;

@@ -84,6 +84,9 @@ class Fields {
   const Json& object_;
   std::string path_;
   const std::string& file_;
+
+ public:
+  const std::string& file() const { return file_; }
 };
 
 Json SimulationToJson(const SimulationOptions& s) {
@@ -264,6 +267,31 @@ SessionCalibration ResultFromJson(const Fields& f) {
   return r;
 }
 
+Json AnnotationToJson(int frame, const FrameAnnotation& annotation) {
+  Json points = Json::array();
+  for (const AnnotatedPoint& p : annotation.points) {
+    points.push_back({{"label", p.label}, {"u", p.u}, {"v", p.v}, {"suggested", p.from_suggestion}});
+  }
+  return {{"frame", frame}, {"skipped", annotation.skipped}, {"points", points}};
+}
+
+// One entry of `annotations`: the frame, and its points or skipped.
+std::pair<int, FrameAnnotation> AnnotationFromJson(const Fields& f) {
+  const int frame = f.Integer("frame", 0, std::numeric_limits<int>::max());
+  FrameAnnotation annotation;
+  const Json& points = f.Array("points");
+  for (size_t i = 0; i < points.size(); ++i) {
+    const Fields point(points[i], f.Key("points[" + std::to_string(i) + "]"), f.file());
+    const std::string label = point.String("label");
+    if (annotation.Find(label) != nullptr) point.Fail(point.Key("label"), "a second point with label '" + label + "'");
+    annotation.Place({label, point.Number("u"), point.Number("v"), point.Boolean("suggested")});
+  }
+  // Skipped last: Place() un-skips.
+  annotation.skipped = f.Boolean("skipped");
+  if (annotation.skipped && !annotation.points.empty()) f.Fail(f.Key("skipped"), "a skipped frame has no points");
+  return {frame, annotation};
+}
+
 }  // namespace
 
 std::string SessionToJson(const SessionDocument& d) {
@@ -286,6 +314,17 @@ std::string SessionToJson(const SessionDocument& d) {
   json["accepted_by_hand"] = Json::array();
   for (const auto& [frame, accepted] : d.accepted_by_hand) {
     json["accepted_by_hand"].push_back({{"frame", frame}, {"accepted", accepted}});
+  }
+  json["annotations"] = Json::array();
+  for (const auto& [frame, annotation] : d.annotations) {
+    if (!annotation.empty()) json["annotations"].push_back(AnnotationToJson(frame, annotation));
+  }
+  json["wire_ranges"] = Json::array();
+  for (const auto& [first_frame, wire] : d.wire_ranges) {
+    json["wire_ranges"].push_back({{"first_frame", first_frame}, {"wire", wire}});
+  }
+  if (d.tip_in_stylus) {
+    json["tip_in_stylus"] = {d.tip_in_stylus->x(), d.tip_in_stylus->y(), d.tip_in_stylus->z()};
   }
   json["calibration"] = CalibrationOptionsToJson(d.calibration);
   if (d.result) json["result"] = ResultToJson(*d.result);
@@ -332,6 +371,32 @@ SessionDocument SessionFromJson(const std::string& text, const std::string& file
     const Fields entry(by_hand[i], "accepted_by_hand[" + std::to_string(i) + "]", file);
     d.accepted_by_hand[entry.Integer("frame", 0, std::numeric_limits<int>::max())] =
         entry.Boolean("accepted");
+  }
+  // Version 1 files (before annotation) have none of the next three keys.
+  if (root.Has("annotations")) {
+    const Json& annotations = root.Array("annotations");
+    for (size_t i = 0; i < annotations.size(); ++i) {
+      auto [frame, annotation] =
+          AnnotationFromJson(Fields(annotations[i], "annotations[" + std::to_string(i) + "]", file));
+      if (d.annotations.count(frame) == 1) {
+        root.Fail("annotations[" + std::to_string(i) + "].frame", "frame " + std::to_string(frame) + " twice");
+      }
+      d.annotations[frame] = std::move(annotation);
+    }
+  }
+  if (root.Has("wire_ranges")) {
+    const Json& ranges = root.Array("wire_ranges");
+    for (size_t i = 0; i < ranges.size(); ++i) {
+      const Fields range(ranges[i], "wire_ranges[" + std::to_string(i) + "]", file);
+      d.wire_ranges[range.Integer("first_frame", 0, std::numeric_limits<int>::max())] = range.String("wire");
+    }
+  }
+  if (root.Has("tip_in_stylus")) {
+    const Json& tip = root.Array("tip_in_stylus");
+    if (tip.size() != 3 || !tip[0].is_number() || !tip[1].is_number() || !tip[2].is_number()) {
+      root.Fail("tip_in_stylus", "expected [x, y, z] in mm");
+    }
+    d.tip_in_stylus = Eigen::Vector3d(tip[0].get<double>(), tip[1].get<double>(), tip[2].get<double>());
   }
   d.calibration = CalibrationOptionsFromJson(root.Object("calibration"));
   if (root.Has("result")) d.result = ResultFromJson(root.Object("result"));

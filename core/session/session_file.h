@@ -10,7 +10,8 @@
 namespace uscal {
 
 inline constexpr const char* kSessionFormat = "uscal-session";
-inline constexpr int kSessionVersion = 1;
+// Version 2 added annotations, wire_ranges and tip_in_stylus; version 1 files still open.
+inline constexpr int kSessionVersion = 2;
 
 std::string SessionToJson(const SessionDocument& document);
 // `file` names the source in error messages.

@@ -85,8 +85,9 @@ BScanRenderer::BScanRenderer(const ProbeModel& probe, const PhantomModel& phanto
     float* row = texture.ptr<float>(r);
     for (int c = 0; c < texture.cols; ++c) row[c] = static_cast<float>(std::sqrt(-2 * std::log(unit(rng))));
   }
+  // A resolution cell: the beam's lateral width by about half the pulse's rise in depth.
   cv::GaussianBlur(texture, texture, cv::Size(0, 0), echo_.lateral_psf_mm / probe.sx(),
-                   echo_.axial_psf_mm / probe.sy() + 0.5);
+                   0.5 * echo_.pulse_rise_mm / probe.sy());
   texture /= cv::mean(texture)[0];
   speckle_.assign(texture.ptr<float>(), texture.ptr<float>() + texture.total());
   compression_.resize(kTableSize);
@@ -96,44 +97,40 @@ BScanRenderer::BScanRenderer(const ProbeModel& probe, const PhantomModel& phanto
   }
 }
 
-void BScanRenderer::Deposit(float* echo, const Eigen::Vector2d& at_mm,
-                            const Eigen::Vector2d& direction, double amplitude, double length_mm,
-                            double decay_mm) const {
-  // Steps of at most a pixel, each splatted bilinearly so sub-pixel positions survive.
-  // Each step stands for the stretch [k, k + 1) steps of the pulse and is deposited at its
-  // middle: a deposit is a unit of brightness spread over a pixel's width around it, so one
-  // at the stretch's start would make the echo begin half a step before the reflector
-  // (the leading edge the line detector finds came out 0.5 px toward the probe).
-  const int w = probe_.width(), h = probe_.height();
-  const double length_px = length_mm / probe_.sy();
-  const int steps = std::max(1, static_cast<int>(std::ceil(length_px)));
-  const Eigen::Vector2d start = probe_.PixelFromPlane(at_mm);
-  const Eigen::Vector2d step = direction * (length_px / steps);
-  for (int k = 0; k < steps; ++k) {
-    const double strength = amplitude * std::exp(-k * (length_mm / steps) / decay_mm);
-    const Eigen::Vector2d p = start + (k + 0.5) * step;
-    const int u0 = static_cast<int>(std::floor(p.x())), v0 = static_cast<int>(std::floor(p.y()));
-    if (u0 < -1 || v0 < -1 || u0 >= w || v0 >= h) continue;
-    const double fu = p.x() - u0, fv = p.y() - v0;
-    const double weights[4] = {(1 - fu) * (1 - fv), fu * (1 - fv), (1 - fu) * fv, fu * fv};
-    const int us[4] = {u0, u0 + 1, u0, u0 + 1}, vs[4] = {v0, v0, v0 + 1, v0 + 1};
-    for (int j = 0; j < 4; ++j) {
-      if (us[j] < 0 || vs[j] < 0 || us[j] >= w || vs[j] >= h) continue;
-      echo[static_cast<size_t>(vs[j]) * w + us[j]] += static_cast<float>(strength * weights[j]);
-    }
-  }
+double BScanRenderer::Envelope(double distance_mm, const double (&tail)[3]) const {
+  // Causal: zero before the pulse front meets the reflector (distance 0), a linear rise,
+  // whose slope at the start makes the log-compressed edge begin at the reflector itself.
+  if (distance_mm < 0) return 0;
+  const double rise = std::min(1.0, distance_mm / echo_.pulse_rise_mm);
+  if (distance_mm < echo_.pulse_length_mm) return rise;
+  const double past = distance_mm - echo_.pulse_length_mm;
+  return past < tail[1] ? tail[0] * std::exp(-past / tail[2]) : 0.0;
 }
 
 void BScanRenderer::DepositEcho(float* echo, const Eigen::Vector2d& at_mm,
                                 const Eigen::Vector2d& direction, double amplitude,
                                 const double (&tail)[3]) const {
-  // The pulse starts at the reflector and extends away from the probe: the leading edge is
-  // the reflector's true position.
-  Deposit(echo, at_mm, direction, amplitude, echo_.pulse_length_mm,
-          std::numeric_limits<double>::infinity());
-  if (tail[0] > 0) {
-    Deposit(echo, at_mm + echo_.pulse_length_mm * direction, direction, amplitude * tail[0],
-            tail[1], tail[2]);
+  // The envelope is sampled at the centre of every pixel row the echo reaches (the beam
+  // goes down, direction.y() > 0), shared between the two columns around the path: a
+  // scanner samples the returning envelope in time, so nothing lands above the reflector
+  // (a splat spread over a pixel around each sample would put a faint pre-echo there, and
+  // log compression would lift it to half brightness).
+  const int w = probe_.width(), h = probe_.height();
+  const Eigen::Vector2d start = probe_.PixelFromPlane(at_mm);
+  const Eigen::Vector2d pixels_per_mm = probe_.PixelFromPlane(direction);
+  if (!(pixels_per_mm.y() > 1e-9)) return;
+  const double reach_mm = echo_.pulse_length_mm + (tail[0] > 0 ? tail[1] : 0.0);
+  const int first_row = std::max(0, static_cast<int>(std::ceil(start.y())));
+  const int last_row = std::min(h - 1, static_cast<int>(std::floor(start.y() + reach_mm * pixels_per_mm.y())));
+  for (int v = first_row; v <= last_row; ++v) {
+    const double distance_mm = (v - start.y()) / pixels_per_mm.y();
+    const double strength = amplitude * Envelope(distance_mm, tail);
+    const double u = start.x() + distance_mm * pixels_per_mm.x();
+    const int u0 = static_cast<int>(std::floor(u));
+    const double fu = u - u0;
+    float* row = echo + static_cast<size_t>(v) * w;
+    if (u0 >= 0 && u0 < w) row[u0] += static_cast<float>(strength * (1 - fu));
+    if (u0 + 1 >= 0 && u0 + 1 < w) row[u0 + 1] += static_cast<float>(strength * fu);
   }
 }
 
@@ -235,8 +232,11 @@ void BScanRenderer::Render(const FrameScene& scene, int frame, uint8_t* pixels) 
     DepositEcho(e, tip.head<2>(), probe_.BeamDirection(tip.head<2>()), kStylusTipEcho, kWireTail);
   }
   if (phantom_.plane_target) DrawPlane(scene.plane_from_phantom, e, &shadow_depth);
-  cv::GaussianBlur(echo, echo, cv::Size(0, 0), echo_.lateral_psf_mm / probe_.sx(),
-                   echo_.axial_psf_mm / probe_.sy());
+  // The beam's lateral profile only: the axial response is the causal envelope already
+  // drawn, and a symmetric blur in depth would start every echo before its reflector.
+  const double lateral_px = echo_.lateral_psf_mm / probe_.sx();
+  const int lateral_size = 2 * static_cast<int>(std::ceil(3 * lateral_px)) + 1;
+  cv::GaussianBlur(echo, echo, cv::Size(lateral_size, 1), lateral_px, 0);
 
   // Each frame sees its own window of the speckle texture (the probe moved).
   std::mt19937_64 rng = MakeStream(seed_, RandomStream::kFrameImage, static_cast<uint64_t>(frame));

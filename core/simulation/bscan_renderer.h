@@ -1,14 +1,16 @@
 #pragma once
 // B-mode image formation for the simulated phantoms (docs/simulation.md, "Image model").
 //
-// Echoes are drawn into an echo map in pixels, then blurred by the point spread function,
+// Echoes are drawn into an echo map in pixels, then blurred laterally by the beam's width,
 // modulated by speckle, attenuated with depth, log-compressed to 8 bits and masked to the
-// scan region. An echo starts where the pulse meets the reflector and extends away from the
-// probe by the pulse length, so after the (symmetric) blur its leading edge still marks the
-// reflector's true position, which is what the line detector of seed 000's Appendix finds.
-// Reflectors are seen through the beam's elevational thickness (a Gaussian profile): a wire
-// near the plane still echoes, weaker; a wall seen obliquely echoes first from the beam's
-// edge nearest to it (seed 000, Fig. 5).
+// scan region. An echo is causal: nothing returns before the pulse front meets the
+// reflector, then the envelope rises over the pulse's rise length and trails away from the
+// probe. It is sampled at the pixel centres, as a scanner samples its envelope-detected
+// signal, so no pre-echo is made before the reflector and a level reflector's leading edge
+// (what the line detector of seed 000's Appendix finds) is its true position. Only finite
+// beam widths move the leading edge toward the probe, as they do in a real scan: the
+// lateral width on a line tilted in the image, the elevational thickness on a wall seen
+// obliquely (seed 000, Fig. 5: the beam's edge nearest the wall echoes first).
 #include <Eigen/Core>
 #include <cstdint>
 #include <optional>
@@ -27,12 +29,14 @@ struct FrameScene {
   std::optional<Wire> stylus_shaft;
 };
 
-// Acoustic settings (defaults for a 7 MHz linear array in water, as in seed 000).
+// Acoustic settings (defaults for a 7 MHz linear array in water, as in seed 000: wavelength
+// 0.21 mm; docs/simulation.md compares them with the pixel size).
 struct EchoModelOptions {
   double beam_thickness_mm = 2.0;    // elevational FWHM of the pulse-echo beam profile
-  double pulse_length_mm = 0.6;      // the echo's extent away from the probe
-  double lateral_psf_mm = 0.18;      // Gaussian sigma of the point spread, lateral
-  double axial_psf_mm = 0.05;        // and axial
+  double pulse_length_mm = 0.6;      // the echo's extent away from the probe (3 cycles)
+  double pulse_rise_mm = 0.1;        // the envelope's rise from 0 at the reflector to full: one
+                                     // carrier period (lambda / 2 on the round-trip depth scale)
+  double lateral_psf_mm = 0.18;      // Gaussian sigma of the pulse-echo beam's lateral profile
   double attenuation_per_mm = 0.012; // what remains after time-gain compensation
   double specular_width_deg = 13;    // a wall's echo falls as exp(-(incidence/width)^2)
 };
@@ -55,13 +59,12 @@ class BScanRenderer {
                 float* echo) const;
   void DrawPlane(const Eigen::Matrix4d& plane_from_phantom, float* echo,
                  std::vector<float>* shadow_depth_mm) const;
-  // An echo starting at at_mm and running `length_mm` along `direction`, its strength
-  // falling as exp(-distance / decay_mm).
-  void Deposit(float* echo, const Eigen::Vector2d& at_mm, const Eigen::Vector2d& direction,
-               double amplitude, double length_mm, double decay_mm) const;
-  // The echo of a reflector: one pulse length at full strength, then its ring-down tail.
+  // The echo of a reflector at at_mm whose pulse runs along `direction`: the envelope
+  // rises from 0 at the reflector over the pulse's rise, holds for the pulse length, then
+  // rings down (tail: strength relative to the echo, length mm, decay constant mm).
   void DepositEcho(float* echo, const Eigen::Vector2d& at_mm, const Eigen::Vector2d& direction,
                    double amplitude, const double (&tail)[3]) const;
+  double Envelope(double distance_mm, const double (&tail)[3]) const;
 
   const ProbeModel& probe_;
   const PhantomModel& phantom_;

@@ -5,6 +5,7 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <sstream>
 
 #include "core/util/errors.h"
@@ -48,6 +49,15 @@ void WriteFileAtomically(const std::string& path, std::string_view content) {
   AtomicFileWriter writer(path);
   writer.Write(content);
   writer.Commit();
+}
+
+void WriteFilesAtomically(const std::vector<std::pair<std::string, std::string>>& files) {
+  std::vector<std::unique_ptr<AtomicFileWriter>> writers;
+  for (const auto& [path, content] : files) {
+    writers.push_back(std::make_unique<AtomicFileWriter>(path));
+    writers.back()->Write(content);
+  }
+  for (auto& writer : writers) writer->Commit();
 }
 
 std::string ReadWholeFile(const std::string& path) {

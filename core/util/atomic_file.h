@@ -4,6 +4,8 @@
 #include <cstdio>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace uscal {
 
@@ -31,6 +33,11 @@ class AtomicFileWriter {
 
 // Whole-file convenience: content written atomically to path.
 void WriteFileAtomically(const std::string& path, std::string_view content);
+
+// Several files written as one: every temporary file is opened and written before any is
+// renamed, so a folder that cannot be written (or a full disk) leaves none of them behind,
+// not the first few. Each entry is (path, content).
+void WriteFilesAtomically(const std::vector<std::pair<std::string, std::string>>& files);
 
 // Reads a whole file; throws InputError naming the file if it cannot be read.
 std::string ReadWholeFile(const std::string& path);

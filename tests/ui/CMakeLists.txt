@@ -3,9 +3,12 @@
 find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
 uscal_add_gtest(ui_tests LABELS gui SOURCES
   gui_test_main.cpp
+  annotation_kill_test.cpp
+  annotation_workflow_test.cpp
   detector_overlay_test.cpp
   invalid_request_test.cpp
   live_view_test.cpp
+  pivot_evaluation_test.cpp
   plane_workflow_test.cpp
   roi_editing_test.cpp
   scene3d_widget_test.cpp

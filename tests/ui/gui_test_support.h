@@ -1,8 +1,13 @@
 #pragma once
 // Helpers of the GUI tests: waiting for the session (its jobs run on worker threads and
-// report through the event loop) and placing the mouse on image pixels.
+// report through the event loop), placing the mouse on image pixels, running the CLI.
+#include <gtest/gtest.h>
+
 #include <QPoint>
+#include <QProcess>
+#include <QStringList>
 #include <QTest>
+#include <string>
 
 #include "core/session/calibration_session_component.h"
 #include "ui/image_view.h"
@@ -25,6 +30,16 @@ inline QPoint WidgetPoint(const ImageView* view, double u, double v) {
 template <typename Widget>
 Widget* Find(MainWindow& window, const char* name) {
   return window.findChild<Widget*>(name);
+}
+
+// Runs the uscal CLI built beside the tests; returns its stdout, fails the test on exit != 0.
+inline std::string RunUscal(const QStringList& arguments) {
+  QProcess process;
+  process.start(QString(USCAL_BINARY_DIR) + "/app/uscal", arguments);
+  EXPECT_TRUE(process.waitForFinished(300000));
+  const std::string err = process.readAllStandardError().toStdString();
+  EXPECT_EQ(process.exitCode(), 0) << "uscal " << arguments.join(' ').toStdString() << ": " << err;
+  return process.readAllStandardOutput().toStdString();
 }
 
 }  // namespace uscal::ui::testing

@@ -4,7 +4,6 @@
 // must read the GUI's file back with that matrix.
 #include <gtest/gtest.h>
 
-#include <QProcess>
 #include <QPushButton>
 
 #include "core/io/igstk_xml.h"
@@ -20,16 +19,7 @@ namespace {
 
 using testing::Find;
 using testing::WaitForState;
-
-// Runs the uscal CLI built beside this test; returns its stdout, fails the test on exit != 0.
-std::string RunUscal(const QStringList& arguments) {
-  QProcess process;
-  process.start(QString(USCAL_BINARY_DIR) + "/app/uscal", arguments);
-  EXPECT_TRUE(process.waitForFinished(300000));
-  const std::string err = process.readAllStandardError().toStdString();
-  EXPECT_EQ(process.exitCode(), 0) << "uscal " << arguments.join(' ').toStdString() << ": " << err;
-  return process.readAllStandardOutput().toStdString();
-}
+using testing::RunUscal;
 
 // The matrix lines `uscal info` prints for a calibration (after "probe_from_image").
 std::string MatrixLines(const std::string& info) {

@@ -5,6 +5,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -56,6 +57,17 @@ TEST(CalibrateCliTest, CrossWireFromPointsMatchesTheTruth) {
   char rms[32];
   std::snprintf(rms, sizeof rms, "%.3f mm", report["rms_mm"].get<double>());
   EXPECT_NE(html.find(rms), std::string::npos) << rms;
+}
+
+TEST(CalibrateCliTest, AnUnwritableHtmlPathWritesNothing) {
+  const std::string dir = testing::TempDir("CalibrateCliUnwritableHtml");
+  const SimulatedScan scan = Scan(SimulatedPhantom::kCrossWire);
+  WritePointsCsv(testing::PointsFromScan(scan, testing::kClickNoisePixels, 7), dir + "/points.csv");
+  const testing::CliRun run = testing::RunUscal(dir, "calibrate --phantom cross-wire --points " + dir + "/points.csv --width 640 --height 480"
+                                      " --out " + dir + "/cal.xml --html /nonexistent-folder/report.html");
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_NE(run.err.find("/nonexistent-folder/report.html"), std::string::npos) << run.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/cal.xml"));
 }
 
 TEST(CalibrateCliTest, CambridgeFromSequenceAndLinesMatchesTheTruth) {

@@ -9,15 +9,10 @@ namespace {
 class MethodSweepTest : public ::testing::TestWithParam<testing::MethodCase> {};
 
 TEST_P(MethodSweepTest, RecoveredWithinThePredictedPrecisionOverOneHundredSeeds) {
-  if (GetParam().phantom == SimulatedPhantom::kSingleWall) {
-    GTEST_SKIP() << "known defect, issue 4 open: on 2 of seeds 100-199 (104, 145) Levenberg-Marquardt stops "
-                    "69 and 107 mm from the truth, and 10 seeds need 31-56 iterations";
-  }
   testing::ExpectRecoveredWithinPrediction(GetParam(), 100, 100);
 }
 
 TEST_P(MethodSweepTest, RansacKeepsTheTruthOverTwentySeeds) {
-  if (GetParam().phantom == SimulatedPhantom::kSingleWall) GTEST_SKIP() << "known limitation, see calibrate_test.cpp";
   testing::ExpectRansacKeepsTheAnswer(GetParam(), 100, 20);
 }
 

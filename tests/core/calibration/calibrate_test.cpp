@@ -25,10 +25,6 @@ TEST_P(MethodTest, RecoversTheTruthWithinThePredictedPrecision) {
 }
 
 TEST_P(MethodTest, RansacKeepsTheTruthWithThirtyPercentOutliers) {
-  if (GetParam().phantom == SimulatedPhantom::kSingleWall) {
-    GTEST_SKIP() << "known limitation: on the single wall's narrow motion (19 degrees of tilt, seed 000 "
-                    "Table 2) no 20-frame hypothesis is near enough to gather its consensus";
-  }
   testing::ExpectRansacKeepsTheAnswer(GetParam(), 1, 3);
 }
 

@@ -15,7 +15,7 @@ std::vector<MethodCase> AllMethodCases() {
           {"pointer", SimulatedPhantom::kPointer, false, M::kPointer, 15, false, false},
           {"three-wire", SimulatedPhantom::kThreeWire, false, M::kWirePhantom, 15, true, false},
           {"three-wire", SimulatedPhantom::kThreeWire, true, M::kWirePhantom, 15, true, false},
-          {"single-wall", SimulatedPhantom::kSingleWall, false, M::kPlane, 30},
+          {"single-wall", SimulatedPhantom::kSingleWall, false, M::kPlane},
           {"cambridge", SimulatedPhantom::kCambridge, false, M::kPlane},
           {"cambridge", SimulatedPhantom::kCambridge, true, M::kPlane}};
 }

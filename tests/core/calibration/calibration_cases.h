@@ -13,9 +13,9 @@ struct MethodCase {
   SimulatedPhantom phantom;
   bool moving_phantom = false;
   CalibrationMethod method = CalibrationMethod::kPointTarget;
-  // Issue 4: Levenberg-Marquardt from the closed form in <= 15 iterations. The single wall
-  // is the exception seed 000 reports ("slightly ill-conditioned": its scaled condition
-  // number is 250-400 here, against < 100 for the others) and needs up to ~30.
+  // Issue 4: Levenberg-Marquardt from the closed form in <= 15 iterations, the single wall
+  // included (seed 000 finds it "slightly ill-conditioned": its scaled condition number is
+  // 250-400 here, against < 100 for the others).
   int max_iterations = 15;
   // Whether the simulator's degenerate protocols are degenerate for this method. The
   // pointer's tip moves, so translations alone determine its 8 parameters (seed 001, B.1);

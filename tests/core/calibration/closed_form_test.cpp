@@ -2,6 +2,8 @@
 // (and the phantom's pose, where the method has one) to rounding.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/calibration/detmer_solver.h"
 #include "core/calibration/pivot_estimator.h"
 #include "core/calibration/plane_estimator.h"
@@ -92,6 +94,37 @@ TEST(ClosedFormTest, PlaneYanivA1) {
   const auto minimal = PlaneEstimator().Estimate(fifteen);
   ASSERT_EQ(minimal.size(), 1u);
   ExpectTrueCalibration(minimal[0].probe_from_image, scan);
+}
+
+// Seven frames are the plane's minimal sample; the pattern search stops at 1e-5 rad, a few
+// micrometres at the corner.
+TEST(ClosedFormTest, PlaneFromSevenFrames) {
+  const SimulatedScan scan = ExactScan(SimulatedPhantom::kSingleWall);
+  const PlaneObservations planes = PlaneObservationsFromPoints(PointsFromScan(scan, 0, 1), "sim");
+  PlaneObservations seven;
+  for (size_t i = 0; seven.size() < PlaneEstimator::kMinNumSamples; i += planes.size() / 7) seven.push_back(planes[i]);
+  const auto models = PlaneEstimator().Estimate(seven);
+  ASSERT_EQ(models.size(), 1u);
+  EXPECT_LT(testing::CornerError(models[0].probe_from_image, scan), 0.1);
+}
+
+// On the single wall's narrow motion (19 degrees of tilt, seed 000 Table 2) the lift alone
+// put the normal 3 to 71 degrees and the corner 37 mm to 13 m off on these seeds; the minimum
+// over the normal finds the plane (measured: within 0.11 degrees, the corner within 6.3 mm).
+TEST(ClosedFormTest, PlaneOnTheSingleWallsNarrowMotion) {
+  for (uint64_t seed = 100; seed < 110; ++seed) {
+    SimulationSettings settings;
+    settings.phantom = SimulatedPhantom::kSingleWall;
+    settings.seed = seed;
+    const SimulatedScan scan = SimulateForCalibration(settings);
+    const PlaneObservations planes =
+        PlaneObservationsFromPoints(PointsFromScan(scan, testing::kClickNoisePixels, seed + 1000), "sim");
+    const auto models = PlaneEstimator().Estimate(planes);
+    ASSERT_EQ(models.size(), 1u);
+    const Eigen::Vector3d z = scan.truth.tracker_from_phantom.block<3, 1>(0, 2);
+    EXPECT_GT(std::abs(models[0].normal_in_reference.dot(z)), std::cos(0.5 * M_PI / 180)) << "seed " << seed;
+    EXPECT_LT(testing::CornerError(models[0].probe_from_image, scan), 20.0) << "seed " << seed;
+  }
 }
 
 TEST(ClosedFormTest, WirePhantomWithGivenPose) {

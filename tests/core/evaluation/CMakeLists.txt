@@ -11,6 +11,7 @@ uscal_add_gtest(core_evaluation_tests LABELS unit SOURCES
   calibration_residual_map_test.cpp
   simulated_views_test.cpp
   prager_reproduction_test.cpp
-  evaluate_cli_test.cpp)
+  evaluate_cli_test.cpp
+  evaluation_run_test.cpp)
 # evaluate_cli_test.cpp runs the built CLI.
 add_dependencies(core_evaluation_tests uscal)

@@ -10,6 +10,7 @@ uscal_add_gtest(core_io_tests LABELS unit SOURCES
   vtk_metaimage_check_test.cpp
   points_csv_test.cpp
   poses_csv_test.cpp
+  tool_poses_test.cpp
   lines_csv_test.cpp
   phantom_json_test.cpp
   igstk_xml_test.cpp

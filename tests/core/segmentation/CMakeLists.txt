@@ -3,6 +3,7 @@ uscal_add_gtest(core_segmentation_tests LABELS unit SOURCES
   region_of_interest_test.cpp
   scan_line_edge_finder_test.cpp
   line_estimator_test.cpp
+  pair_line_search_test.cpp
   line_detector_test.cpp
   line_detection_job_test.cpp
   line_overlay_test.cpp

@@ -57,12 +57,12 @@ TEST(PointTargetRecordingTest, NWireDotsAreProposedAndCollinearPerLayer) {
             << ", with exactly six " << with_six << ", layers with the middle dot within 3 px of the"
             << " outer dots' line " << collinear_layers << " of " << off_line.size() << ", median off-line "
             << (off_line.empty() ? 0.0 : off_line[off_line.size() / 2]) << " px\n";
-  // Measured: 97 of 97 with a proposal, 63 with exactly six, 102 of 126 layers collinear
-  // within 3 px (median 1.2 px).
+  // Measured: 97 of 97 with a proposal, 63 with exactly six, 118 of 126 layers collinear
+  // within 3 px (median 1.4 px).
   EXPECT_EQ(frames, 97);
   EXPECT_GE(with_proposal, 95);
   EXPECT_GE(with_six, 55);
-  EXPECT_GE(collinear_layers, 0.75 * off_line.size());
+  EXPECT_GE(collinear_layers, 0.88 * off_line.size());
 }
 
 }  // namespace

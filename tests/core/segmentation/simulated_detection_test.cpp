@@ -111,18 +111,22 @@ TEST(SimulatedDetectionTest, CambridgeLinesWithinOnePixelAtBothEnds) {
     ScorePlaneScan(SimulatePlane(SimulatedPhantom::kCambridge, seed, 60), detector, &score);
   }
   const auto [level, level_within] = score.WithinOnePixelUpTo(10.0);
+  const auto [up_to_20, up_to_20_within] = score.WithinOnePixelUpTo(20.0);
+  const auto [up_to_30, up_to_30_within] = score.WithinOnePixelUpTo(30.0);
   std::cout << "cambridge: frames " << score.frames << ", accepted " << score.accepted
             << ", within 1 px at both ends " << score.within_one_pixel << " ("
             << 100 * score.Fraction() << " %), mean signed offset " << Mean(score.offsets_px)
             << " px; lines tilted < 10 deg in the plane: " << level_within << " of " << level
-            << " within 1 px\n"
+            << " within 1 px; < 20 deg: " << up_to_20_within << " of " << up_to_20 << "; < 30 deg: "
+            << up_to_30_within << " of " << up_to_30 << "\n"
             << "by in-plane tilt of the true line:\n"
             << AngleBinTable(BinOffsetsByAngle(score.in_plane_deg, score.offsets_px, 10.0), 40.0 / 480);
   EXPECT_GE(score.accepted, 0.95 * score.frames);
-  // The target (98 % of all accepted frames within 1 px) is not met: the offset
-  // grows with the line's in-plane tilt (docs/line-detection.md). Nearly level lines meet it.
-  ASSERT_GE(level, 20);
-  EXPECT_GE(level_within, 0.98 * level);
+  // The target (98 % of all accepted frames within 1 px) is not met: the lateral
+  // beam width moves the leading edge of a line tilted in the image toward the probe, more
+  // with the tilt (docs/line-detection.md). Lines tilted less than 30 degrees meet it.
+  ASSERT_GE(up_to_30, 60);
+  EXPECT_GE(up_to_30_within, 0.98 * up_to_30);
 }
 
 TEST(SimulatedDetectionTest, FramesWithNoVisibleLineAreRejected) {
@@ -237,13 +241,15 @@ TEST(SimulatedDetectionTest, SingleWallBiasGrowsWithIncidenceTowardTheProbe) {
 
 // The point-target proposals of a simulated wire scan against the true target positions.
 PointTargetScore ScorePointTargets(const SimulationOptions& base, int seeds) {
-  const PointTargetDetector detector{PointTargetDetectorOptions{}};
+  PointTargetDetectorOptions options;
+  if (base.phantom == SimulatedPhantom::kCrossWire) options.shape = PointTargetDetectorOptions::Shape::kCross;
+  const PointTargetDetector detector{options};
   const RegionOfInterest roi = RegionOfInterest::Rectangle(8, 8, 624, 464);
   PointTargetScore score;
   for (int seed = 1; seed <= seeds; ++seed) {
-    SimulationOptions options = base;
-    options.seed = static_cast<uint64_t>(seed);
-    const SimulatedScan scan = Simulate(options);
+    SimulationOptions simulation = base;
+    simulation.seed = static_cast<uint64_t>(seed);
+    const SimulatedScan scan = Simulate(simulation);
     for (size_t f = 0; f < scan.sequence.frames.size(); ++f) {
       ScorePointTargetFrame(detector.Detect(scan.sequence.frames[f].image, roi),
                             scan.truth.features[f].points, PointTargetScoringOptions{}, &score);
@@ -262,11 +268,11 @@ SimulationOptions WireScan(SimulatedPhantom phantom, int frames) {
 TEST(SimulatedDetectionTest, PointTargetProposalsOnCrossWireScans) {
   const PointTargetScore score = ScorePointTargets(WireScan(SimulatedPhantom::kCrossWire, 53), 3);
   std::cout << "cross-wire: " << score.BriefReport() << "\n";
-  // Measured (docs/line-detection.md): 92.7 % hits, median 2.0 px, p95 4.9 px. A proposal
+  // Measured (docs/line-detection.md): 94.7 % hits, median 2.2 px, p95 4.7 px. A proposal
   // is a suggestion the user accepts or corrects, so a couple of pixels (0.17 mm) is as good
   // as a click; the thresholds guard that level with a little room for other seeds.
   ASSERT_GE(score.targets, 100);
-  EXPECT_GE(score.HitRate(), 0.88);
+  EXPECT_GE(score.HitRate(), 0.90);
   EXPECT_LE(score.ErrorQuantile(0.5), 2.5);
   EXPECT_LE(score.ErrorQuantile(0.95), 5.5);
 }
@@ -274,11 +280,13 @@ TEST(SimulatedDetectionTest, PointTargetProposalsOnCrossWireScans) {
 TEST(SimulatedDetectionTest, PointTargetProposalsOnThreeWireScans) {
   const PointTargetScore score = ScorePointTargets(WireScan(SimulatedPhantom::kThreeWire, 60), 3);
   std::cout << "three-wire: " << score.BriefReport() << "\n";
-  // Measured: about 47 % hits, median 3.6 px, p95 5.7 px, the proposals 2 px below the
-  // wire (the blob's centre, not its leading edge; docs/line-detection.md). Guards that level.
+  // Measured (docs/line-detection.md): three-wire 84 % hits, median 2.1 px, p95 5.0 px;
+  // N-wire 90 %, 2.2 px, 5.2 px (v is the dot's leading edge, u the middle of its streak).
+  // Guards that level with a little room.
   ASSERT_GE(score.targets, 100);
-  EXPECT_GE(score.HitRate(), 0.40);
-  EXPECT_LE(score.ErrorQuantile(0.5), 4.0);
+  EXPECT_GE(score.HitRate(), 0.78);
+  EXPECT_LE(score.ErrorQuantile(0.5), 2.6);
+  EXPECT_LE(score.ErrorQuantile(0.95), 5.5);
 }
 
 TEST(SimulatedDetectionTest, PointTargetProposalsOnNWireScans) {
@@ -286,11 +294,13 @@ TEST(SimulatedDetectionTest, PointTargetProposalsOnNWireScans) {
   options.phantom_definition = ReadPhantomDefinition(std::string(USCAL_SOURCE_DIR) + "/resources/phantoms/n-wire.json");
   const PointTargetScore score = ScorePointTargets(options, 3);
   std::cout << "n-wire: " << score.BriefReport() << "\n";
-  // Measured: about 47 % hits, median 3.6 px, p95 5.7 px, the proposals 2 px below the
-  // wire (the blob's centre, not its leading edge; docs/line-detection.md). Guards that level.
+  // Measured (docs/line-detection.md): three-wire 84 % hits, median 2.1 px, p95 5.0 px;
+  // N-wire 90 %, 2.2 px, 5.2 px (v is the dot's leading edge, u the middle of its streak).
+  // Guards that level with a little room.
   ASSERT_GE(score.targets, 100);
-  EXPECT_GE(score.HitRate(), 0.40);
-  EXPECT_LE(score.ErrorQuantile(0.5), 4.0);
+  EXPECT_GE(score.HitRate(), 0.78);
+  EXPECT_LE(score.ErrorQuantile(0.5), 2.6);
+  EXPECT_LE(score.ErrorQuantile(0.95), 5.5);
 }
 
 }  // namespace

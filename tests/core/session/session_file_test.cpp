@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <nlohmann/json.hpp>
 
 #include "core/util/atomic_file.h"
@@ -134,6 +135,65 @@ TEST(SessionFileTest, MalformedFilesNameTheKey) {
 
 TEST(SessionFileTest, UnreadableFileIsAnInputError) {
   EXPECT_THROW(ReadSessionFile("/nonexistent/session.json"), InputError);
+}
+
+SessionDocument AnnotatedDocument() {
+  SessionDocument d = FullDocument();
+  d.phantom = SimulatedPhantom::kThreeWire;
+  d.lines.clear();
+  d.accepted_by_hand.clear();
+  FrameAnnotation two_dots;
+  two_dots.Place({"x", 100.1234567890123, 200.0000000001, false});
+  two_dots.Place({"y", 0.1, 479.4, true});
+  FrameAnnotation skipped;
+  skipped.skipped = true;
+  d.annotations = {{3, two_dots}, {8, skipped}};
+  d.wire_ranges = {{0, "x"}, {30, "y"}};
+  d.tip_in_stylus = Eigen::Vector3d(0.5, -1.25, 151.0000001);
+  return d;
+}
+
+TEST(SessionFileTest, AnnotationsWireRangesAndTipRoundTripExactly) {
+  const SessionDocument d = AnnotatedDocument();
+  const SessionDocument back = SessionFromJson(SessionToJson(d), "s.json");
+  EXPECT_EQ(back.annotations, d.annotations);
+  EXPECT_EQ(back.wire_ranges, d.wire_ranges);
+  ASSERT_TRUE(back.tip_in_stylus.has_value());
+  EXPECT_EQ(*back.tip_in_stylus, *d.tip_in_stylus);
+  EXPECT_EQ(nlohmann::json::parse(SessionToJson(d))["version"], 2);
+}
+
+TEST(SessionFileTest, AVersionOneFileWithoutAnnotationsStillOpens) {
+  nlohmann::json json = nlohmann::json::parse(SessionToJson(FullDocument()));
+  json["version"] = 1;
+  json.erase("annotations");
+  json.erase("wire_ranges");
+  json.erase("tip_in_stylus");
+  const SessionDocument back = SessionFromJson(json.dump(), "old.json");
+  EXPECT_TRUE(back.annotations.empty());
+  EXPECT_TRUE(back.wire_ranges.empty());
+  EXPECT_FALSE(back.tip_in_stylus.has_value());
+  EXPECT_EQ(back.lines.size(), 2u);
+}
+
+TEST(SessionFileTest, MalformedAnnotationsNameTheKey) {
+  const auto edited = [](const std::function<void(nlohmann::json&)>& edit) {
+    nlohmann::json json = nlohmann::json::parse(SessionToJson(AnnotatedDocument()));
+    edit(json);
+    return json.dump();
+  };
+  ExpectBroken(edited([](auto& j) { j["annotations"] = 3; }), "annotations: expected an array");
+  ExpectBroken(edited([](auto& j) { j["annotations"][0]["frame"] = -1; }), "annotations[0].frame");
+  ExpectBroken(edited([](auto& j) { j["annotations"][1]["frame"] = 3; }), "annotations[1].frame: frame 3 twice");
+  ExpectBroken(edited([](auto& j) { j["annotations"][0]["points"][1]["u"] = "left"; }),
+               "annotations[0].points[1].u: expected a number");
+  ExpectBroken(edited([](auto& j) { j["annotations"][0]["points"][1]["label"] = "x"; }),
+               "annotations[0].points[1].label: a second point with label 'x'");
+  ExpectBroken(edited([](auto& j) { j["annotations"][0]["skipped"] = true; }),
+               "annotations[0].skipped: a skipped frame has no points");
+  ExpectBroken(edited([](auto& j) { j["annotations"][1].erase("points"); }), "annotations[1].points: missing");
+  ExpectBroken(edited([](auto& j) { j["wire_ranges"][1]["wire"] = 7; }), "wire_ranges[1].wire: expected a string");
+  ExpectBroken(edited([](auto& j) { j["tip_in_stylus"] = {1, 2}; }), "tip_in_stylus: expected [x, y, z]");
 }
 
 }  // namespace

@@ -62,6 +62,13 @@ const std::map<std::pair<S, I>, S>& ExpectedTable() {
     t[{S::kExporting, I::kExportFailed}] = S::kCalibrated;
     t[{S::kImporting, I::kImportSucceeded}] = S::kCalibrated;
     t[{S::kImporting, I::kImportFailed}] = S::kFeaturesReady;
+    // Point targets: clicks are features; exporting them changes nothing.
+    for (I edit : {I::kRequestAnnotate, I::kRequestImportPoints}) {
+      for (S s : data) t[{s, edit}] = S::kFeaturesReady;
+    }
+    for (S s : data) t[{s, I::kRequestExportPoints}] = s;
+    for (S s : {S::kNoData, S::kFramesLoaded, S::kFeaturesReady}) t[{s, I::kRequestSetStylusTip}] = s;
+    for (S s : {S::kCalibrated, S::kExported}) t[{s, I::kRequestSetStylusTip}] = S::kFeaturesReady;
     return t;
   }();
   return table;
@@ -74,7 +81,7 @@ const std::vector<S> kAllStates = {S::kNoData,      S::kLoading,    S::kFramesLo
 
 std::vector<I> AllInputs() {
   std::vector<I> inputs;
-  for (int i = 0; i <= static_cast<int>(I::kImportFailed); ++i) inputs.push_back(static_cast<I>(i));
+  for (int i = 0; i <= static_cast<int>(I::kRequestSetStylusTip); ++i) inputs.push_back(static_cast<I>(i));
   return inputs;
 }
 
@@ -94,7 +101,7 @@ SimulationOptions SmallScan(ScanProtocol protocol = ScanProtocol::kPaper) {
 // Files every test may use: a sequence, a saved session with lines, a calibration XML and
 // a broken one.
 struct Files {
-  std::string dir, sequence, session_with_lines, calibration, broken;
+  std::string dir, sequence, session_with_lines, calibration, broken, points;
 };
 
 const Files& SharedFiles() {
@@ -105,9 +112,14 @@ const Files& SharedFiles() {
     f.session_with_lines = f.dir + "/lines_session.json";
     f.calibration = f.dir + "/calibration.xml";
     f.broken = f.dir + "/broken.xml";
+    f.points = f.dir + "/points.csv";
     InlineJobRunner runner;
     CalibrationSessionComponent session(&runner);
     session.RequestLoadSimulated(SmallScan());
+    // A point of this scan's frame 2 with its pose, as a points CSV of this data.
+    session.RequestAnnotate(2, 100.25, 80.5, "");
+    session.RequestExportPoints(f.points);
+    session.RequestClearFrame(2);
     WriteSequenceMetafile(*session.sequence(), f.sequence);
     session.RequestDetectLines();
     session.SetAutosavePath(f.session_with_lines);  // saved now: FeaturesReady, no result
@@ -192,6 +204,10 @@ class SessionDriver {
       case I::kRequestExport:
         return session_.RequestExport(f.dir + "/exported.xml", CalibrationFileFormat::kIgstkXml);
       case I::kRequestImportCalibration: return session_.RequestImportCalibration(f.calibration);
+      case I::kRequestAnnotate: return session_.RequestAnnotate(1, 160.5, 120.25, "");
+      case I::kRequestExportPoints: return session_.RequestExportPoints(f.dir + "/exported_points.csv");
+      case I::kRequestImportPoints: return session_.RequestImportPoints(f.points);
+      case I::kRequestSetStylusTip: return session_.RequestSetStylusTip({0, 0, 150});
       default: ADD_FAILURE() << "not a request"; return false;
     }
   }

@@ -1,0 +1,245 @@
+// Annotating point targets in the calibration session (issue 8), driven through the
+// component's requests on simulated cross-wire, three-wire and pointer scans with their
+// truth: suggestions for every frame, clicks with seeded noise, skip, undo/redo, the running
+// calibration and its residuals, calibration, the points CSV, and the autosaved session.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <random>
+
+#include "core/calibration/calibrate.h"
+#include "core/io/points_csv.h"
+#include "core/session/calibration_session_component.h"
+#include "core/session/session_file.h"
+#include "core/simulation/demo_scans.h"
+#include "tests/core/session/stepped_job_runner.h"
+#include "tests/test_support.h"
+
+namespace uscal {
+namespace {
+
+// Clicks every frame that shows the target at its true position plus seeded noise (px).
+void ClickTheTruth(CalibrationSessionComponent& session, uint64_t seed, double noise_px,
+                   int max_frames = 1 << 30) {
+  std::mt19937_64 random(seed);
+  std::normal_distribution<double> noise(0, noise_px);
+  int clicked = 0;
+  for (const FeatureTruth& truth : session.truth()->features) {
+    if (clicked >= max_frames) break;
+    if (truth.points.empty()) continue;
+    const std::string label = truth.labels.empty() ? "" : truth.labels[0];
+    ASSERT_TRUE(session.RequestAnnotate(truth.frame, truth.points[0].x() + noise(random),
+                                        truth.points[0].y() + noise(random), label))
+        << session.last_error();
+    ++clicked;
+  }
+}
+
+TEST(AnnotationSessionTest, EveryFrameGetsTheDetectorsBestCandidateInTheRoi) {
+  InlineJobRunner runner;
+  CalibrationSessionComponent session(&runner);
+  ASSERT_TRUE(session.RequestLoadSimulated(DemoOptions(SimulatedPhantom::kCrossWire)));
+  ASSERT_TRUE(session.annotating());
+  EXPECT_EQ(session.suggested_frame_count(), session.frame_count());
+  const PointTargetDetector detector(session.point_detector_options());
+  int suggested = 0;
+  for (int frame = 0; frame < session.frame_count(); ++frame) {
+    const auto candidates = detector.Detect(session.sequence()->frames[frame].image,
+                                            session.document().roi->ToRegion());
+    const auto suggestion = session.Suggestion(frame);
+    ASSERT_EQ(suggestion.has_value(), !candidates.empty()) << frame;
+    if (!suggestion) continue;
+    ++suggested;
+    EXPECT_EQ(suggestion->u, candidates.front().u);
+    EXPECT_EQ(suggestion->v, candidates.front().v);
+  }
+  EXPECT_GT(suggested, session.frame_count() / 2);
+  // A smaller ROI searches again, inside it.
+  ASSERT_TRUE(session.RequestSetRoi(RoiShape::Rectangle(0, 0, 40, 40)));
+  EXPECT_EQ(session.suggested_frame_count(), session.frame_count());
+  for (int frame = 0; frame < session.frame_count(); ++frame) {
+    if (const auto suggestion = session.Suggestion(frame)) {
+      EXPECT_LE(suggestion->u, 40);
+      EXPECT_LE(suggestion->v, 40);
+    }
+  }
+}
+
+TEST(AnnotationSessionTest, ClicksUndoRedoSkipAndTheRunningCalibration) {
+  InlineJobRunner runner;
+  CalibrationSessionComponent session(&runner);
+  int results = 0;
+  SessionEvents events;
+  events.annotation_results_changed = [&] { ++results; };
+  session.SetEvents(events);
+  ASSERT_TRUE(session.RequestLoadSimulated(DemoOptions(SimulatedPhantom::kCrossWire)));
+  EXPECT_EQ(session.state(), SessionState::kFramesLoaded);
+  EXPECT_FALSE(session.RequestDetectLines());  // clicked, not detected
+  EXPECT_NE(session.last_error().find("clicked, not detected"), std::string::npos);
+
+  ClickTheTruth(session, 1, 0.5, 5);
+  EXPECT_EQ(session.state(), SessionState::kFeaturesReady);
+  EXPECT_EQ(session.Progress().points, 5);
+  EXPECT_FALSE(session.running_calibration().report.has_value());
+  EXPECT_NE(session.running_calibration().status.find("starts at 10 points"), std::string::npos);
+
+  ClickTheTruth(session, 1, 0.5);
+  const int points = session.Progress().points;
+  ASSERT_GE(points, 30);
+  ASSERT_TRUE(session.running_calibration().report.has_value()) << session.running_calibration().status;
+  EXPECT_EQ(static_cast<int>(session.running_calibration().residuals.size()), points);
+  EXPECT_LT(session.running_calibration().report->rms_mm, 1.5);
+  EXPECT_GT(results, 0);
+
+  // A wrong click (60 px, 5 mm, off) has the largest residual.
+  const int wrong = session.running_calibration().residuals[7].frame;
+  const AnnotatedPoint before = *session.document().annotations.at(wrong).Find("");
+  ASSERT_TRUE(session.RequestAnnotate(wrong, before.u + 60, before.v - 3, ""));
+  const auto& residuals = session.running_calibration().residuals;
+  const auto worst = std::max_element(residuals.begin(), residuals.end(), [](const auto& a, const auto& b) {
+    return a.residual_mm < b.residual_mm;
+  });
+  EXPECT_EQ(worst->frame, wrong);
+  EXPECT_EQ(worst->u, before.u + 60);
+
+  // Undo puts the click back exactly; redo the wrong one again; undo again.
+  ASSERT_TRUE(session.RequestUndo());
+  EXPECT_EQ(session.last_edited_frame(), wrong);
+  EXPECT_EQ(session.document().annotations.at(wrong).Find("")->u, before.u);
+  ASSERT_TRUE(session.RequestRedo());
+  EXPECT_EQ(session.document().annotations.at(wrong).Find("")->u, before.u + 60);
+  ASSERT_TRUE(session.RequestUndo());
+  EXPECT_TRUE(session.CanRedo());
+
+  // Skip and clear.
+  ASSERT_TRUE(session.RequestSkipFrame(wrong));
+  EXPECT_EQ(StatusOf(session.document().annotations, wrong), FrameStatus::kSkipped);
+  EXPECT_EQ(session.Progress().points, points - 1);
+  ASSERT_TRUE(session.RequestClearFrame(wrong));
+  EXPECT_EQ(StatusOf(session.document().annotations, wrong), FrameStatus::kLeft);
+
+  // Bad arguments are errors that change nothing.
+  const FrameAnnotations kept = session.document().annotations;
+  EXPECT_FALSE(session.RequestAnnotate(999, 10, 10, ""));
+  EXPECT_FALSE(session.RequestAnnotate(0, -3, 10, ""));
+  EXPECT_FALSE(session.RequestAnnotate(0, 10, 10, "x"));  // a cross-wire has no wires
+  EXPECT_EQ(session.document().annotations, kept);
+}
+
+TEST(AnnotationSessionTest, CalibrationEqualsTheEngineOnTheExportedPointsAndReopens) {
+  const std::string dir = testing::TempDir("annotation_session");
+  InlineJobRunner runner;
+  CalibrationSessionComponent session(&runner);
+  session.SetAutosavePath(dir + "/session.json");
+  ASSERT_TRUE(session.RequestLoadSimulated(DemoOptions(SimulatedPhantom::kCrossWire)));
+  ClickTheTruth(session, 2, 0.5);
+  int accepted = 0;
+  for (int frame = 0; frame < session.frame_count(); ++frame) {
+    if (StatusOf(session.document().annotations, frame) != FrameStatus::kLeft) continue;
+    if (session.Suggestion(frame) && session.RequestAcceptSuggestion(frame)) ++accepted;
+  }
+  ASSERT_TRUE(session.RequestCalibrate());
+  ASSERT_EQ(session.state(), SessionState::kCalibrated) << session.last_error();
+  ASSERT_TRUE(session.RequestExportPoints(dir + "/points.csv"));
+
+  // The engine on the CSV: the same matrix.
+  CalibrationOptions options = session.EffectiveCalibrationOptions();
+  CalibrationData data;
+  data.points = ReadPointsCsv(dir + "/points.csv");
+  EXPECT_EQ(data.points.size(), static_cast<size_t>(session.Progress().points));
+  const CalibrationReport engine = Calibrate(data, options);
+  EXPECT_MATRIX_NEAR(session.report()->probe_from_image.Matrix4(), engine.probe_from_image.Matrix4(), 1e-9);
+  std::printf("clicked + %d suggestions: RMS %.3f mm, corner precision %.3f mm\n", accepted,
+              session.report()->rms_mm, session.report()->corner_precision_mm);
+
+  // Every click was autosaved; reopening restores them, the state and the calibration.
+  const SessionDocument saved = ReadSessionFile(dir + "/session.json");
+  EXPECT_EQ(saved.annotations, session.document().annotations);
+  CalibrationSessionComponent reopened(&runner);
+  ASSERT_TRUE(reopened.RequestOpenSession(dir + "/session.json"));
+  EXPECT_EQ(reopened.state(), SessionState::kCalibrated) << reopened.last_error();
+  EXPECT_EQ(reopened.document().annotations, session.document().annotations);
+  EXPECT_MATRIX_NEAR(reopened.report()->probe_from_image.Matrix4(), session.report()->probe_from_image.Matrix4(), 1e-9);
+
+  // Import into a fresh session of the same data: the same annotations, undoable.
+  CalibrationSessionComponent imported(&runner);
+  ASSERT_TRUE(imported.RequestLoadSimulated(DemoOptions(SimulatedPhantom::kCrossWire)));
+  ASSERT_TRUE(imported.RequestImportPoints(dir + "/points.csv")) << imported.last_error();
+  ASSERT_EQ(imported.document().annotations.size(), static_cast<size_t>(session.Progress().annotated));
+  for (const auto& [frame, annotation] : imported.document().annotations) {
+    EXPECT_EQ(annotation.points[0].u, session.document().annotations.at(frame).points[0].u);
+    EXPECT_EQ(annotation.points[0].v, session.document().annotations.at(frame).points[0].v);
+  }
+  ASSERT_TRUE(imported.RequestUndo());
+  EXPECT_EQ(imported.document().annotations.size(), static_cast<size_t>(session.Progress().annotated) - 1);
+  // Points of other data are refused in one line.
+  CalibrationSessionComponent other(&runner);
+  SimulationOptions other_scan = DemoOptions(SimulatedPhantom::kCrossWire);
+  other_scan.seed = 9;
+  ASSERT_TRUE(other.RequestLoadSimulated(other_scan));
+  EXPECT_FALSE(other.RequestImportPoints(dir + "/points.csv"));
+  EXPECT_NE(other.last_error().find("belong to other data"), std::string::npos) << other.last_error();
+}
+
+TEST(AnnotationSessionTest, ThreeWireDotsTakeTheWireOfTheirFrameRange) {
+  InlineJobRunner runner;
+  CalibrationSessionComponent session(&runner);
+  ASSERT_TRUE(session.RequestLoadSimulated(DemoOptions(SimulatedPhantom::kThreeWire)));
+  EXPECT_EQ(session.WireNames(), (std::vector<std::string>{"x", "y", "z"}));
+  EXPECT_FALSE(session.RequestAnnotate(0, 10, 10, ""));  // which wire?
+  EXPECT_FALSE(session.RequestAnnotate(0, 10, 10, "w"));
+  ASSERT_TRUE(session.RequestSetWire(0, "x"));
+  ASSERT_TRUE(session.RequestSetWire(30, "y"));
+  EXPECT_EQ(WireOfFrame(session.document().wire_ranges, 29), "x");
+  EXPECT_EQ(WireOfFrame(session.document().wire_ranges, 31), "y");
+  for (int frame : {5, 35}) {
+    if (!session.Suggestion(frame)) continue;
+    ASSERT_TRUE(session.RequestAcceptSuggestion(frame));
+    EXPECT_EQ(session.document().annotations.at(frame).points[0].label, frame < 30 ? "x" : "y");
+    EXPECT_TRUE(session.document().annotations.at(frame).points[0].from_suggestion);
+  }
+  ClickTheTruth(session, 3, 0.5);
+  ASSERT_TRUE(session.RequestCalibrate());
+  EXPECT_EQ(session.state(), SessionState::kCalibrated) << session.last_error();
+}
+
+TEST(AnnotationSessionTest, ThePointerNeedsTheStylusTipWhichCarriesOverToNewData) {
+  InlineJobRunner runner;
+  CalibrationSessionComponent session(&runner);
+  ASSERT_TRUE(session.RequestSetStylusTip(Eigen::Vector3d(1, 2, 3)));  // before any data
+  ASSERT_TRUE(session.RequestLoadSimulated(DemoOptions(SimulatedPhantom::kPointer)));
+  EXPECT_EQ(*session.document().tip_in_stylus, Eigen::Vector3d(1, 2, 3));
+  EXPECT_FALSE(session.RequestSetStylusTip(Eigen::Vector3d(0, std::nan(""), 0)));
+  ClickTheTruth(session, 4, 0.5);
+  const Eigen::Vector3d tip = session.truth()->tip_in_stylus;
+  ASSERT_TRUE(session.RequestSetStylusTip(tip));
+  const AnnotatedTrackedPoints points = session.AnnotatedPoints();
+  ASSERT_FALSE(points.points.empty());
+  EXPECT_TRUE(points.points[0].tip_in_tracker.has_value());
+  ASSERT_TRUE(session.RequestCalibrate());
+  ASSERT_EQ(session.state(), SessionState::kCalibrated) << session.last_error();
+  EXPECT_LT(session.report()->rms_mm, 3.0);
+}
+
+TEST(AnnotationSessionTest, TheRunningCalibrationIsCoalescedAndOffTheOwnersThread) {
+  testing::SteppedJobRunner runner;
+  CalibrationSessionComponent session(&runner);
+  ASSERT_TRUE(session.RequestLoadSimulated(DemoOptions(SimulatedPhantom::kCrossWire)));
+  runner.Finish();  // the load, then the suggestions
+  runner.Finish();
+  ASSERT_EQ(session.suggested_frame_count(), session.frame_count());
+  ClickTheTruth(session, 5, 0.5);  // many clicks while the first run waits in the queue
+  EXPECT_TRUE(session.running_calibration_busy());
+  EXPECT_FALSE(session.running_calibration().report.has_value());
+  runner.Finish();  // the first run, which starts the one waiting run (the newest clicks)
+  EXPECT_TRUE(session.running_calibration_busy());
+  runner.Finish();
+  EXPECT_FALSE(session.running_calibration_busy());
+  ASSERT_TRUE(session.running_calibration().report.has_value());
+  EXPECT_EQ(static_cast<int>(session.running_calibration().residuals.size()), session.Progress().points);
+  EXPECT_TRUE(runner.idle());
+}
+
+}  // namespace
+}  // namespace uscal

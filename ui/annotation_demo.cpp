@@ -1,0 +1,181 @@
+#include "ui/annotation_demo.h"
+
+#include <QApplication>
+#include <QMouseEvent>
+#include <QTimer>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numeric>
+
+#include "core/simulation/demo_scans.h"
+#include "ui/annotation_workspace.h"
+#include "ui/residual_list_widget.h"
+
+namespace uscal::ui {
+
+namespace {
+
+// The truth's target on `frame`, if the frame shows it.
+std::optional<Eigen::Vector2d> TrueTarget(const CalibrationSessionComponent& session, int frame) {
+  const FeatureTruth& truth = session.truth()->features[frame];
+  if (truth.points.empty()) return std::nullopt;
+  return truth.points[0];
+}
+
+}  // namespace
+
+AnnotationDemo::AnnotationDemo(MainWindow* window, Goal goal, QObject* parent)
+    : QObject(parent), window_(window), goal_(goal) {
+  connect(window_->controller(), &SessionController::annotationResultsChanged, this, &AnnotationDemo::OnResults);
+  connect(window_->controller(), &SessionController::errorOccurred, this,
+          [this](const QString& message) { Finish(false, message); });
+}
+
+void AnnotationDemo::Start() {
+  SimulationOptions options = DemoOptions(SimulatedPhantom::kCrossWire);
+  if (goal_ == Goal::kWalkthrough) options.frames = kWalkthroughFrames;
+  window_->controller()->session().RequestLoadSimulated(options);
+}
+
+void AnnotationDemo::OnResults() {
+  const CalibrationSessionComponent& session = window_->controller()->session();
+  if (annotating_ || session.frame_count() == 0 || session.suggested_frame_count() < session.frame_count()) return;
+  annotating_ = true;
+  window_->annotation_workspace()->SetCurrentFrame(0);
+  if (goal_ == Goal::kWalkthrough) {
+    // How good the suggestions are, whatever the simulated user does with them.
+    std::vector<double> errors;
+    for (int frame = 0; frame < session.frame_count(); ++frame) {
+      const auto target = TrueTarget(session, frame);
+      const auto suggestion = session.Suggestion(frame);
+      if (target && suggestion) errors.push_back(std::hypot(suggestion->u - target->x(), suggestion->v - target->y()));
+    }
+    std::sort(errors.begin(), errors.end());
+    std::printf("walkthrough_suggestions_on_targets: %zu frames\n", errors.size());
+    std::printf("walkthrough_suggestion_error_median: %.3f px\n", errors.empty() ? 0.0 : errors[errors.size() / 2]);
+    std::printf("walkthrough_acceptable_error: %.1f px\n", kAcceptablePx);
+    clock_.start();
+    QTimer::singleShot(0, this, &AnnotationDemo::WalkthroughStep);
+  } else {
+    QTimer::singleShot(0, this, &AnnotationDemo::AnnotateByHand);
+  }
+}
+
+void AnnotationDemo::PressKey(int key) {
+  QKeyEvent press(QEvent::KeyPress, key, Qt::NoModifier);
+  QKeyEvent release(QEvent::KeyRelease, key, Qt::NoModifier);
+  QApplication::sendEvent(window_->annotation_workspace()->view(), &press);
+  QApplication::sendEvent(window_->annotation_workspace()->view(), &release);
+  ++keys_;
+}
+
+void AnnotationDemo::ClickImagePoint(double u, double v) {
+  AnnotationView* view = window_->annotation_workspace()->view();
+  const QPointF at = view->ImageToWidget().map(QPointF(u, v));
+  QMouseEvent press(QEvent::MouseButtonPress, at, view->mapToGlobal(at), Qt::LeftButton, Qt::LeftButton,
+                    Qt::NoModifier);
+  QApplication::sendEvent(view, &press);
+}
+
+void AnnotationDemo::AnnotateByHand() {
+  CalibrationSessionComponent& session = window_->controller()->session();
+  AnnotationWorkspace* workspace = window_->annotation_workspace();
+  std::normal_distribution<double> noise(0, 0.5);
+  const int count = session.frame_count();
+  int wrong_frame = -1;
+  for (int frame = 0; frame < count; ++frame) {
+    workspace->SetCurrentFrame(frame);
+    const auto target = TrueTarget(session, frame);
+    if (!target || frame % 11 == 10) {
+      PressKey(Qt::Key_S);  // nothing to click (and a few left for later)
+      continue;
+    }
+    if (frame % 4 == 1 && session.Suggestion(frame)) {
+      PressKey(Qt::Key_Return);
+      continue;
+    }
+    // One slip of the hand, 40 px off, for the residual view to find.
+    const double slip = frame == count / 2 ? 40 : 0;
+    if (slip > 0) wrong_frame = frame;
+    ClickImagePoint(target->x() + noise(random_) + slip, target->y() + noise(random_));
+  }
+  // The last frames stay to do, so the picture shows all three states.
+  for (int frame = count - 4; frame < count; ++frame) session.RequestClearFrame(frame);
+  // The annotate picture: a clicked frame (its cross beside the suggestion's ring).
+  int clicked = count / 3;
+  while (clicked < count - 1 && (StatusOf(session.document().annotations, clicked) != FrameStatus::kAnnotated ||
+                                 session.document().annotations.at(clicked).points[0].from_suggestion)) {
+    ++clicked;
+  }
+  const int shown = goal_ == Goal::kAnnotate ? clicked : wrong_frame;
+  workspace->SetCurrentFrame(shown);
+  if (goal_ == Goal::kAnnotate) {
+    if (const auto target = TrueTarget(session, shown)) {
+      workspace->view()->ShowMagnifierAt(target->x() + 6, target->y() - 4);
+    }
+    window_->ShowTab("Residuals");
+  }
+  // Wait for the running calibration of the last click, then picture it.
+  connect(window_->controller(), &SessionController::annotationResultsChanged, this, [this, shown] {
+    const CalibrationSessionComponent& s = window_->controller()->session();
+    if (s.running_calibration_busy() || !s.running_calibration().report) return;
+    if (goal_ == Goal::kResiduals) {
+      window_->ShowTab("Residuals");
+      window_->residual_list()->table()->sortByColumn(2, Qt::DescendingOrder);
+      window_->residual_list()->table()->selectRow(0);
+    }
+    Finish(true, QString("annotated: %1; %2; frame %3 shown")
+                     .arg(QString::fromStdString(s.Progress().Text()),
+                          QString::fromStdString(s.running_calibration().status))
+                     .arg(shown));
+  });
+}
+
+void AnnotationDemo::WalkthroughStep() {
+  CalibrationSessionComponent& session = window_->controller()->session();
+  AnnotationWorkspace* workspace = window_->annotation_workspace();
+  const int frame = workspace->current_frame();
+  if (session.Progress().left == 0) {
+    const double elapsed_s = clock_.nsecsElapsed() * 1e-9;
+    std::sort(accepted_errors_px_.begin(), accepted_errors_px_.end());
+    const double mean = accepted_errors_px_.empty() ? 0
+                            : std::accumulate(accepted_errors_px_.begin(), accepted_errors_px_.end(), 0.0) /
+                                  accepted_errors_px_.size();
+    const double max = accepted_errors_px_.empty() ? 0 : accepted_errors_px_.back();
+    const AnnotationProgress progress = session.Progress();
+    std::printf("walkthrough_frames: %d frames\n", session.frame_count());
+    std::printf("walkthrough_key_presses: %d keys\n", keys_);
+    std::printf("walkthrough_suggestions_accepted: %d frames\n", progress.annotated);
+    std::printf("walkthrough_frames_skipped: %d frames\n", progress.skipped);
+    std::printf("walkthrough_accepted_error_mean: %.3f px\n", mean);
+    std::printf("walkthrough_accepted_error_max: %.3f px\n", max);
+    std::printf("walkthrough_wall_time: %.3f s\n", elapsed_s);
+    std::printf("walkthrough_human_estimate_at_1_key_per_s: %d s\n", keys_);
+    std::fflush(stdout);
+    return Finish(true, QString("walkthrough: %1 keys, %2 suggestions accepted, %3 s")
+                            .arg(keys_).arg(progress.annotated).arg(elapsed_s, 0, 'f', 2));
+  }
+  // The simulated user looks at the ring: on the cross, Enter; otherwise S.
+  const auto target = TrueTarget(session, frame);
+  const auto suggestion = session.Suggestion(frame);
+  const double error = target && suggestion ? std::hypot(suggestion->u - target->x(), suggestion->v - target->y())
+                                            : std::numeric_limits<double>::infinity();
+  if (error <= kAcceptablePx) {
+    accepted_errors_px_.push_back(error);
+    PressKey(Qt::Key_Return);
+  } else {
+    PressKey(Qt::Key_S);
+  }
+  QTimer::singleShot(0, this, &AnnotationDemo::WalkthroughStep);
+}
+
+void AnnotationDemo::Finish(bool ok, const QString& message) {
+  if (done_) return;
+  done_ = true;
+  // Let the window lay out and paint before anyone looks at it.
+  QTimer::singleShot(500, this, [this, ok, message] { emit finished(ok, message); });
+}
+
+}  // namespace uscal::ui

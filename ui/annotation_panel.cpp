@@ -1,0 +1,135 @@
+#include "ui/annotation_panel.h"
+
+#include <QFileDialog>
+#include <QGridLayout>
+#include <QHBoxLayout>
+#include <QVBoxLayout>
+
+namespace uscal::ui {
+
+AnnotationPanel::AnnotationPanel(SessionController* controller, AnnotationWorkspace* workspace,
+                                 QWidget* parent)
+    : QWidget(parent), controller_(controller), workspace_(workspace) {
+  progress_ = new QLabel(this);
+  progress_->setObjectName("annotationProgress");
+  progress_->setStyleSheet("QLabel { font-weight: bold; }");
+  suggestions_ = new QLabel(this);
+  suggestions_->setObjectName("suggestionStatus");
+  wire_label_ = new QLabel("wire from this frame on", this);
+  wire_ = new QComboBox(this);
+  wire_->setObjectName("annotationWire");
+  wire_->setToolTip("The wire the dots of this and the following frames lie on (three-wire: the "
+                    "wire scanned in this range of frames)");
+  auto* grid = new QGridLayout;
+  const auto add = [&](int row, int column, QPushButton* button) { grid->addWidget(button, row, column); };
+  add(0, 0, CommandButton("Previous", "Left, P", "previousFrameButton", AnnotationCommand::kPrevious));
+  add(0, 1, CommandButton("Next", "Right, N", "nextFrameButton", AnnotationCommand::kNext));
+  add(0, 2, CommandButton("Next unannotated", "U, Tab", "nextUnannotatedButton", AnnotationCommand::kNextUnannotated));
+  add(1, 0, CommandButton("Accept suggestion", "Enter", "acceptSuggestionButton", AnnotationCommand::kAcceptSuggestion));
+  add(1, 1, CommandButton("Skip", "S", "skipFrameButton", AnnotationCommand::kSkip));
+  add(1, 2, CommandButton("Undo", "Ctrl+Z", "undoAnnotationButton", AnnotationCommand::kUndo));
+  add(2, 2, CommandButton("Redo", "Ctrl+Shift+Z, Ctrl+Y", "redoAnnotationButton", AnnotationCommand::kRedo));
+  export_ = new QPushButton("Export points...", this);
+  export_->setObjectName("exportPointsButton");
+  import_ = new QPushButton("Import points...", this);
+  import_->setObjectName("importPointsButton");
+  add(2, 0, export_);
+  add(2, 1, import_);
+  running_ = new QLabel(this);
+  running_->setObjectName("runningCalibrationLine");
+  running_->setWordWrap(true);
+  auto* keys = new QLabel(
+      "Click the cross centre, dot or tip (sub-pixel; wheel zooms, the inset magnifies). Enter "
+      "accepts the dashed cyan suggestion and goes on; S skips a frame without a target. Every "
+      "click is saved at once.",
+      this);
+  keys->setWordWrap(true);
+  keys->setStyleSheet("QLabel { color: #555; }");
+
+  auto* wire_row = new QHBoxLayout;
+  wire_row->addWidget(wire_label_);
+  wire_row->addWidget(wire_, 1);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  layout->addWidget(progress_);
+  layout->addWidget(suggestions_);
+  layout->addLayout(wire_row);
+  layout->addLayout(grid);
+  layout->addWidget(running_);
+  layout->addWidget(keys);
+  layout->addStretch(1);
+
+  connect(wire_, &QComboBox::activated, this, [this](int index) {
+    controller_->session().RequestSetWire(workspace_->current_frame(), wire_->itemText(index).toStdString());
+    workspace_->view()->setFocus();
+  });
+  connect(export_, &QPushButton::clicked, this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, "Export the annotated points", "points.csv",
+                                                      "Tracked points CSV (*.csv)");
+    if (!path.isEmpty()) ExportPointsTo(path);
+  });
+  connect(import_, &QPushButton::clicked, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, "Import tracked points", "",
+                                                      "Tracked points CSV (*.csv)");
+    if (!path.isEmpty()) ImportPointsFrom(path);
+  });
+  connect(controller_, &SessionController::documentChanged, this, &AnnotationPanel::Refresh);
+  connect(controller_, &SessionController::stateChanged, this, &AnnotationPanel::Refresh);
+  connect(controller_, &SessionController::annotationResultsChanged, this, &AnnotationPanel::Refresh);
+  connect(controller_, &SessionController::progressChanged, this, [this](const QString& stage, qint64 done, qint64 total) {
+    if (stage == "finding suggestions") suggestions_->setText(QString("Suggestions: %1 of %2 frames").arg(done).arg(total));
+  });
+  connect(workspace_, &AnnotationWorkspace::currentFrameChanged, this, &AnnotationPanel::Refresh);
+  Refresh();
+}
+
+QPushButton* AnnotationPanel::CommandButton(const QString& text, const QString& keys, const char* name,
+                                            AnnotationCommand command) {
+  auto* button = new QPushButton(text, this);
+  button->setObjectName(name);
+  button->setToolTip(keys);
+  connect(button, &QPushButton::clicked, this, [this, command] {
+    workspace_->Execute(command);
+    workspace_->view()->setFocus();  // the keys go on working after a click on a button
+  });
+  command_buttons_.push_back(button);
+  return button;
+}
+
+bool AnnotationPanel::ExportPointsTo(const QString& path) {
+  return controller_->session().RequestExportPoints(path.toStdString());
+}
+
+bool AnnotationPanel::ImportPointsFrom(const QString& path) {
+  return controller_->session().RequestImportPoints(path.toStdString());
+}
+
+void AnnotationPanel::Refresh() {
+  const CalibrationSessionComponent& session = controller_->session();
+  const bool editable = session.Accepts(SessionInput::kRequestAnnotate) && session.sequence() != nullptr;
+  for (QPushButton* button : command_buttons_) button->setEnabled(editable);
+  export_->setEnabled(session.Accepts(SessionInput::kRequestExportPoints) && session.Progress().points > 0);
+  import_->setEnabled(session.Accepts(SessionInput::kRequestImportPoints));
+  progress_->setText(QString::fromStdString(session.Progress().Text()));
+  const int count = session.frame_count();
+  if (session.suggested_frame_count() == count && count > 0) {
+    int with = 0;
+    for (int frame = 0; frame < count; ++frame) with += session.Suggestion(frame) ? 1 : 0;
+    suggestions_->setText(QString("Suggestions: %1 of %2 frames have one").arg(with).arg(count));
+  }
+  const std::vector<std::string> wires = session.WireNames();
+  wire_label_->setVisible(!wires.empty());
+  wire_->setVisible(!wires.empty());
+  if (wire_->count() != static_cast<int>(wires.size())) {
+    wire_->clear();
+    for (const std::string& wire : wires) wire_->addItem(QString::fromStdString(wire));
+  }
+  const std::string current = WireOfFrame(session.document().wire_ranges, workspace_->current_frame());
+  wire_->setCurrentIndex(current.empty() ? -1 : wire_->findText(QString::fromStdString(current)));
+  wire_->setEnabled(editable);
+  QString running = QString::fromStdString(session.running_calibration().status);
+  if (session.running_calibration_busy()) running += " (recalibrating...)";
+  running_->setText("Running calibration: " + running);
+}
+
+}  // namespace uscal::ui
