@@ -3,12 +3,11 @@
 #include <QApplication>
 #include <QMouseEvent>
 #include <QTimer>
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <numeric>
 
+#include "core/evaluation/sample_statistics.h"
 #include "core/simulation/demo_scans.h"
 #include "ui/annotation_workspace.h"
 #include "ui/residual_list_widget.h"
@@ -52,9 +51,8 @@ void AnnotationDemo::OnResults() {
       const auto suggestion = session.Suggestion(frame);
       if (target && suggestion) errors.push_back(std::hypot(suggestion->u - target->x(), suggestion->v - target->y()));
     }
-    std::sort(errors.begin(), errors.end());
     std::printf("walkthrough_suggestions_on_targets: %zu frames\n", errors.size());
-    std::printf("walkthrough_suggestion_error_median: %.3f px\n", errors.empty() ? 0.0 : errors[errors.size() / 2]);
+    std::printf("walkthrough_suggestion_error_median: %.3f px\n", Summarize(errors).median);
     std::printf("walkthrough_acceptable_error: %.1f px\n", kAcceptablePx);
     clock_.start();
     QTimer::singleShot(0, this, &AnnotationDemo::WalkthroughStep);
@@ -139,18 +137,14 @@ void AnnotationDemo::WalkthroughStep() {
   const int frame = workspace->current_frame();
   if (session.Progress().left == 0) {
     const double elapsed_s = clock_.nsecsElapsed() * 1e-9;
-    std::sort(accepted_errors_px_.begin(), accepted_errors_px_.end());
-    const double mean = accepted_errors_px_.empty() ? 0
-                            : std::accumulate(accepted_errors_px_.begin(), accepted_errors_px_.end(), 0.0) /
-                                  accepted_errors_px_.size();
-    const double max = accepted_errors_px_.empty() ? 0 : accepted_errors_px_.back();
+    const SampleSummary accepted = Summarize(accepted_errors_px_);
     const AnnotationProgress progress = session.Progress();
     std::printf("walkthrough_frames: %d frames\n", session.frame_count());
     std::printf("walkthrough_key_presses: %d keys\n", keys_);
     std::printf("walkthrough_suggestions_accepted: %d frames\n", progress.annotated);
     std::printf("walkthrough_frames_skipped: %d frames\n", progress.skipped);
-    std::printf("walkthrough_accepted_error_mean: %.3f px\n", mean);
-    std::printf("walkthrough_accepted_error_max: %.3f px\n", max);
+    std::printf("walkthrough_accepted_error_mean: %.3f px\n", accepted.mean);
+    std::printf("walkthrough_accepted_error_max: %.3f px\n", accepted.max);
     std::printf("walkthrough_wall_time: %.3f s\n", elapsed_s);
     std::printf("walkthrough_human_estimate_at_1_key_per_s: %d s\n", keys_);
     std::fflush(stdout);
