@@ -27,7 +27,8 @@ std::optional<Eigen::Vector2d> TrueTarget(const CalibrationSessionComponent& ses
 
 AnnotationDemo::AnnotationDemo(MainWindow* window, Goal goal, QObject* parent)
     : QObject(parent), window_(window), goal_(goal) {
-  connect(window_->controller(), &SessionController::annotationResultsChanged, this, &AnnotationDemo::OnResults);
+  connect(window_->controller(), &SessionController::annotationResultsChanged, this,
+          &AnnotationDemo::OnResults);
   connect(window_->controller(), &SessionController::errorOccurred, this,
           [this](const QString& message) { Finish(false, message); });
 }
@@ -40,7 +41,10 @@ void AnnotationDemo::Start() {
 
 void AnnotationDemo::OnResults() {
   const CalibrationSessionComponent& session = window_->controller()->session();
-  if (annotating_ || session.frame_count() == 0 || session.suggested_frame_count() < session.frame_count()) return;
+  if (annotating_ || session.frame_count() == 0 ||
+      session.suggested_frame_count() < session.frame_count()) {
+    return;
+  }
   annotating_ = true;
   window_->annotation_workspace()->SetCurrentFrame(0);
   if (goal_ == Goal::kWalkthrough) {
@@ -49,7 +53,9 @@ void AnnotationDemo::OnResults() {
     for (int frame = 0; frame < session.frame_count(); ++frame) {
       const auto target = TrueTarget(session, frame);
       const auto suggestion = session.Suggestion(frame);
-      if (target && suggestion) errors.push_back(std::hypot(suggestion->u - target->x(), suggestion->v - target->y()));
+      if (target && suggestion) {
+        errors.push_back(std::hypot(suggestion->u - target->x(), suggestion->v - target->y()));
+      }
     }
     std::printf("walkthrough_suggestions_on_targets: %zu frames\n", errors.size());
     std::printf("walkthrough_suggestion_error_median: %.3f px\n", Summarize(errors).median);
@@ -72,8 +78,8 @@ void AnnotationDemo::PressKey(int key) {
 void AnnotationDemo::ClickImagePoint(double u, double v) {
   AnnotationView* view = window_->annotation_workspace()->view();
   const QPointF at = view->ImageToWidget().map(QPointF(u, v));
-  QMouseEvent press(QEvent::MouseButtonPress, at, view->mapToGlobal(at), Qt::LeftButton, Qt::LeftButton,
-                    Qt::NoModifier);
+  QMouseEvent press(QEvent::MouseButtonPress, at, view->mapToGlobal(at), Qt::LeftButton,
+                    Qt::LeftButton, Qt::NoModifier);
   QApplication::sendEvent(view, &press);
 }
 
@@ -103,8 +109,9 @@ void AnnotationDemo::AnnotateByHand() {
   for (int frame = count - 4; frame < count; ++frame) session.RequestClearFrame(frame);
   // The annotate picture: a clicked frame (its cross beside the suggestion's ring).
   int clicked = count / 3;
-  while (clicked < count - 1 && (StatusOf(session.document().annotations, clicked) != FrameStatus::kAnnotated ||
-                                 session.document().annotations.at(clicked).points[0].from_suggestion)) {
+  while (clicked < count - 1 &&
+         (StatusOf(session.document().annotations, clicked) != FrameStatus::kAnnotated ||
+          session.document().annotations.at(clicked).points[0].from_suggestion)) {
     ++clicked;
   }
   const int shown = goal_ == Goal::kAnnotate ? clicked : wrong_frame;
@@ -154,8 +161,9 @@ void AnnotationDemo::WalkthroughStep() {
   // The simulated user looks at the ring: on the cross, Enter; otherwise S.
   const auto target = TrueTarget(session, frame);
   const auto suggestion = session.Suggestion(frame);
-  const double error = target && suggestion ? std::hypot(suggestion->u - target->x(), suggestion->v - target->y())
-                                            : std::numeric_limits<double>::infinity();
+  const double error = target && suggestion
+                           ? std::hypot(suggestion->u - target->x(), suggestion->v - target->y())
+                           : std::numeric_limits<double>::infinity();
   if (error <= kAcceptablePx) {
     accepted_errors_px_.push_back(error);
     PressKey(Qt::Key_Return);

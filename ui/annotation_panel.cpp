@@ -21,14 +21,20 @@ AnnotationPanel::AnnotationPanel(SessionController* controller, AnnotationWorksp
   wire_->setToolTip("The wire the dots of this and the following frames lie on (three-wire: the "
                     "wire scanned in this range of frames)");
   auto* grid = new QGridLayout;
-  const auto add = [&](int row, int column, QPushButton* button) { grid->addWidget(button, row, column); };
-  add(0, 0, CommandButton("Previous", "Left, P", "previousFrameButton", AnnotationCommand::kPrevious));
+  const auto add = [&](int row, int column, QPushButton* button) {
+    grid->addWidget(button, row, column);
+  };
+  add(0, 0,
+      CommandButton("Previous", "Left, P", "previousFrameButton", AnnotationCommand::kPrevious));
   add(0, 1, CommandButton("Next", "Right, N", "nextFrameButton", AnnotationCommand::kNext));
-  add(0, 2, CommandButton("Next unannotated", "U, Tab", "nextUnannotatedButton", AnnotationCommand::kNextUnannotated));
-  add(1, 0, CommandButton("Accept suggestion", "Enter", "acceptSuggestionButton", AnnotationCommand::kAcceptSuggestion));
+  add(0, 2, CommandButton("Next unannotated", "U, Tab", "nextUnannotatedButton",
+                          AnnotationCommand::kNextUnannotated));
+  add(1, 0, CommandButton("Accept suggestion", "Enter", "acceptSuggestionButton",
+                          AnnotationCommand::kAcceptSuggestion));
   add(1, 1, CommandButton("Skip", "S", "skipFrameButton", AnnotationCommand::kSkip));
   add(1, 2, CommandButton("Undo", "Ctrl+Z", "undoAnnotationButton", AnnotationCommand::kUndo));
-  add(2, 2, CommandButton("Redo", "Ctrl+Shift+Z, Ctrl+Y", "redoAnnotationButton", AnnotationCommand::kRedo));
+  add(2, 2, CommandButton("Redo", "Ctrl+Shift+Z, Ctrl+Y", "redoAnnotationButton",
+                          AnnotationCommand::kRedo));
   export_ = new QPushButton("Export points...", this);
   export_->setObjectName("exportPointsButton");
   import_ = new QPushButton("Import points...", this);
@@ -60,12 +66,13 @@ AnnotationPanel::AnnotationPanel(SessionController* controller, AnnotationWorksp
   layout->addStretch(1);
 
   connect(wire_, &QComboBox::activated, this, [this](int index) {
-    controller_->session().RequestSetWire(workspace_->current_frame(), wire_->itemText(index).toStdString());
+    controller_->session().RequestSetWire(workspace_->current_frame(),
+                                          wire_->itemText(index).toStdString());
     workspace_->view()->setFocus();
   });
   connect(export_, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, "Export the annotated points", "points.csv",
-                                                      "Tracked points CSV (*.csv)");
+    const QString path = QFileDialog::getSaveFileName(this, "Export the annotated points",
+                                                      "points.csv", "Tracked points CSV (*.csv)");
     if (!path.isEmpty()) ExportPointsTo(path);
   });
   connect(import_, &QPushButton::clicked, this, [this] {
@@ -75,16 +82,21 @@ AnnotationPanel::AnnotationPanel(SessionController* controller, AnnotationWorksp
   });
   connect(controller_, &SessionController::documentChanged, this, &AnnotationPanel::Refresh);
   connect(controller_, &SessionController::stateChanged, this, &AnnotationPanel::Refresh);
-  connect(controller_, &SessionController::annotationResultsChanged, this, &AnnotationPanel::Refresh);
-  connect(controller_, &SessionController::progressChanged, this, [this](const QString& stage, qint64 done, qint64 total) {
-    if (stage == "finding suggestions") suggestions_->setText(QString("Suggestions: %1 of %2 frames").arg(done).arg(total));
-  });
+  connect(controller_, &SessionController::annotationResultsChanged, this,
+          &AnnotationPanel::Refresh);
+  connect(controller_, &SessionController::progressChanged, this,
+          [this](const QString& stage, qint64 done, qint64 total) {
+            if (stage == "finding suggestions") {
+              suggestions_->setText(
+                  QString("Suggestions: %1 of %2 frames").arg(done).arg(total));
+            }
+          });
   connect(workspace_, &AnnotationWorkspace::currentFrameChanged, this, &AnnotationPanel::Refresh);
   Refresh();
 }
 
-QPushButton* AnnotationPanel::CommandButton(const QString& text, const QString& keys, const char* name,
-                                            AnnotationCommand command) {
+QPushButton* AnnotationPanel::CommandButton(const QString& text, const QString& keys,
+                                            const char* name, AnnotationCommand command) {
   auto* button = new QPushButton(text, this);
   button->setObjectName(name);
   button->setToolTip(keys);
@@ -106,9 +118,11 @@ bool AnnotationPanel::ImportPointsFrom(const QString& path) {
 
 void AnnotationPanel::Refresh() {
   const CalibrationSessionComponent& session = controller_->session();
-  const bool editable = session.Accepts(SessionInput::kRequestAnnotate) && session.sequence() != nullptr;
+  const bool editable =
+      session.Accepts(SessionInput::kRequestAnnotate) && session.sequence() != nullptr;
   for (QPushButton* button : command_buttons_) button->setEnabled(editable);
-  export_->setEnabled(session.Accepts(SessionInput::kRequestExportPoints) && session.Progress().points > 0);
+  export_->setEnabled(session.Accepts(SessionInput::kRequestExportPoints) &&
+                      session.Progress().points > 0);
   import_->setEnabled(session.Accepts(SessionInput::kRequestImportPoints));
   progress_->setText(QString::fromStdString(session.Progress().Text()));
   const int count = session.frame_count();
@@ -124,7 +138,8 @@ void AnnotationPanel::Refresh() {
     wire_->clear();
     for (const std::string& wire : wires) wire_->addItem(QString::fromStdString(wire));
   }
-  const std::string current = WireOfFrame(session.document().wire_ranges, workspace_->current_frame());
+  const std::string current =
+      WireOfFrame(session.document().wire_ranges, workspace_->current_frame());
   wire_->setCurrentIndex(current.empty() ? -1 : wire_->findText(QString::fromStdString(current)));
   wire_->setEnabled(editable);
   QString running = QString::fromStdString(session.running_calibration().status);

@@ -16,7 +16,8 @@ namespace uscal::ui {
 class AnnotationPanel : public QWidget {
   Q_OBJECT
  public:
-  AnnotationPanel(SessionController* controller, AnnotationWorkspace* workspace, QWidget* parent = nullptr);
+  AnnotationPanel(SessionController* controller, AnnotationWorkspace* workspace,
+                  QWidget* parent = nullptr);
 
   // The buttons' actions without their file dialogs (for scripts and tests).
   bool ExportPointsTo(const QString& path);

@@ -89,7 +89,9 @@ void AnnotationView::PaintMarks(QPainter* painter, const QTransform& image_to_wi
     painter->drawLine(at + QPointF(-8, 0), at + QPointF(8, 0));
     painter->drawLine(at + QPointF(0, -8), at + QPointF(0, 8));
     QString text = QString::fromStdString(point.label);
-    if (residual) text += QString(text.isEmpty() ? "%1 mm" : " %1 mm").arg(residual->residual_mm, 0, 'f', 2);
+    if (residual) {
+      text += QString(text.isEmpty() ? "%1 mm" : " %1 mm").arg(residual->residual_mm, 0, 'f', 2);
+    }
     if (!text.isEmpty()) painter->drawText(at + QPointF(10, -8), text);
   }
   painter->restore();
@@ -125,7 +127,10 @@ void AnnotationView::PaintMagnifier(QPainter* painter) const {
   painter->setPen(QPen(QColor(255, 220, 0), 2));
   painter->drawRect(box);
   painter->drawText(box.adjusted(6, 0, 0, -4), Qt::AlignBottom | Qt::AlignLeft,
-                    QString("(%1, %2) x%3").arg(under.x(), 0, 'f', 1).arg(under.y(), 0, 'f', 1).arg(kMagnification));
+                    QString("(%1, %2) x%3")
+                        .arg(under.x(), 0, 'f', 1)
+                        .arg(under.y(), 0, 'f', 1)
+                        .arg(kMagnification));
   painter->restore();
 }
 

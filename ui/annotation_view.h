@@ -15,7 +15,15 @@
 
 namespace uscal::ui {
 
-enum class AnnotationCommand { kNext, kPrevious, kSkip, kUndo, kRedo, kNextUnannotated, kAcceptSuggestion };
+enum class AnnotationCommand {
+  kNext,
+  kPrevious,
+  kSkip,
+  kUndo,
+  kRedo,
+  kNextUnannotated,
+  kAcceptSuggestion
+};
 
 // Right/N next, Left/P previous, S skip, Ctrl+Z undo, Ctrl+Shift+Z or Ctrl+Y redo, U or Tab
 // next unannotated, Enter accept the suggestion (and go on). nullopt for other keys.

@@ -22,7 +22,8 @@ AnnotationWorkspace::AnnotationWorkspace(SessionController* controller, QWidget*
   connect(view_, &AnnotationView::commandRequested, this, &AnnotationWorkspace::Execute);
   connect(strip_, &FrameStatusStrip::frameClicked, this, &AnnotationWorkspace::SetCurrentFrame);
   connect(controller_, &SessionController::documentChanged, this, &AnnotationWorkspace::Refresh);
-  connect(controller_, &SessionController::annotationResultsChanged, this, &AnnotationWorkspace::Refresh);
+  connect(controller_, &SessionController::annotationResultsChanged, this,
+          &AnnotationWorkspace::Refresh);
 }
 
 std::string AnnotationWorkspace::LabelOfFrame(int frame) const {
@@ -53,12 +54,14 @@ bool AnnotationWorkspace::Execute(AnnotationCommand command) {
       return true;
     case AnnotationCommand::kUndo:
     case AnnotationCommand::kRedo: {
-      const bool done = command == AnnotationCommand::kUndo ? session.RequestUndo() : session.RequestRedo();
+      const bool done =
+          command == AnnotationCommand::kUndo ? session.RequestUndo() : session.RequestRedo();
       if (done) SetCurrentFrame(session.last_edited_frame());
       return done;
     }
     case AnnotationCommand::kNextUnannotated: {
-      const auto next = NextUnannotatedFrame(session.document().annotations, session.frame_count(), frame_);
+      const auto next =
+          NextUnannotatedFrame(session.document().annotations, session.frame_count(), frame_);
       if (next) SetCurrentFrame(*next);
       return next.has_value();
     }
@@ -118,7 +121,9 @@ void AnnotationWorkspace::Refresh() {
       const FrameAnnotation& annotation = document.annotations.at(frame_);
       line += QString("%1 point(s)").arg(annotation.points.size());
       if (annotation.points.size() == 1) {
-        line += QString(" at (%1, %2)%3").arg(annotation.points[0].u, 0, 'f', 2).arg(annotation.points[0].v, 0, 'f', 2)
+        line += QString(" at (%1, %2)%3")
+                    .arg(annotation.points[0].u, 0, 'f', 2)
+                    .arg(annotation.points[0].v, 0, 'f', 2)
                     .arg(annotation.points[0].from_suggestion ? ", the suggestion" : ", clicked");
       }
       break;
@@ -126,11 +131,14 @@ void AnnotationWorkspace::Refresh() {
   }
   const std::string wire = LabelOfFrame(frame_);
   if (!session.WireNames().empty()) {
-    line += wire.empty() ? " | no wire chosen for this frame" : QString(" | wire %1").arg(QString::fromStdString(wire));
+    line += wire.empty() ? " | no wire chosen for this frame"
+                         : QString(" | wire %1").arg(QString::fromStdString(wire));
   }
   if (const auto suggestion = session.Suggestion(frame_)) {
     line += QString(" | suggestion (%1, %2), score %3: Enter accepts")
-                .arg(suggestion->u, 0, 'f', 1).arg(suggestion->v, 0, 'f', 1).arg(suggestion->score, 0, 'f', 0);
+                .arg(suggestion->u, 0, 'f', 1)
+                .arg(suggestion->v, 0, 'f', 1)
+                .arg(suggestion->score, 0, 'f', 0);
   } else if (session.suggested_frame_count() < count) {
     line += " | suggestions are being computed";
   } else {

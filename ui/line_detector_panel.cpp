@@ -46,11 +46,14 @@ LineDetectorPanel::LineDetectorPanel(SessionController* controller, QWidget* par
   threshold_ = NumberBox("detectorThreshold", 0, 255, 0.5, 2, this);
   distance_ = NumberBox("detectorDistance", 0.1, 100, 0.1, 2, this);
   fraction_ = NumberBox("detectorFraction", 0.01, 1, 0.05, 2, this);
+  max_tilt_ = NumberBox("detectorMaxTilt", 1, 90, 1, 1, this);
   n_->setToolTip("n: vertical scan lines across the ROI");
   sigma_->setToolTip("sigma: width of the Gaussian edge filter, pixels");
   threshold_->setToolTip("T: threshold on the smoothed slope s', grey levels per pixel");
   distance_->setToolTip("d: consensus distance above or below the line, pixels");
   fraction_->setToolTip("p: accept when the consensus is at least p times m");
+  max_tilt_->setToolTip("Reject lines steeper than this: the beam's lateral width pulls a tilted "
+                        "line toward the probe (90: keep all, as the paper)");
   random_frame_ = Button("Another random frame", "randomFrameButton", this);
   detect_all_ = Button("Detect all frames", "detectAllButton", this);
   cancel_ = Button("Cancel", "cancelDetectionButton", this);
@@ -73,6 +76,7 @@ LineDetectorPanel::LineDetectorPanel(SessionController* controller, QWidget* par
   form->addRow("T threshold", threshold_);
   form->addRow("d distance (px)", distance_);
   form->addRow("p fraction", fraction_);
+  form->addRow("max tilt (deg)", max_tilt_);
   form->addRow(random_frame_);
   form->addRow(verdict_);
   auto* run = new QHBoxLayout;
@@ -91,7 +95,7 @@ LineDetectorPanel::LineDetectorPanel(SessionController* controller, QWidget* par
   connect(sector_, &QPushButton::clicked, this, [this] { emit roiToolChosen(RoiTool::kDrawSector); });
   connect(reset_roi_, &QPushButton::clicked, this, &LineDetectorPanel::resetRoiRequested);
   connect(n_, qOverload<int>(&QSpinBox::valueChanged), this, &LineDetectorPanel::SendOptions);
-  for (QDoubleSpinBox* box : {sigma_, threshold_, distance_, fraction_}) {
+  for (QDoubleSpinBox* box : {sigma_, threshold_, distance_, fraction_, max_tilt_}) {
     connect(box, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
             &LineDetectorPanel::SendOptions);
   }
@@ -111,12 +115,14 @@ void LineDetectorPanel::SetPreviewVerdict(const QString& verdict) { verdict_->se
 
 void LineDetectorPanel::ShowDocument() {
   const LineDetectorOptions& o = controller_->session().document().line_detector;
-  const QSignalBlocker b1(n_), b2(sigma_), b3(threshold_), b4(distance_), b5(fraction_);
+  const QSignalBlocker b1(n_), b2(sigma_), b3(threshold_), b4(distance_), b5(fraction_),
+      b6(max_tilt_);
   n_->setValue(o.num_scan_lines);
   sigma_->setValue(o.sigma);
   threshold_->setValue(o.threshold);
   distance_->setValue(o.distance);
   fraction_->setValue(o.fraction);
+  max_tilt_->setValue(o.max_tilt_deg);
   const SessionDocument& d = controller_->session().document();
   if (d.lines.empty()) {
     summary_->setText("Lines not detected yet.");
@@ -138,6 +144,7 @@ void LineDetectorPanel::ShowState() {
   threshold_->setEnabled(options);
   distance_->setEnabled(options);
   fraction_->setEnabled(options);
+  max_tilt_->setEnabled(options);
   random_frame_->setEnabled(c.Accepts(SessionInput::kRequestSetSampleFrame));
   detect_all_->setEnabled(c.Accepts(SessionInput::kRequestDetectLines));
   const bool detecting = c.session().state() == SessionState::kDetecting;
@@ -153,6 +160,7 @@ void LineDetectorPanel::SendOptions() {
   options.threshold = threshold_->value();
   options.distance = distance_->value();
   options.fraction = fraction_->value();
+  options.max_tilt_deg = max_tilt_->value();
   // A refused edit (an invalid value, or a job running) puts the widgets back.
   if (!controller_->session().RequestSetDetectorOptions(options)) ShowDocument();
 }

@@ -45,6 +45,7 @@ class LineDetectorPanel : public QWidget {
   QDoubleSpinBox* threshold_;
   QDoubleSpinBox* distance_;
   QDoubleSpinBox* fraction_;
+  QDoubleSpinBox* max_tilt_;
   QPushButton* random_frame_;
   QPushButton* detect_all_;
   QPushButton* cancel_;

@@ -119,10 +119,10 @@ int RunDetectLines(DetectLinesArguments args) {
   const LineDetectionJobReport report = job.Run(nullptr);
   WriteLinesCsv(report.ToLineRecords(), args.out);
   std::printf("%s\n", report.BriefReport().c_str());
-  std::printf("roi: %s; n %d, sigma %g, T %g, d %g, p %g\n",
+  std::printf("roi: %s; n %d, sigma %g, T %g, d %g, p %g, max tilt %g deg\n",
               args.job.detector.roi.description().c_str(), args.job.detector.num_scan_lines,
               args.job.detector.sigma, args.job.detector.threshold, args.job.detector.distance,
-              args.job.detector.fraction);
+              args.job.detector.fraction, args.job.detector.max_tilt_deg);
   std::printf("wrote %s\n", args.out.c_str());
   if (!args.job.overlay_dir.empty()) {
     std::printf("overlays: %s/frame_NNNN.png\n", args.job.overlay_dir.c_str());
@@ -149,6 +149,10 @@ void AddDetectLinesCommand(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   cmd->add_option("--distance", d.distance, "d: consensus distance, pixels")->capture_default_str();
   cmd->add_option("--fraction", d.fraction, "p: accept when consensus >= p * m")->capture_default_str();
+  cmd->add_option("--max-tilt", d.max_tilt_deg,
+                  "reject lines steeper than this, degrees (the lateral beam width biases them; 90: "
+                  "keep all, as the paper)")
+      ->capture_default_str();
   cmd->add_option("--threads", args->job.threads, "worker threads (0: all hardware threads)")
       ->capture_default_str();
   cmd->add_option("--overlay", args->job.overlay_dir, "write DIR/frame_NNNN.png overlays");

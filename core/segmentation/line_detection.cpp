@@ -18,7 +18,11 @@ std::string LineDetection::BriefReport() const {
   std::ostringstream out;
   out << (accepted ? "accepted" : "rejected (" + reason + ")") << ": " << num_edges
       << " edge points, consensus " << consensus << " of m " << m;
-  if (has_line) out << ", ends " << PointText(end1) << " " << PointText(end2);
+  if (has_line) {
+    char tilt[32];
+    std::snprintf(tilt, sizeof(tilt), ", tilt %.1f deg", tilt_deg);
+    out << ", ends " << PointText(end1) << " " << PointText(end2) << tilt;
+  }
   return out.str();
 }
 

@@ -17,6 +17,7 @@ inline constexpr const char* kReasonNoImage = "no_image";            // empty or
 inline constexpr const char* kReasonNoEdges = "no_edges";            // fewer than 2 edge points
 inline constexpr const char* kReasonLowConsensus = "low_consensus";  // consensus < p * m
 inline constexpr const char* kReasonOutsideRoi = "line_outside_roi"; // fitted line misses the ROI
+inline constexpr const char* kReasonTooSteep = "too_steep";          // tilt > max_tilt_deg
 
 struct ScanLineResult {
   int x = 0;                       // pixel column sampled
@@ -40,6 +41,7 @@ struct LineDetection {
   int num_edges = 0;               // scan lines with an edge point
   int consensus = 0;               // size of the best line's consensus set
   int m = 0;                       // scan lines whose ROI span that line crosses
+  double tilt_deg = 0;             // the line's angle to the image's horizontal (when has_line)
   std::vector<ScanLineResult> scan_lines;
 
   // One line: "accepted: consensus 38 of m 40, ends (225.0, 180.3) (574.0, 150.2)".

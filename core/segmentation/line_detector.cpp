@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/geometry/fixed_angles.h"
 #include "core/segmentation/pair_line_search.h"
 
 namespace uscal {
@@ -128,6 +129,13 @@ LineDetection LineDetector::Detect(const GrayImage& image) const {
   detection.has_line = true;
   detection.end1 = ends->first;
   detection.end2 = ends->second;
+  const Eigen::Vector2d& d = detection.line.direction;
+  detection.tilt_deg = Degrees(std::atan2(std::abs(d.y()), std::abs(d.x())));
+  // Checked last, so a steep line is still drawn with its ends for the user to see.
+  if (detection.accepted && detection.tilt_deg > options_.max_tilt_deg) {
+    detection.accepted = false;
+    detection.reason = kReasonTooSteep;
+  }
   return detection;
 }
 

@@ -17,6 +17,7 @@ bool LineDetectorOptions::IsValid(std::string* why) const {
   if (!(threshold >= 0 && std::isfinite(threshold))) return *why = "threshold T must be >= 0", false;
   if (!(distance > 0 && std::isfinite(distance))) return *why = "distance d must be > 0", false;
   if (!(fraction > 0 && fraction <= 1)) return *why = "fraction p must be in (0, 1]", false;
+  if (!(max_tilt_deg > 0 && max_tilt_deg <= 90)) return *why = "max tilt must be in (0, 90] degrees", false;
   return true;
 }
 

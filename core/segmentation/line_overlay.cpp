@@ -69,8 +69,13 @@ cv::Mat DrawLineOverlay(const GrayImage& image, const RegionOfInterest& roi,
                cv::LINE_AA, kShift);
   }
   std::string verdict = detection.accepted ? "accepted" : "rejected: " + detection.reason;
-  verdict += "  consensus " + std::to_string(detection.consensus) + " of m " +
-             std::to_string(detection.m);
+  // The figure that decided: the tilt for a steep line, else the consensus against m.
+  if (detection.reason == kReasonTooSteep) {
+    verdict += "  tilt " + std::to_string(std::lround(detection.tilt_deg)) + " deg";
+  } else {
+    verdict += "  consensus " + std::to_string(detection.consensus) + " of m " +
+               std::to_string(detection.m);
+  }
   const std::string text = title.empty() ? verdict : title + "  " + verdict;
   const cv::Scalar& text_colour = detection.accepted ? kInlierColour : kOutlierColour;
   cv::putText(picture, text, cv::Point(10, 24), cv::FONT_HERSHEY_SIMPLEX, 0.7, cv::Scalar(0, 0, 0),

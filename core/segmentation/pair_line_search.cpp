@@ -4,6 +4,21 @@
 #include <limits>
 
 namespace uscal {
+namespace {
+
+// The points with |dv_i - du_i slope| <= d: one pair's consensus, the detector's hottest
+// loop after the column walk. Eight points per instruction where the processor has AVX2,
+// four with SSE2 (the same operations on each point, so the same count either way).
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+int CountWithin(const float* du, const float* dv, int n, float slope, float d) {
+  int count = 0;
+  for (int i = 0; i < n; ++i) count += std::abs(dv[i] - du[i] * slope) <= d;
+  return count;
+}
+
+}  // namespace
 
 PairLineConsensus BestLineThroughPairs(const std::vector<Eigen::Vector2d>& points, double max_distance) {
   PairLineConsensus best;
@@ -19,19 +34,23 @@ PairLineConsensus BestLineThroughPairs(const std::vector<Eigen::Vector2d>& point
   float best_sum = std::numeric_limits<float>::infinity();
   float best_slope = 0;
   int best_j = -1, best_k = -1;
+  // Every point relative to the pair's first point, once per first point: the residual
+  // v_i - v_j - (u_i - u_j) slope is then one multiply and one subtract per point.
+  std::vector<float> du(points.size()), dv(points.size());
   for (int j = 0; j < n && best.consensus < n; ++j) {
+    for (int i = 0; i < n; ++i) {
+      du[i] = u[i] - u[j];
+      dv[i] = v[i] - v[j];
+    }
     for (int k = j + 1; k < n; ++k) {
       ++best.pairs_tried;
-      const float du = u[k] - u[j];
-      if (du == 0) continue;  // one column: no line v(u)
-      const float slope = (v[k] - v[j]) / du;
-      const float u0 = u[j], v0 = v[j];
-      int count = 0;
-      for (int i = 0; i < n; ++i) count += std::abs(v[i] - v0 - (u[i] - u0) * slope) <= d;
+      if (du[k] == 0) continue;  // one column: no line v(u)
+      const float slope = dv[k] / du[k];
+      const int count = CountWithin(du.data(), dv.data(), n, slope, d);
       if (count < best.consensus || count == 0) continue;
       float sum = 0;
       for (int i = 0; i < n; ++i) {
-        const float r = std::abs(v[i] - v0 - (u[i] - u0) * slope);
+        const float r = std::abs(dv[i] - du[i] * slope);
         sum += r <= d ? r : 0.0f;
       }
       if (count > best.consensus || sum < best_sum) {

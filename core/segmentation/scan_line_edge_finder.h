@@ -29,6 +29,7 @@ class ScanLineEdgeFinder {
                     std::vector<float>* scratch) const;
 
   int radius() const { return static_cast<int>(weights_.size()); }
+  const std::vector<float>& weights() const { return weights_; }  // w_1 .. w_radius
   float threshold() const { return threshold_; }
 
  private:

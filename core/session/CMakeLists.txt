@@ -4,7 +4,11 @@ target_sources(uscal_core PRIVATE
   annotation_history.cpp
   batch_job_component.cpp
   calibration_scene.cpp
+  calibration_session_annotation.cpp
+  calibration_session_calibration.cpp
   calibration_session_component.cpp
+  calibration_session_detection.cpp
+  calibration_session_loading.cpp
   coalesced_job.cpp
   evaluation_component.cpp
   frame_annotation.cpp

@@ -58,7 +58,8 @@ FrameAnnotations AnnotationsFromTrackedPoints(const TrackedPoints& points,
                                    " is beyond the sequence's " + std::to_string(frame_count) +
                                    " frames");
     }
-    const std::optional<Eigen::Matrix4d> pose = sequence.frames[point.frame].Pose(kTrackerFromProbe);
+    const std::optional<Eigen::Matrix4d> pose =
+        sequence.frames[point.frame].Pose(kTrackerFromProbe);
     if (!pose || !(*pose - point.tracker_from_probe).topRows<3>().isZero(kPoseTolerance)) {
       ThrowInputError(path, 0, row + "ProbeToTracker differs from frame " +
                                    std::to_string(point.frame) +

@@ -189,6 +189,10 @@ class CalibrationSessionComponent {
   bool RequestCalibrate();
   // Writes the calibration (atomically); a failure returns to Calibrated with an error.
   bool RequestExport(const std::string& path, CalibrationFileFormat format);
+  // Reads a calibration (IGSTK or PLUS XML, or ITK .tfm, told apart by name and content)
+  // to view it (3-D view, parameters) against the session's data; it replaces the
+  // session's calibration. A bad file is an error (back to FeaturesReady).
+  bool RequestImportCalibration(const std::string& path);
   // --- Point targets (annotation, issue 8). Each edit is one undoable command and is
   // autosaved. `label` is the wire's name for wire phantoms and empty otherwise; (u, v) are
   // pixels at sub-pixel precision inside the image.
@@ -211,10 +215,6 @@ class CalibrationSessionComponent {
   // The pointer method's stylus tip (mm, Stylus frame), e.g. from a pivot calibration.
   bool RequestSetStylusTip(const Eigen::Vector3d& tip_in_stylus);
 
-  // Reads a calibration (IGSTK or PLUS XML, or ITK .tfm, told apart by name and content)
-  // to view it (3-D view, parameters) against the session's data; it replaces the
-  // session's calibration. A bad file is an error (back to FeaturesReady).
-  bool RequestImportCalibration(const std::string& path);
 
   // --- What the UI shows. ---
   SessionState state() const { return machine_.state(); }
@@ -279,19 +279,24 @@ class CalibrationSessionComponent {
   using S = SessionState;
   using I = SessionInput;
 
+  // The machine and the steps every request shares (calibration_session_component.cpp).
   std::vector<Machine::Transition> Table();
   bool Fail(const std::string& message);  // error event; returns false
   void Changed();                         // autosave, then document_changed
+  // Loading (calibration_session_loading.cpp).
   void StartLoad(const DataSource& source);
   void FinishLoad(const JobOutcome& outcome);
   // False (and an error) when restored lines name frames the data does not have.
   bool RestoredLinesFit(SessionDocument& document);
+  // Line detection (calibration_session_detection.cpp).
   void ClearFeatures();
   void FinishDetection(const JobOutcome& outcome, std::vector<LineDetection>* detected);
+  // Calibration, export and import (calibration_session_calibration.cpp).
   void ClearResult();
   void FinishCalibration(const JobOutcome& outcome, CalibrationReport* report);
   // What Calibrate() needs for the session's method; false (and why) when not ready.
   bool CalibrationInput(CalibrationData* data, std::string* why) const;
+  // Point targets (calibration_session_annotation.cpp).
   // Argument checks of the annotation requests; false after Fail().
   bool CheckFrame(int frame);
   bool CheckLabel(const std::string& label);

@@ -184,7 +184,8 @@ Json DetectorToJson(const LineDetectorOptions& o) {
           {"sigma", o.sigma},
           {"threshold", o.threshold},
           {"distance", o.distance},
-          {"fraction", o.fraction}};
+          {"fraction", o.fraction},
+          {"max_tilt_deg", o.max_tilt_deg}};
 }
 
 LineDetectorOptions DetectorFromJson(const Fields& f) {
@@ -194,6 +195,8 @@ LineDetectorOptions DetectorFromJson(const Fields& f) {
   o.threshold = f.Number("threshold");
   o.distance = f.Number("distance");
   o.fraction = f.Number("fraction");
+  // Sessions saved before the steepness limit existed have no key: the default keeps every line.
+  if (f.Has("max_tilt_deg")) o.max_tilt_deg = f.Number("max_tilt_deg");
   return o;
 }
 

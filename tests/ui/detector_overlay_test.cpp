@@ -2,6 +2,8 @@
 // parameter shows at once in the overlay on the image.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QPushButton>
@@ -60,6 +62,24 @@ TEST_F(DetectorOverlayTest, AStrictFractionRejectsTheFrameAndSaysWhy) {
   EXPECT_EQ(Find<QSpinBox>(window_, "detectorN")->value(), 40);
   EXPECT_NE(window_.banner_text().indexOf("n (scan lines)"), -1) << window_.banner_text().toStdString();
   EXPECT_DOUBLE_EQ(sigma->value(), 2.0);
+}
+
+TEST_F(DetectorOverlayTest, AStrictTiltLimitRejectsATiltedLineAndStillDrawsIt) {
+  // A limit below the demo frame's own tilt rejects it as too steep; the line stays drawn.
+  const auto& overlay = window_.image_view()->detection();
+  ASSERT_TRUE(overlay.has_value() && overlay->has_line);
+  const double tilt = overlay->tilt_deg;
+  ASSERT_GT(tilt, 1.5) << "the demo frame's line is level: no limit below its tilt to try";
+  Find<QDoubleSpinBox>(window_, "detectorMaxTilt")->setValue(std::floor(tilt) - 0.5);
+  EXPECT_DOUBLE_EQ(window_.controller()->session().document().line_detector.max_tilt_deg,
+                   std::floor(tilt) - 0.5);
+  ASSERT_TRUE(overlay.has_value());
+  EXPECT_FALSE(overlay->accepted);
+  EXPECT_EQ(overlay->reason, "too_steep");
+  EXPECT_TRUE(overlay->has_line);
+  EXPECT_NE(Find<QLabel>(window_, "previewVerdict")->text().indexOf("rejected (too_steep)"), -1);
+  Find<QDoubleSpinBox>(window_, "detectorMaxTilt")->setValue(90);
+  EXPECT_TRUE(window_.image_view()->detection()->accepted);
 }
 
 TEST_F(DetectorOverlayTest, AnotherRandomFrameShowsThatFramesDetection) {

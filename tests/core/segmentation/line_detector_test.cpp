@@ -39,6 +39,7 @@ TEST(LineDetectorTest, DefaultsArePinned) {
   EXPECT_DOUBLE_EQ(options.threshold, 6.0);
   EXPECT_DOUBLE_EQ(options.distance, 2.0);
   EXPECT_DOUBLE_EQ(options.fraction, 0.6);
+  EXPECT_DOUBLE_EQ(options.max_tilt_deg, 90.0);
   std::string why;
   EXPECT_FALSE(options.IsValid(&why));  // no ROI yet
   EXPECT_EQ(why, "roi: the ROI needs at least 3 vertices");
@@ -67,6 +68,12 @@ TEST(LineDetectorTest, InvalidOptionsSayWhy) {
   options.fraction = 1.5;
   EXPECT_FALSE(options.IsValid(&why));
   EXPECT_EQ(why, "fraction p must be in (0, 1]");
+  for (double tilt : {0.0, 91.0, std::nan("")}) {
+    options = WaterTankOptions();
+    options.max_tilt_deg = tilt;
+    EXPECT_FALSE(options.IsValid(&why)) << tilt;
+    EXPECT_EQ(why, "max tilt must be in (0, 90] degrees");
+  }
   options = WaterTankOptions();
   options.threshold = -2;
   EXPECT_FALSE(options.IsValid(&why));
@@ -230,6 +237,28 @@ TEST(LineDetectorTest, SectorRoiAcceptanceUsesMNotNAsInFigure14) {
   const LineDetection strict = LineDetector(options, 500, 300).Detect(image);
   EXPECT_FALSE(strict.accepted);
   EXPECT_EQ(strict.reason, kReasonLowConsensus);
+}
+
+TEST(LineDetectorTest, LinesSteeperThanTheLimitAreRejectedButStillDrawn) {
+  // A clean wall 35 degrees from the horizontal: found, but steeper than a 30 degree limit.
+  SyntheticLineImage spec;
+  spec.seed = 5;
+  spec.edge_from = {220, 120};
+  spec.edge_to = {580, 120 + 360 * std::tan(35 * 3.14159265358979 / 180)};
+  const GrayImage image = DrawSyntheticLineImage(spec);
+  LineDetectorOptions options = WaterTankOptions();
+  options.max_tilt_deg = 30;
+  const LineDetection steep = LineDetector(options, 820, 616).Detect(image);
+  EXPECT_FALSE(steep.accepted);
+  EXPECT_EQ(steep.reason, kReasonTooSteep);
+  EXPECT_TRUE(steep.has_line);  // with its ends, for the overlay
+  EXPECT_NEAR(steep.tilt_deg, 35, 0.5);
+  EXPECT_GE(steep.consensus, 0.6 * steep.m);
+  EXPECT_NE(steep.BriefReport().find("rejected (too_steep)"), std::string::npos) << steep.BriefReport();
+  options.max_tilt_deg = 36;
+  const LineDetection allowed = LineDetector(options, 820, 616).Detect(image);
+  EXPECT_TRUE(allowed.accepted) << allowed.BriefReport();
+  EXPECT_LE(EndError(allowed, TruthEnds(options.roi, spec)), 1.0);
 }
 
 TEST(LineDetectorTest, ReportsAndLineRecord) {

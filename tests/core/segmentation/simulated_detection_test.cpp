@@ -66,6 +66,9 @@ struct PlaneScanScore {
   std::vector<double> worst_px;        // the larger |offset| of the two ends, per accepted frame
   std::vector<double> angles_deg;      // elevational incidence, per accepted frame
   std::vector<double> in_plane_deg;    // |in-plane tilt| of the true line, per accepted frame
+  int too_steep = 0;                   // frames rejected as too steep
+  double least_steep_rejected_deg = 90;  // the smallest true in-plane tilt of those
+  int rejected_otherwise = 0;
   double Fraction() const { return accepted > 0 ? static_cast<double>(within_one_pixel) / accepted : 0; }
   // Accepted frames whose true line is tilted in the plane by less than max_deg, and how
   // many of them are within a pixel at both ends.
@@ -86,15 +89,25 @@ void ScorePlaneScan(const SimulatedScan& scan, const LineDetector& detector, Pla
     const std::vector<Eigen::Vector2d>& truth = scan.truth.features[f].points;
     ASSERT_EQ(truth.size(), 2u) << "frame " << f << ": a plane phantom's line is always in the image";
     ++score->frames;
-    const auto offsets = ScoreLineEnds(detector.Detect(frame.image), truth[0], truth[1]);
-    if (!offsets) continue;
+    const Eigen::Vector2d d = truth[1] - truth[0];
+    const double in_plane_deg = std::atan2(std::abs(d.y()), std::abs(d.x())) * kDegrees;
+    const LineDetection detection = detector.Detect(frame.image);
+    const auto offsets = ScoreLineEnds(detection, truth[0], truth[1]);
+    if (!offsets) {
+      if (detection.reason == kReasonTooSteep) {
+        ++score->too_steep;
+        score->least_steep_rejected_deg = std::min(score->least_steep_rejected_deg, in_plane_deg);
+      } else {
+        ++score->rejected_otherwise;
+      }
+      continue;
+    }
     ++score->accepted;
     score->within_one_pixel += offsets->MaxAbs() <= 1.0 ? 1 : 0;
     score->offsets_px.push_back(0.5 * (offsets->end1_px + offsets->end2_px));
     score->worst_px.push_back(offsets->MaxAbs());
     score->angles_deg.push_back(ElevationalIncidenceDeg(scan.truth, f));
-    const Eigen::Vector2d d = truth[1] - truth[0];
-    score->in_plane_deg.push_back(std::atan2(std::abs(d.y()), std::abs(d.x())) * kDegrees);
+    score->in_plane_deg.push_back(in_plane_deg);
   }
 }
 
@@ -104,29 +117,66 @@ double Mean(const std::vector<double>& values) {
   return values.empty() ? 0 : sum / values.size();
 }
 
-TEST(SimulatedDetectionTest, CambridgeLinesWithinOnePixelAtBothEnds) {
-  const LineDetector detector(DetectorOptions(DefaultRoi()), 640, 480);
+PlaneScanScore ScoreCambridgeScans(double max_tilt_deg) {
+  LineDetectorOptions options = DetectorOptions(DefaultRoi());
+  options.max_tilt_deg = max_tilt_deg;
+  const LineDetector detector(options, 640, 480);
   PlaneScanScore score;
   for (uint64_t seed = 1; seed <= 4; ++seed) {
     ScorePlaneScan(SimulatePlane(SimulatedPhantom::kCambridge, seed, 60), detector, &score);
   }
-  const auto [level, level_within] = score.WithinOnePixelUpTo(10.0);
-  const auto [up_to_20, up_to_20_within] = score.WithinOnePixelUpTo(20.0);
-  const auto [up_to_30, up_to_30_within] = score.WithinOnePixelUpTo(30.0);
-  std::cout << "cambridge: frames " << score.frames << ", accepted " << score.accepted
-            << ", within 1 px at both ends " << score.within_one_pixel << " ("
+  return score;
+}
+
+// With lines steeper than 30 degrees rejected (LineDetectorOptions::max_tilt_deg, not the
+// default: see the bias test below and docs/line-detection.md for why).
+TEST(SimulatedDetectionTest, CambridgeLinesWithinOnePixelAtBothEnds) {
+  const PlaneScanScore score = ScoreCambridgeScans(30);
+  std::cout << "cambridge, max tilt 30 deg: frames " << score.frames << ", accepted "
+            << score.accepted << ", within 1 px at both ends " << score.within_one_pixel << " ("
             << 100 * score.Fraction() << " %), mean signed offset " << Mean(score.offsets_px)
-            << " px; lines tilted < 10 deg in the plane: " << level_within << " of " << level
-            << " within 1 px; < 20 deg: " << up_to_20_within << " of " << up_to_20 << "; < 30 deg: "
-            << up_to_30_within << " of " << up_to_30 << "\n"
-            << "by in-plane tilt of the true line:\n"
-            << AngleBinTable(BinOffsetsByAngle(score.in_plane_deg, score.offsets_px, 10.0), 40.0 / 480);
-  EXPECT_GE(score.accepted, 0.95 * score.frames);
-  // The target (98 % of all accepted frames within 1 px) is not met: the lateral
-  // beam width moves the leading edge of a line tilted in the image toward the probe, more
-  // with the tilt (docs/line-detection.md). Lines tilted less than 30 degrees meet it.
+            << " px; rejected as too steep " << score.too_steep << " (true tilt >= "
+            << score.least_steep_rejected_deg << " deg), otherwise " << score.rejected_otherwise << "\n";
+  EXPECT_GE(score.within_one_pixel, 0.98 * score.accepted);
+  // Every frame shows the bar: the only rejections are lines steeper than the limit (the
+  // fitted tilt may differ from the true one by a fraction of a degree).
+  EXPECT_EQ(score.rejected_otherwise, 0);
+  EXPECT_GE(score.least_steep_rejected_deg, 29.0);
+  EXPECT_GE(score.accepted, 0.4 * score.frames);
+}
+
+// With every line kept (the default, as the paper), the offset grows toward the probe with
+// the line's tilt in the image: the lateral beam width (sigma 0.18 mm, 2.16 px) blurs a line
+// tilted by a along the scan line by sigma tan(a), and log compression moves the steepest
+// rise up by a fraction of that blur (LineDetectorOptions::max_tilt_deg, docs/line-detection.md).
+TEST(SimulatedDetectionTest, CambridgeBiasGrowsWithTiltInTheImage) {
+  const PlaneScanScore score = ScoreCambridgeScans(LineDetectorOptions().max_tilt_deg);
+  const auto [level, level_within] = score.WithinOnePixelUpTo(10.0);
+  const auto [up_to_30, up_to_30_within] = score.WithinOnePixelUpTo(30.0);
+  const std::vector<AngleBin> bins = BinOffsetsByAngle(score.in_plane_deg, score.offsets_px, 10.0);
+  std::cout << "cambridge, default options: frames " << score.frames << ", accepted "
+            << score.accepted << ", within 1 px at both ends " << score.within_one_pixel << " ("
+            << 100 * score.Fraction() << " %); tilted < 10 deg: " << level_within << " of " << level
+            << " within 1 px; < 30 deg: " << up_to_30_within << " of " << up_to_30 << "\n"
+            << "by in-plane tilt of the true line:\n" << AngleBinTable(bins, 40.0 / 480);
+  EXPECT_EQ(score.accepted, score.frames);
   ASSERT_GE(up_to_30, 60);
   EXPECT_GE(up_to_30_within, 0.98 * up_to_30);
+  // The model: offset(a) - offset(0) = -k sigma_lateral tan(a), k of order one. Fitted by
+  // least squares over the frames, k must come out between 0.5 and 1.2.
+  constexpr double kLateralSigmaPx = 0.18 / (40.0 / 480);
+  const double level_offset = bins.front().mean_offset_px;
+  double tt = 0, to = 0;
+  for (size_t i = 0; i < score.offsets_px.size(); ++i) {
+    const double t = kLateralSigmaPx * std::tan(score.in_plane_deg[i] / kDegrees);
+    tt += t * t;
+    to += t * (level_offset - score.offsets_px[i]);
+  }
+  const double k = to / tt;
+  std::cout << "offset(0) - offset(tilt) = k sigma_lateral tan(tilt) with k = " << k << "\n";
+  EXPECT_GT(k, 0.5);
+  EXPECT_LT(k, 1.2);
+  EXPECT_LT(bins.back().mean_offset_px, level_offset - 1.0);
 }
 
 TEST(SimulatedDetectionTest, FramesWithNoVisibleLineAreRejected) {

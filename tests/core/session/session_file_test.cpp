@@ -25,6 +25,7 @@ SessionDocument FullDocument() {
   d.line_detector.threshold = 9;
   d.line_detector.distance = 3;
   d.line_detector.fraction = 0.7;
+  d.line_detector.max_tilt_deg = 35;
   d.sample_frame = 17;
   LineRecord accepted;
   accepted.frame = 0;
@@ -59,6 +60,7 @@ TEST(SessionFileTest, RoundTripKeepsEveryField) {
   EXPECT_DOUBLE_EQ(back.roi->sector.outer_radius, 500);
   EXPECT_EQ(back.line_detector.num_scan_lines, 33);
   EXPECT_DOUBLE_EQ(back.line_detector.fraction, 0.7);
+  EXPECT_DOUBLE_EQ(back.line_detector.max_tilt_deg, 35);
   EXPECT_EQ(back.sample_frame, 17);
   ASSERT_EQ(back.lines.size(), 2u);
   EXPECT_TRUE(back.lines[0].has_line);
