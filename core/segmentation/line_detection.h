@@ -44,7 +44,8 @@ struct LineDetection {
   double tilt_deg = 0;             // the line's angle to the image's horizontal (when has_line)
   std::vector<ScanLineResult> scan_lines;
 
-  // One line: "accepted: consensus 38 of m 40, ends (225.0, 180.3) (574.0, 150.2)".
+  // One line: "accepted: 40 edge points, consensus 38 of m 40, ends (225.00, 180.30)
+  // (574.00, 150.20), tilt 4.9 deg".
   std::string BriefReport() const;
   // The brief line, then one line per scan line.
   std::string FullReport() const;

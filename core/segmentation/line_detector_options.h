@@ -1,9 +1,10 @@
 #pragma once
 // The settings of Prager's line detector (seed 000, Appendix): the ROI and the paper's five
-// parameters n, sigma, T, d and p, plus one acceptance limit of ours, the steepest line. The paper notes that "the algorithm is not particularly
-// sensitive" to them; the defaults work unchanged on the simulator's Cambridge and
-// single-wall images and on the real water-tank recording (docs/line-detection.md says why
-// each value was chosen; line_detector_test pins them).
+// parameters n, sigma, T, d and p, plus one acceptance limit of ours, the steepest line. The
+// paper notes that "the algorithm is not particularly sensitive" to them; the defaults work
+// unchanged on the simulator's Cambridge and single-wall images and on the real water-tank
+// recording (docs/line-detection.md says why each value was chosen; line_detector_test pins
+// them).
 #include <string>
 
 #include "core/segmentation/region_of_interest.h"

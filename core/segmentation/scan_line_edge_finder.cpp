@@ -43,7 +43,8 @@ void SlopeBlock(const float* centre, const std::vector<float>& weights, float* s
   for (int k = 1; k <= r; ++k) {
     const __m128 w = _mm_set1_ps(weights[k - 1]);
     for (int v = 0; v < kVectors; ++v) {
-      const __m128 difference = _mm_sub_ps(_mm_loadu_ps(centre + 4 * v + k), _mm_loadu_ps(centre + 4 * v - k));
+      const __m128 difference =
+          _mm_sub_ps(_mm_loadu_ps(centre + 4 * v + k), _mm_loadu_ps(centre + 4 * v - k));
       sum[v] = _mm_add_ps(sum[v], _mm_mul_ps(w, difference));
     }
   }
@@ -149,8 +150,9 @@ ScanLineEdge ScanLineEdgeFinder::Find(const uint8_t* first, std::ptrdiff_t strid
     if (read == count) std::fill(padded + r + count, padded + padded_size, padded[r + count - 1]);
     SlopeBlock(padded + r + computed, weights_, slope + computed);
     computed += kBlock;
+    const int search_from = std::max(1, searched), search_to = std::min(count - 1, searched + kBlock);
     const PeakMasks masks =
-        FindPeaks(slope + searched, threshold_, std::max(1, searched) - searched, std::min(count - 1, searched + kBlock) - searched);
+        FindPeaks(slope + searched, threshold_, search_from - searched, search_to - searched);
     if (masks.strong != 0) {
       best_y = searched + __builtin_ctz(masks.strong);
       edge.above_threshold = true;
