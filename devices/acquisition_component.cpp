@@ -208,7 +208,7 @@ void AcquisitionComponent::Handle(Item& item) {
         } else if constexpr (std::is_same_v<T, VideoFrame>) {
           HandleVideoFrame(item, std::move(payload));
         } else if constexpr (std::is_same_v<T, ToolPose>) {
-          HandleToolPose(payload);
+          HandleToolPose(item, payload);
         } else if constexpr (std::is_same_v<T, TriggerEvent>) {
           ++working_stats_.triggers;
           Process(AcquisitionInput::kRequestCapture);
@@ -235,20 +235,33 @@ void AcquisitionComponent::HandleRequest(const Request& request) {
 }
 
 void AcquisitionComponent::HandleVideoFrame(const Item& item, VideoFrame frame) {
-  ++working_stats_.frames_received;
-  working_stats_.last_frame_timestamp = frame.timestamp;
-  PushTime(&frame_times_, frame.timestamp);
-  working_stats_.video_rate_hz = RateOver(frame_times_);
+  if (!options_.poses_only_tool.empty()) return;  // the tracker sets the pace
+  CountReceivedFrame(frame.timestamp);
   const double pose_time = frame.timestamp + options_.video_time_offset_s;
   pending_.push_back(PendingImage{item.sequence, item.arrival_s, std::move(frame), pose_time});
 }
 
-void AcquisitionComponent::HandleToolPose(const ToolPose& pose) {
+void AcquisitionComponent::CountReceivedFrame(double timestamp) {
+  ++working_stats_.frames_received;
+  working_stats_.last_frame_timestamp = timestamp;
+  PushTime(&frame_times_, timestamp);
+  working_stats_.video_rate_hz = RateOver(frame_times_);
+}
+
+void AcquisitionComponent::HandleToolPose(const Item& item, const ToolPose& pose) {
   poses_.Add(pose);
   if (!poses_.tools().empty() && pose.transform == poses_.tools().front()) {
     PushTime(&tracker_times_, pose.timestamp);
     working_stats_.tracker_rate_hz = RateOver(tracker_times_);
   }
+  if (pose.transform != options_.poses_only_tool) return;
+  // Poses only: this sample is a frame without an image, paired, shown and recorded as an
+  // image would be (the other tools interpolated at its time).
+  CountReceivedFrame(pose.timestamp);
+  VideoFrame frame;
+  frame.timestamp = pose.timestamp;
+  frame.frame_number = poses_only_frames_++;
+  pending_.push_back(PendingImage{item.sequence, item.arrival_s, std::move(frame), pose.timestamp});
 }
 
 void AcquisitionComponent::HandleStatus(const DeviceStatusEvent& event) {

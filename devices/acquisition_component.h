@@ -3,7 +3,8 @@
 // every image with the tracker poses at the image's timestamp, shows it live, and records
 // continuously (plane phantoms) or one frame per trigger (wire phantoms) to an .igs.mha that
 // is complete after every frame (core/io/sequence_recorder.h), so a crash loses nothing
-// already received.
+// already received. With AcquisitionOptions::poses_only_tool set, the tracker alone sets the
+// pace instead: every sample of that tool is a frame without an image (a pivot calibration).
 //
 // Threads. The component owns one thread, its "acquisition thread". Devices deliver on their
 // own threads into a sink that only appends to the component's queue (bounded for video
@@ -100,7 +101,7 @@ class AcquisitionComponent {
     long long sequence = 0;
     double arrival_s = 0;
     VideoFrame frame;
-    double pose_time = 0;  // frame.timestamp + video_time_offset_s
+    double pose_time = 0;  // frame.timestamp + video_time_offset_s (poses only: the sample's)
   };
   class QueueSink;
 
@@ -109,7 +110,8 @@ class AcquisitionComponent {
   void Handle(Item& item);
   void HandleRequest(const Request& request);
   void HandleVideoFrame(const Item& item, VideoFrame frame);
-  void HandleToolPose(const ToolPose& pose);
+  void CountReceivedFrame(double timestamp);
+  void HandleToolPose(const Item& item, const ToolPose& pose);
   void HandleStatus(const DeviceStatusEvent& event);
   void Process(AcquisitionInput input);
   // Pairs the images whose tracker data is complete (or waited long enough); all of them
@@ -165,6 +167,7 @@ class AcquisitionComponent {
   PoseHistory poses_;
   std::deque<PendingImage> pending_;
   std::deque<double> frame_times_;
+  long long poses_only_frames_ = 0;  // frames numbered from the poses (poses only)
   long long last_item_sequence_ = 0;
   int process_depth_ = 0;
   struct Transition {

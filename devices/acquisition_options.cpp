@@ -1,5 +1,6 @@
 #include "devices/acquisition_options.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace uscal {
@@ -18,6 +19,11 @@ bool AcquisitionOptions::IsValid(std::string* why) const {
   if (max_queued_frames < 1) return Fail(why, "max_queued_frames must be >= 1");
   for (const std::string& tool : required_tools) {
     if (tool.empty()) return Fail(why, "required_tools has an empty name");
+  }
+  const bool required = std::find(required_tools.begin(), required_tools.end(),
+                                  poses_only_tool) != required_tools.end();
+  if (!poses_only_tool.empty() && !required) {
+    return Fail(why, "poses_only_tool " + poses_only_tool + " is not one of required_tools");
   }
   return true;
 }

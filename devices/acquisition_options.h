@@ -25,6 +25,11 @@ struct AcquisitionOptions {
   int max_queued_frames = 64;
   // Tools every frame carries, INVALID when the tracker does not report them.
   std::vector<std::string> required_tools = {"ProbeToTracker"};
+  // "": a frame for every image (the video source sets the pace). A tool's name: a frame,
+  // without an image, for every sample of that tool, and images are ignored. For the
+  // tracker alone: a stylus pivoting about a fixed point (pivot calibration), points
+  // digitized with a pointer one trigger each. Must be one of required_tools.
+  std::string poses_only_tool;
 
   bool IsValid(std::string* why) const;
 };

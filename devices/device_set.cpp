@@ -72,10 +72,17 @@ std::shared_ptr<Device> MakeSimulatedPair(const DeviceSetOptions& options,
   simulation.protocol = *protocol;
   std::string why;
   if (!simulation.IsValid(&why)) throw InputError("--simulated: " + why);
-  if (simulation.phantom == SimulatedPhantom::kPivot) {
-    throw InputError("--simulated pivot: tracker data only; uscal record needs images");
+  if (simulation.phantom != SimulatedPhantom::kPivot) {
+    return MakeSimulatedUltrasound(simulation, playback);
   }
-  return MakeSimulatedUltrasound(simulation, playback);
+  // The stylus pivoting in its divot: a tracker without images.
+  if (options.poses_only.empty()) {
+    throw InputError(
+        "--simulated pivot: the stylus alone, no images: record it with --poses-only StylusToTracker");
+  }
+  PlaybackOptions tracker = playback;
+  tracker.deliver_images = false;
+  return MakeSimulatedUltrasound(simulation, tracker);
 }
 
 std::vector<std::shared_ptr<Device>> MakeSources(const DeviceSetOptions& options) {
@@ -114,6 +121,13 @@ std::vector<std::shared_ptr<Device>> MakeDeviceSet(const DeviceSetOptions& optio
   std::vector<std::shared_ptr<Device>> devices = MakeSources(options);
   if (!options.pedal.empty()) devices.push_back(MakePedal(options));
   return devices;
+}
+
+AcquisitionOptions ForDeviceSet(const DeviceSetOptions& source, AcquisitionOptions acquisition) {
+  if (source.poses_only.empty()) return acquisition;
+  acquisition.poses_only_tool = source.poses_only;
+  acquisition.required_tools = {source.poses_only};
+  return acquisition;
 }
 
 }  // namespace uscal

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/simulation/simulation_options.h"
+#include "devices/acquisition_options.h"
 #include "devices/device.h"
 #include "devices/igtl_client.h"
 
@@ -30,11 +31,18 @@ struct DeviceSetOptions {
   std::string pedal;
   int pedal_button = 0;
   std::string pedal_layout;  // bits:BYTE:MASK,... or keys:BYTE:CODE,...; "": the known one
+  // A tool's name: record a frame for every sample of that tool, without images (`uscal
+  // record --poses-only TOOL`); "": a frame for every image.
+  std::string poses_only;
 };
 
 // The source's devices, then the pedal when one is given. Throws InputError (one line naming
 // the flag) when the description is incomplete or a value is malformed; a playback file with
 // a bad header is an InputError too.
 std::vector<std::shared_ptr<Device>> MakeDeviceSet(const DeviceSetOptions& options);
+
+// The acquisition settings that go with the source: with `poses_only`, a frame for every
+// sample of that tool, which is then the one tool every frame must carry.
+AcquisitionOptions ForDeviceSet(const DeviceSetOptions& source, AcquisitionOptions acquisition);
 
 }  // namespace uscal

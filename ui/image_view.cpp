@@ -103,6 +103,11 @@ Eigen::Vector2d ImageView::WidgetToImage(const QPointF& point) const {
   return {p.x(), p.y()};
 }
 
+void ImageView::SetEmptyText(const QString& text) {
+  empty_text_ = text;
+  update();
+}
+
 double ImageView::GrabRadius() const {
   const double scale = ImageToWidget().m11();
   return scale > 0 ? 8.0 / scale : 8.0;
@@ -113,8 +118,10 @@ void ImageView::paintEvent(QPaintEvent*) {
   painter.fillRect(rect(), QColor(20, 20, 24));
   if (qimage_.isNull()) {
     painter.setPen(QColor(180, 180, 190));
-    painter.drawText(rect(), Qt::AlignCenter,
-                     "No frames yet: choose the simulated scan or open a sequence (step 1).");
+    // Wrapped inside a margin: the pane may be narrow (its divider dragged toward the
+    // controls to give a tab room).
+    painter.drawText(rect().adjusted(12, 12, -12, -12), Qt::AlignCenter | Qt::TextWordWrap,
+                     empty_text_);
     return;
   }
   const QTransform transform = ImageToWidget();

@@ -19,6 +19,8 @@ class ImageView : public QWidget {
   explicit ImageView(QWidget* parent = nullptr);
 
   void SetImage(const GrayImage& image);
+  // What the view says while it has no image.
+  void SetEmptyText(const QString& text);
   void SetRoi(const std::optional<RoiShape>& roi);
   // The ROI can be edited only when the session accepts a new one.
   void SetRoiEditable(bool editable);
@@ -58,6 +60,7 @@ class ImageView : public QWidget {
 
   GrayImage image_;  // shares the sequence's pixels
   QImage qimage_;
+  QString empty_text_ = "No frames yet: choose the simulated scan or open a sequence (step 1).";
   std::optional<LineDetection> detection_;
   double fraction_p_ = 0;
   RoiEditor editor_;

@@ -129,7 +129,8 @@ void LiveController::RequestConnect(const DeviceSetOptions& source) {
   component_.reset();  // joins the previous one's thread before its replacement starts
   latest_frame_.reset();
   triggers_seen_ = 0;
-  component_ = std::make_unique<AcquisitionComponent>(AcquisitionOptions{}, devices, MakeObserver());
+  component_ = std::make_unique<AcquisitionComponent>(ForDeviceSet(source, AcquisitionOptions{}), devices,
+                                                      MakeObserver());
   component_->RequestConnect();
 }
 

@@ -46,6 +46,11 @@ LiveSourceForm::LiveSourceForm(QWidget* parent) : QWidget(parent) {
   pedal_ = new QLineEdit(this);
   pedal_->setObjectName("livePedal");
   pedal_->setPlaceholderText("VID:PID, e.g. 05f3:00ff (optional)");
+  poses_only_ = new QLineEdit(this);
+  poses_only_->setObjectName("livePosesOnly");
+  poses_only_->setPlaceholderText("a tool, e.g. StylusToTracker (optional)");
+  poses_only_->setToolTip("Record the tracker alone: a frame, without an image, for every pose "
+                          "of this tool (a pivot calibration; uscal record --poses-only)");
   auto* form = new QFormLayout(this);
   form->setContentsMargins(0, 0, 0, 0);
   form->addRow("source", kind_);
@@ -53,6 +58,7 @@ LiveSourceForm::LiveSourceForm(QWidget* parent) : QWidget(parent) {
   form->addRow("tracker", tracker_);
   form->addRow("speed", speed_);
   form->addRow("foot pedal", pedal_);
+  form->addRow("poses only", poses_only_);
   connect(kind_, &QComboBox::currentIndexChanged, this, [this] {
     address_->setText(TextOf(kind()).example);
     ShowKind();
@@ -82,6 +88,7 @@ void LiveSourceForm::SetEditable(bool editable) {
   kind_->setEnabled(editable);
   address_->setEnabled(editable);
   pedal_->setEnabled(editable);
+  poses_only_->setEnabled(editable);
   ShowKind();
 }
 
@@ -99,6 +106,7 @@ DeviceSetOptions LiveSourceForm::Options() const {
   }
   options.speed = speed_->value();
   options.pedal = pedal_->text().trimmed().toStdString();
+  options.poses_only = poses_only_->text().trimmed().toStdString();
   return options;
 }
 

@@ -33,6 +33,7 @@ class LiveSourceForm : public QWidget {
   QLineEdit* tracker_;  // the frame grabber's tracker
   QDoubleSpinBox* speed_;
   QLineEdit* pedal_;
+  QLineEdit* poses_only_;  // a tool: a frame per pose, no images (`uscal record --poses-only`)
 };
 
 }  // namespace uscal::ui

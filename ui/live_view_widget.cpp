@@ -85,6 +85,7 @@ LiveViewWidget::LiveViewWidget(LiveController* controller, QWidget* parent)
   view_ = new ImageView(this);
   view_->setObjectName("liveImageView");
   view_->setMinimumSize(320, 240);
+  view_->SetEmptyText("No video yet: choose a source and connect.");
   auto label = [this](const char* name) {
     auto* l = new QLabel(this);
     l->setObjectName(name);
@@ -108,6 +109,8 @@ LiveViewWidget::LiveViewWidget(LiveController* controller, QWidget* parent)
   message_ = label("liveMessageLabel");
   open_recording_ = Button("Calibrate this recording", "liveOpenRecordingButton");
   open_recording_->hide();
+  pivot_recording_ = Button("Pivot-calibrate this recording", "livePivotRecordingButton");
+  pivot_recording_->hide();
 
   auto* connection = new QHBoxLayout;
   connection->addWidget(connect_);
@@ -139,10 +142,18 @@ LiveViewWidget::LiveViewWidget(LiveController* controller, QWidget* parent)
   layout->addWidget(failure_);
   layout->addWidget(message_);
   layout->addWidget(open_recording_);
+  layout->addWidget(pivot_recording_);
 
   connect(connect_, &QPushButton::clicked, this, [this] {
     open_recording_->hide();
-    controller_->RequestConnect(source_->Options());
+    pivot_recording_->hide();
+    const DeviceSetOptions source = source_->Options();
+    poses_only_tool_ = QString::fromStdString(source.poses_only);
+    view_->SetImage(GrayImage());
+    view_->SetEmptyText(poses_only_tool_.isEmpty()
+                            ? "No video yet: connecting."
+                            : QString("Poses only: a frame for every pose of %1, no images.").arg(poses_only_tool_));
+    controller_->RequestConnect(source);
   });
   connect(disconnect_, &QPushButton::clicked, controller_, &LiveController::RequestDisconnect);
   connect(record_, &QPushButton::clicked, this,
@@ -158,6 +169,8 @@ LiveViewWidget::LiveViewWidget(LiveController* controller, QWidget* parent)
   });
   connect(open_recording_, &QPushButton::clicked, this,
           [this] { emit openRecordingRequested(finished_path_); });
+  connect(pivot_recording_, &QPushButton::clicked, this,
+          [this] { emit pivotRecordingRequested(finished_path_, poses_only_tool_); });
   // The space bar captures while the live view (or a button in it) has the focus; text
   // fields keep their spaces.
   auto* space = new QShortcut(QKeySequence(Qt::Key_Space), this);
@@ -215,7 +228,8 @@ void LiveViewWidget::EnableButtons() {
 
 void LiveViewWidget::ShowStats() {
   const AcquisitionStats stats = controller_->stats();
-  video_rate_->setText(Rate("Video", stats.video_rate_hz, "frames/s"));
+  video_rate_->setText(Rate(poses_only_tool_.isEmpty() ? "Video" : "Frames (one per pose)", stats.video_rate_hz,
+                            "frames/s"));
   tracker_rate_->setText(Rate("Tracker", stats.tracker_rate_hz, "Hz"));
   counters_->setText(QString("%1 received, %2 recorded, %3 dropped, %4 without pose%5")
                          .arg(stats.frames_received)
@@ -234,7 +248,7 @@ void LiveViewWidget::ShowStats() {
 
 void LiveViewWidget::ShowFrame() {
   const auto& frame = controller_->latest_frame();
-  if (frame) view_->SetImage(frame->image);
+  if (frame && !frame->image.empty()) view_->SetImage(frame->image);  // poses only: no image
   ShowStats();
 }
 
@@ -256,10 +270,14 @@ void LiveViewWidget::FlashTrigger(qint64 triggers) {
 void LiveViewWidget::OfferRecording(const QString& path, qint64 frames) {
   if (frames <= 0 || !QFileInfo::exists(path)) return;  // no frame: no file
   finished_path_ = path;
-  open_recording_->setText(QString("Calibrate this recording: %1 (%2 frames)")
-                               .arg(QFileInfo(path).fileName())
-                               .arg(frames));
-  open_recording_->show();
+  // Poses alone cannot be calibrated as a scan: they are a pivot calibration's input.
+  QPushButton* offer = poses_only_tool_.isEmpty() ? open_recording_ : pivot_recording_;
+  offer->setText(QString("%1 this recording: %2 (%3 %4)")
+                     .arg(poses_only_tool_.isEmpty() ? "Calibrate" : "Pivot-calibrate")
+                     .arg(QFileInfo(path).fileName())
+                     .arg(frames)
+                     .arg(poses_only_tool_.isEmpty() ? "frames" : "poses"));
+  offer->show();
 }
 
 }  // namespace uscal::ui

@@ -4,7 +4,8 @@
 // the received / recorded / dropped counters, the state, each device's health and a failure
 // in words; record continuously or capture one frame per trigger (Capture button, space bar,
 // foot pedal; the indicator flashes on each trigger); when a recording ends, open it in the
-// calibration session. Buttons are enabled from LiveController::Accepts(input) on every
+// calibration session, or, when the tracker alone was recorded (poses only), pivot-calibrate
+// it. Buttons are enabled from LiveController::Accepts(input) on every
 // state change; the widget only sends requests and shows what the component reports.
 #include <QLabel>
 #include <QLineEdit>
@@ -31,6 +32,8 @@ class LiveViewWidget : public QWidget {
  signals:
   // "Calibrate this recording" was pressed for the recording at `path`.
   void openRecordingRequested(const QString& path);
+  // "Pivot-calibrate this recording" was pressed for a recording of `tool`'s poses alone.
+  void pivotRecordingRequested(const QString& path, const QString& tool);
 
  private:
   void ShowState(AcquisitionState state);
@@ -63,7 +66,9 @@ class LiveViewWidget : public QWidget {
   QLabel* trigger_indicator_;
   QLabel* message_;
   QPushButton* open_recording_;
+  QPushButton* pivot_recording_;
   QString finished_path_;
+  QString poses_only_tool_;  // of the connection the recording came from; "": images
   int flash_generation_ = 0;  // the newest flash's, so an older reset does not end it early
 };
 

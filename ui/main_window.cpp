@@ -154,6 +154,12 @@ void MainWindow::ConnectSignals() {
       ShowTab("Frames");
     }
   });
+  // A stylus pivoted live: its poses go to the pivot calibration.
+  connect(live_view_, &LiveViewWidget::pivotRecordingRequested, this,
+          [this](const QString& path, const QString& tool) {
+            ShowTab("Pivot");
+            pivot_panel_->CalibrateRecording(path, tool);
+          });
   connect(frame_browser_, &FrameBrowserWidget::currentFrameChanged, this, &MainWindow::ShowFrame);
   connect(annotation_workspace_, &AnnotationWorkspace::currentFrameChanged, frame_browser_,
           &FrameBrowserWidget::SetCurrentFrame);

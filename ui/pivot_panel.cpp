@@ -7,6 +7,8 @@
 #include <QHeaderView>
 #include <QVBoxLayout>
 
+#include "core/geometry/frames.h"
+
 namespace uscal::ui {
 
 namespace {
@@ -137,6 +139,14 @@ bool PivotPanel::CalibrateFile(const QString& path) {
   }
   const PivotInput input{path.toStdString(), tool_->text().toStdString()};
   return controller_->pivot().RequestCalibrateFile(input, Options());
+}
+
+bool PivotPanel::CalibrateRecording(const QString& path, const QString& tool) {
+  // The field holds the tool's frame ("Stylus"); the recording names its transform
+  // ("StylusToTracker").
+  TransformName name;
+  if (ParsePlusTransformName(tool.toStdString(), &name)) tool_->setText(QString::fromStdString(name.from));
+  return CalibrateFile(path);
 }
 
 bool PivotPanel::UseTipForPointer() {

@@ -28,6 +28,8 @@ class PivotPanel : public QWidget {
 
   // What the Run button does, on `path` (the file field is set to it).
   bool CalibrateFile(const QString& path);
+  // The same on a recording of `tool`'s poses (the Live tab's, poses only).
+  bool CalibrateRecording(const QString& path, const QString& tool);
   // What "Use for pointer calibration" does.
   bool UseTipForPointer();
   PivotOptions Options() const;

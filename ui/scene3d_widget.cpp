@@ -99,6 +99,16 @@ Scene3DWidget::Scene3DWidget(QWidget* parent) : QOpenGLWidget(parent), vtk_(std:
   // Opaque background: the widget's framebuffer is composited with its alpha, and VTK's
   // default background alpha (0) would let the window show through.
   vtk_->renderer->SetBackgroundAlpha(1.0);
+  // Hundreds of translucent scan planes overlap: without sorting the fragments by depth,
+  // whichever plane is drawn last wins and the stack looks like a heap of white cards.
+  // Depth peeling composites them in depth order (exact up to the number of peels).
+  vtk_->renderer->SetUseDepthPeeling(true);
+  vtk_->renderer->SetMaximumNumberOfPeels(8);
+  vtk_->renderer->SetOcclusionRatio(0.0);
+  // Peeling needs an alpha channel and no multisampling: with either missing, Mesa drew no
+  // translucent geometry at all.
+  vtk_->window->SetAlphaBitPlanes(1);
+  vtk_->window->SetMultiSamples(0);
   vtk_->interactor->SetRenderWindow(vtk_->window);
   // The widget renders in paintGL(); the interactor only moves the camera.
   vtk_->interactor->EnableRenderOff();

@@ -55,9 +55,8 @@ std::vector<GrayImage> LoadFrames(const std::string& path, std::string* source) 
   return images;
 }
 
-// Frames per second of `pass` (which handles every frame once), repeated for at least
-// `seconds` of wall-clock time. Also the rate per second of this thread's CPU time, which a
-// busy machine (other jobs on the cores) does not distort.
+// Frames per second, per second of wall-clock time and per second of the measuring threads'
+// CPU time (which time spent waiting for a core does not distort).
 struct Rate {
   double per_wall_s = 0;
   double per_cpu_s = 0;
@@ -69,19 +68,48 @@ double ThreadCpuSeconds() {
   return now.tv_sec + 1e-9 * now.tv_nsec;
 }
 
-template <typename Pass>
-Rate FramesPerSecond(size_t frames, double seconds, Pass pass) {
+// The fastest of kRounds rounds of `round` (which runs for at least the time it is given and
+// returns its rate). On a shared machine other jobs only ever add time, so the fastest round
+// is the nearest to the code's own cost; every figure of the run is measured this way, so
+// their ratios compare like with like.
+constexpr int kRounds = 5;
+template <typename Round>
+Rate FastestRound(double seconds, Round round) {
+  Rate best;
+  for (int i = 0; i < kRounds; ++i) {
+    const Rate rate = round(seconds / kRounds);
+    if (rate.per_wall_s > best.per_wall_s) best = rate;
+  }
+  return best;
+}
+
+// `per_frame(i)` for frames i = 0, 1, ... (modulo `frames`) on `threads` threads that take
+// the next frame from one shared counter as they finish one, as a work queue does (a fixed
+// split of the frames leaves a core idle while the other finishes its share).
+template <typename PerFrame>
+Rate FramesPerSecond(size_t frames, unsigned threads, double seconds, PerFrame per_frame) {
   using Clock = std::chrono::steady_clock;
-  const auto start = Clock::now();
-  const double cpu_start = ThreadCpuSeconds();
-  size_t done = 0;
-  double elapsed = 0;
-  do {
-    pass();
-    done += frames;
-    elapsed = std::chrono::duration<double>(Clock::now() - start).count();
-  } while (elapsed < seconds);
-  return {done / elapsed, done / (ThreadCpuSeconds() - cpu_start)};
+  return FastestRound(seconds, [&](double round_seconds) {
+    std::atomic<size_t> next{0};
+    std::vector<double> cpu_seconds(threads, 0.0);
+    const auto start = Clock::now();
+    const auto deadline = start + std::chrono::duration<double>(round_seconds);
+    std::vector<std::thread> pool;
+    for (unsigned t = 0; t < threads; ++t) {
+      pool.emplace_back([&, t] {
+        const double cpu_start = ThreadCpuSeconds();
+        while (Clock::now() < deadline) per_frame(next.fetch_add(1) % frames);
+        cpu_seconds[t] = ThreadCpuSeconds() - cpu_start;
+      });
+    }
+    for (std::thread& thread : pool) thread.join();
+    const double elapsed = std::chrono::duration<double>(Clock::now() - start).count();
+    double cpu = 0;
+    for (double c : cpu_seconds) cpu += c;
+    // next counts the frames taken, each of which was finished before its thread stopped.
+    const double done = static_cast<double>(next.load());
+    return Rate{done / elapsed, done / cpu};
+  });
 }
 
 // Every pixel once: the sum of all bytes (kept, so the compiler cannot drop the reads). An
@@ -126,33 +154,31 @@ int RunBench(const BenchDetectLinesArguments& args) {
   for (const GrayImage& image : images) accepted += detector.Detect(image).accepted;
 
   const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
-  const Rate read_only = FramesPerSecond(images.size(), args.seconds, [&] {
-    for (const GrayImage& image : images) ReadEveryPixel(image);
-  });
-  const Rate one_thread = FramesPerSecond(images.size(), args.seconds, [&] {
-    for (const GrayImage& image : images) detector.Detect(image);
-  });
-  // Frames dealt round-robin to one thread per core, as the batch does.
-  const Rate all_threads = FramesPerSecond(images.size(), args.seconds, [&] {
-    std::vector<std::thread> pool;
-    for (unsigned t = 0; t < threads; ++t) {
-      pool.emplace_back([&, t] {
-        for (size_t i = t; i < images.size(); i += threads) detector.Detect(images[i]);
-      });
-    }
-    for (std::thread& thread : pool) thread.join();
-  });
-  // The whole batch controller (bounded queue, worker pool, results in order).
+  const auto read = [&](size_t i) { ReadEveryPixel(images[i]); };
+  const auto detect = [&](size_t i) { detector.Detect(images[i]); };
+  const Rate read_one_thread = FramesPerSecond(images.size(), 1, args.seconds, read);
+  const Rate read_all_threads = FramesPerSecond(images.size(), threads, args.seconds, read);
+  const Rate one_thread = FramesPerSecond(images.size(), 1, args.seconds, detect);
+  const Rate all_threads = FramesPerSecond(images.size(), threads, args.seconds, detect);
+  // The whole batch controller (bounded queue, worker pool, results in order), run over the
+  // frames as many times as a round allows.
   LineDetectionJobOptions job_options;
   job_options.detector = options;
-  const Rate batch = FramesPerSecond(images.size(), args.seconds, [&] {
-    size_t next = 0;
-    LineDetectionJob job(job_options, width, height, [&](TrackedFrame* frame) {
-      if (next >= images.size()) return false;
-      frame->image = images[next++];
-      return true;
-    });
-    job.Run(nullptr);
+  const Rate batch = FastestRound(args.seconds, [&](double round_seconds) {
+    using Clock = std::chrono::steady_clock;
+    const auto start = Clock::now();
+    size_t done = 0;
+    while (std::chrono::duration<double>(Clock::now() - start).count() < round_seconds) {
+      size_t next = 0;
+      LineDetectionJob job(job_options, width, height, [&](TrackedFrame* frame) {
+        if (next >= images.size()) return false;
+        frame->image = images[next++];
+        return true;
+      });
+      job.Run(nullptr);
+      done += images.size();
+    }
+    return Rate{done / std::chrono::duration<double>(Clock::now() - start).count(), 0};
   });
 
   std::printf("source: %s\n", source.c_str());
@@ -162,17 +188,23 @@ int RunBench(const BenchDetectLinesArguments& args) {
   PrintFigure("n", options.num_scan_lines, "scan lines");
   PrintFigure("accepted", accepted, "frames");
   PrintFigure("threads", threads, "");
-  PrintFigure("read_only_frames_per_s", read_only.per_wall_s, "frames/s");
+  PrintFigure("read_only_frames_per_s", read_one_thread.per_wall_s, "frames/s");
+  PrintFigure("read_only_frames_per_s_all_threads", read_all_threads.per_wall_s, "frames/s");
   PrintFigure("frames_per_s_1_thread", one_thread.per_wall_s, "frames/s");
   PrintFigure("frames_per_s_all_threads", all_threads.per_wall_s, "frames/s");
   PrintFigure("batch_job_frames_per_s_all_threads", batch.per_wall_s, "frames/s");
-  PrintFigure("detect_cost_in_full_reads", read_only.per_wall_s / one_thread.per_wall_s, "reads");
+  PrintFigure("detect_cost_in_full_reads", read_one_thread.per_wall_s / one_thread.per_wall_s,
+              "reads");
   PrintFigure("thread_scaling", all_threads.per_wall_s / one_thread.per_wall_s, "x");
+  // What the machine itself allows: the full read's own scaling with threads.
+  PrintFigure("read_only_thread_scaling",
+              read_all_threads.per_wall_s / read_one_thread.per_wall_s, "x");
   // Per second of CPU time of the measuring thread: the same figures without the time the
   // thread waited for a core.
-  PrintFigure("read_only_frames_per_cpu_s", read_only.per_cpu_s, "frames/s");
+  PrintFigure("read_only_frames_per_cpu_s", read_one_thread.per_cpu_s, "frames/s");
   PrintFigure("frames_per_cpu_s_1_thread", one_thread.per_cpu_s, "frames/s");
-  PrintFigure("detect_cost_in_full_reads_cpu", read_only.per_cpu_s / one_thread.per_cpu_s, "reads");
+  PrintFigure("detect_cost_in_full_reads_cpu", read_one_thread.per_cpu_s / one_thread.per_cpu_s,
+              "reads");
   return kExitOk;
 }
 

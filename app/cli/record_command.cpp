@@ -150,7 +150,8 @@ int RunRecord(const RecordArguments& args) {
   std::string why;
   if (args.out.empty()) throw InputError("--out: give the sequence to write (S.igs.mha)");
   if (!recording.IsValid(&why)) throw InputError("--out: " + why);
-  if (!args.acquisition.IsValid(&why)) throw InputError("uscal record: " + why);
+  const AcquisitionOptions acquisition = ForDeviceSet(args.devices, args.acquisition);
+  if (!acquisition.IsValid(&why)) throw InputError("uscal record: " + why);
   if (!args.devices.pedal.empty() && !args.on_trigger) {
     throw InputError("--pedal: the pedal captures single frames; add --on-trigger");
   }
@@ -165,7 +166,7 @@ int RunRecord(const RecordArguments& args) {
   g_interrupted.store(false);
   const auto previous_handler = std::signal(SIGINT, OnInterrupt);
   RecordingWatch watch;
-  AcquisitionComponent component(args.acquisition, devices, watch.Observer());
+  AcquisitionComponent component(acquisition, devices, watch.Observer());
   component.RequestConnect();
   while (!component.WaitForState({AcquisitionState::kConnected, AcquisitionState::kConnectionFailed}, 0.1)) {
     if (g_interrupted.load()) {
@@ -241,6 +242,8 @@ void AddRecordCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--width", sim.width, "simulated image width")->capture_default_str();
   cmd->add_option("--height", sim.height, "simulated image height")->capture_default_str();
   cmd->add_option("--playback", source.playback, "replay a recorded .igs.mha at its timing");
+  cmd->add_option("--poses-only", source.poses_only,
+                  "a frame for every sample of this tool, no images (a pivot: StylusToTracker)");
   cmd->add_option("--speed", source.speed, "simulated/playback speed (1: real time)")->capture_default_str();
   cmd->add_option("--frames", args->frames, "stop after N frames");
   cmd->add_option("--duration", args->duration, "stop after S seconds of frames");

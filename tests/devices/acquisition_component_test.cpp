@@ -171,10 +171,12 @@ TEST(AcquisitionComponentTest, TheVideoOffsetShiftsWhereThePoseIsLookedUp) {
 }
 
 TEST(AcquisitionComponentTest, FramesInATrackerGapAreInvalidNotInvented) {
+  // At twice real time: the recording must start before the gap does, 0.3 s of wall-clock
+  // time after connecting (0.15 s at four times, which a loaded machine can miss).
   AcquisitionComponent component(
       AcquisitionOptions{},
-      {Play("video", VideoSequence(40, 20), 4, true),
-       Play("tracker", TrackerSequence(0, 2.1, 50, 0.6, 1.2), 4, false)});
+      {Play("video", VideoSequence(40, 20), 2, true),
+       Play("tracker", TrackerSequence(0, 2.1, 50, 0.6, 1.2), 2, false)});
   component.RequestConnect();
   ASSERT_EQ(component.WaitForState({S::kConnected, S::kConnectionFailed}, 10), S::kConnected);
   const RecordingOptions recording = Recording("acquisition_gap");
@@ -198,6 +200,48 @@ TEST(AcquisitionComponentTest, FramesInATrackerGapAreInvalidNotInvented) {
   }
   EXPECT_GE(invalid, 7);
   EXPECT_GE(component.stats().frames_without_pose, invalid);
+}
+
+// The tracker alone sets the pace (a pivot calibration): a frame, without an image, for
+// every sample of the tool, at the sample's own time and pose; the video is ignored.
+TEST(AcquisitionComponentTest, PosesOnlyRecordsAFrameForEverySampleOfTheTool) {
+  AcquisitionOptions options;
+  options.poses_only_tool = "ProbeToTracker";
+  AcquisitionComponent component(
+      options, {Play("video", VideoSequence(40, 20), 2, true),
+                Play("tracker", TrackerSequence(0, 0.8, 50), 2, false)});
+  component.RequestConnect();
+  ASSERT_EQ(component.WaitForState({S::kConnected, S::kConnectionFailed}, 10), S::kConnected);
+  const RecordingOptions recording = Recording("acquisition_poses_only");
+  component.RequestStartRecording(recording);
+  ASSERT_EQ(component.WaitForState({S::kStopping}, 10), S::kStopping) << "the tracker ends";
+  ASSERT_EQ(component.WaitForState({S::kConnected}, 10), S::kConnected);
+  const TrackedSequence written = ReadSequenceMetafile(recording.path);
+  EXPECT_EQ(written.width, 0);
+  EXPECT_EQ(written.height, 0);
+  ASSERT_GE(written.frames.size(), 20u) << "41 samples, less those before the recording started";
+  for (size_t i = 0; i < written.frames.size(); ++i) {
+    const TrackedFrame& frame = written.frames[i];
+    EXPECT_TRUE(frame.image.empty());
+    // Each frame is one sample: on the 50 Hz grid, one step after the one before it.
+    EXPECT_NEAR(frame.timestamp * 50, std::round(frame.timestamp * 50), 1e-6);
+    if (i > 0) {
+      EXPECT_NEAR(frame.timestamp - written.frames[i - 1].timestamp, 0.02, 1e-6);
+    }
+    ASSERT_TRUE(frame.Pose(kTrackerFromProbe)) << frame.timestamp;
+    EXPECT_MATRIX_NEAR(*frame.Pose(kTrackerFromProbe), TrueProbePose(frame.timestamp), 1e-9);
+  }
+  EXPECT_EQ(component.stats().frames_received, 41) << "every sample, no video frame";
+}
+
+TEST(AcquisitionComponentTest, ThePosesOnlyToolMustBeARequiredTool) {
+  AcquisitionOptions options;
+  options.poses_only_tool = "StylusToTracker";  // required_tools: ProbeToTracker
+  std::string why;
+  EXPECT_FALSE(options.IsValid(&why));
+  EXPECT_NE(why.find("not one of required_tools"), std::string::npos) << why;
+  options.required_tools = {"StylusToTracker"};
+  EXPECT_TRUE(options.IsValid(&why)) << why;
 }
 
 TEST(AcquisitionComponentTest, CapturesOneFramePerTriggerAndRejectsTriggersWhenLive) {

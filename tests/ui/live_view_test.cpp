@@ -13,6 +13,7 @@
 #include "tests/ui/gui_test_support.h"
 #include "ui/live_source_form.h"
 #include "ui/live_view_widget.h"
+#include "ui/pivot_panel.h"
 
 namespace uscal::ui {
 namespace {
@@ -111,6 +112,53 @@ TEST(LiveViewTest, RecordsTheSimulatedPairAndOpensTheRecordingForCalibration) {
   ASSERT_TRUE(WaitForLiveState(window, AcquisitionState::kIdle));
   EXPECT_TRUE(Enabled(window, "liveConnectButton"));
   EXPECT_FALSE(Enabled(window, "liveRecordButton"));
+}
+
+// The tracker alone: the simulated stylus pivoting in its divot, recorded pose by pose
+// ("poses only"), then pivot-calibrated from the Live tab in one click.
+TEST(LiveViewTest, RecordsAStylusPoseByPoseAndPivotCalibratesTheRecording) {
+  const std::string dir = ::uscal::testing::TempDir("gui_live_pivot");
+  const std::string path = dir + "/pivot.igs.mha";
+  MainWindow window;
+  window.controller()->session().SetAutosavePath(dir + "/session.json");
+  Find<QLineEdit>(window, "liveSourceAddress")->setText("pivot");
+  Find<QLineEdit>(window, "livePosesOnly")->setText("StylusToTracker");
+  Find<QLineEdit>(window, "liveRecordingPath")->setText(QString::fromStdString(path));
+  ConnectSimulated(window);
+  QTest::mouseClick(Find<QPushButton>(window, "liveRecordButton"), Qt::LeftButton);
+  // The simulated stylus makes 40 poses and ends: the recording stops by itself.
+  ASSERT_TRUE(WaitForLiveState(window, AcquisitionState::kRecording));
+  ASSERT_TRUE(WaitForLiveState(window, AcquisitionState::kConnected))
+      << Text(window, "liveMessageLabel").toStdString();
+  EXPECT_TRUE(
+      Text(window, "livePoseReadout").startsWith("tracker_from_stylus (StylusToTracker) at "))
+      << Text(window, "livePoseReadout").toStdString();
+  const long long recorded = window.live_controller()->stats().frames_recorded;
+  EXPECT_GE(recorded, 30);
+  const TrackedSequence sequence = ReadSequenceMetafile(path);
+  EXPECT_EQ(static_cast<long long>(sequence.frames.size()), recorded);
+  EXPECT_EQ(sequence.width, 0) << "poses only: no images";
+
+  // A recording of poses is a pivot calibration's input, not a scan to calibrate.
+  EXPECT_FALSE(Find<QPushButton>(window, "liveOpenRecordingButton")->isVisible());
+  auto* pivot_button = Find<QPushButton>(window, "livePivotRecordingButton");
+  ASSERT_TRUE(pivot_button->isVisible());
+  EXPECT_TRUE(pivot_button->text().contains(QString("(%1 poses)").arg(recorded)))
+      << pivot_button->text().toStdString();
+  QTest::mouseClick(pivot_button, Qt::LeftButton);
+  const PivotCalibrationComponent& pivot = window.evaluation_controller()->pivot();
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] { return pivot.job().job().state() == JobState::kSucceeded; }, kTimeoutMs))
+      << pivot.job().last_error();
+  EXPECT_EQ(Find<QLineEdit>(window, "pivotPath")->text().toStdString(), path);
+  EXPECT_EQ(Find<QLineEdit>(window, "pivotTool")->text(), "Stylus");
+  ASSERT_TRUE(pivot.report());
+  // The simulator's tip (kTipInStylus: 2, -3, -150 mm) under its default tracker noise
+  // (about 0.5 mm per axis over the poses, so the tip is known to a few tenths).
+  EXPECT_LT((pivot.report()->tip_in_tool - Eigen::Vector3d(2, -3, -150)).norm(), 1.0)
+      << pivot.report()->tip_in_tool.transpose();
+  QTest::mouseClick(Find<QPushButton>(window, "liveDisconnectButton"), Qt::LeftButton);
+  ASSERT_TRUE(WaitForLiveState(window, AcquisitionState::kIdle));
 }
 
 TEST(LiveViewTest, InvalidRequestsAreRefusedAndShownAndTriggersCapture) {

@@ -4,6 +4,7 @@
 
 #include <QImage>
 #include <QTest>
+#include <iostream>
 
 namespace uscal::ui {
 namespace {
@@ -24,11 +25,13 @@ int ForegroundPixels(const QImage& image) {
   return count;
 }
 
+// The scan plane faces the default camera (it lies in z = 0), so its translucent face
+// covers thousands of pixels.
 CalibrationScene OneScanPlaneAndAWire() {
   CalibrationScene scene;
   scene.scan_planes.push_back(
-      {{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(40, 0, 0), Eigen::Vector3d(40, 0, 30),
-        Eigen::Vector3d(0, 0, 30)}});
+      {{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(40, 0, 0), Eigen::Vector3d(40, 30, 0),
+        Eigen::Vector3d(0, 30, 0)}});
   scene.phantom_wires.push_back({Eigen::Vector3d(-20, -20, 15), Eigen::Vector3d(60, 20, 15)});
   scene.feature_points = {Eigen::Vector3d(20, 0, 15)};
   return scene;
@@ -43,7 +46,11 @@ TEST(Scene3DWidgetTest, RendersTheSceneIntoTheQt6Widget) {
   view.SetScene(OneScanPlaneAndAWire());
   const QImage image = view.grabFramebuffer();
   EXPECT_EQ(image.width(), 320);
-  EXPECT_GT(ForegroundPixels(image), empty + 500) << "the scan plane and wire were not drawn";
+  // The translucent face is most of them: without it (translucent geometry dropped, as
+  // depth peeling with multisampling did) the wire, the point and the axes give about 400.
+  EXPECT_GT(ForegroundPixels(image), empty + 3000) << "the scan plane and wire were not drawn";
+  std::cout << "foreground pixels: " << ForegroundPixels(image) << " (empty view " << empty
+            << ")\n";
 }
 
 TEST(Scene3DWidgetTest, DraggingTheMouseRotatesTheView) {

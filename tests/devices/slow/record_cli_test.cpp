@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -119,6 +120,33 @@ TEST(RecordCliTest, TheSimulatedPairRecordsAndTemporalCalibrationFindsItsLatency
   EXPECT_LT(std::abs(lag - 0.12), 1.0 / 25) << calibrate.out;
 }
 
+// The tracker alone: a simulated stylus pivoting in its divot, recorded pose by pose, then
+// pivot-calibrated from the recording (seed 002, App. eq. 1-6): the tip the simulator used.
+TEST(RecordCliTest, RecordsTheSimulatedStylusPoseByPoseForAPivotCalibration) {
+  const std::string dir = testing::TempDir("record_cli_pivot");
+  const std::string out = dir + "/pivot.igs.mha";
+  const testing::CliRun record = testing::RunUscal(
+      dir, "record --simulated pivot --poses-only StylusToTracker --noise-pos 0 --noise-rot 0 "
+           "--speed 10 --out " + out);
+  ASSERT_EQ(record.exit_code, 0) << record.err;
+  const TrackedSequence sequence = ReadSequenceMetafile(out);
+  EXPECT_EQ(sequence.width, 0) << "no images";
+  ASSERT_GE(sequence.frames.size(), 35u) << "the 40 poses but those before the recording started";
+  for (const TrackedFrame& frame : sequence.frames) {
+    EXPECT_TRUE(frame.Pose(kTrackerFromStylus).has_value()) << frame.timestamp;
+  }
+  const testing::CliRun pivot =
+      testing::RunUscal(dir, "pivot --sequence " + out + " --out " + dir + "/tip.json");
+  ASSERT_EQ(pivot.exit_code, 0) << pivot.err;
+  const std::string tip = pivot.out.substr(pivot.out.find("tip_in_tool:"));
+  double x = 0, y = 0, z = 0;
+  ASSERT_EQ(std::sscanf(tip.c_str(), "tip_in_tool: (%lf, %lf, %lf)", &x, &y, &z), 3) << pivot.out;
+  // Noise-free poses: the tip exactly (the simulator's kTipInStylus, 2, -3, -150 mm).
+  EXPECT_NEAR(x, 2.0, 1e-3) << pivot.out;
+  EXPECT_NEAR(y, -3.0, 1e-3) << pivot.out;
+  EXPECT_NEAR(z, -150.0, 1e-3) << pivot.out;
+}
+
 TEST(RecordCliTest, BadUsageAndDeadPeersGiveOneLineAndExitCode2) {
   const std::string dir = testing::TempDir("record_cli_bad");
   int closed_port = 0;
@@ -137,6 +165,7 @@ TEST(RecordCliTest, BadUsageAndDeadPeersGiveOneLineAndExitCode2) {
       {"record --video " + dir + "/none.avi --tracker none --out " + dir + "/a.igs.mha", "no such file"},
       {"record --playback " + dir + "/none.igs.mha --out " + dir + "/a.igs.mha", "none.igs.mha"},
       {"record --simulated cambridge --pedal 05f3:00ff --out " + dir + "/a.igs.mha", "add --on-trigger"},
+      {"record --simulated pivot --out " + dir + "/a.igs.mha", "record it with --poses-only StylusToTracker"},
       {"temporal-calibrate " + dir + "/none.igs.mha", "none.igs.mha"},
   };
   for (const auto& [args, message] : cases) {
