@@ -1,6 +1,7 @@
 #include "ui/data_source_widget.h"
 
 #include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QVBoxLayout>
@@ -39,6 +40,13 @@ DataSourceWidget::DataSourceWidget(SessionController* controller, QWidget* paren
   open_sequence_->setObjectName("openSequenceButton");
   open_session_ = new QPushButton("Open session...", this);
   open_session_->setObjectName("openSessionButton");
+  phantom_definition_ = new QPushButton("Phantom definition...", this);
+  phantom_definition_->setObjectName("phantomDefinitionButton");
+  phantom_definition_->setToolTip("The wires of the phantom a recorded sequence shows, in the "
+                                  "Phantom frame (a JSON file, formats.md 2.3)");
+  phantom_definition_label_ = new QLabel(this);
+  phantom_definition_label_->setObjectName("phantomDefinitionLabel");
+  phantom_definition_label_->setWordWrap(true);
   source_ = new QLabel(this);
   source_->setObjectName("dataSourceLabel");
   source_->setWordWrap(true);
@@ -51,6 +59,10 @@ DataSourceWidget::DataSourceWidget(SessionController* controller, QWidget* paren
   simulation->addWidget(new QLabel("frames", this));
   simulation->addWidget(frames_);
   form->addRow("simulator", simulation);
+  auto* definition = new QHBoxLayout;
+  definition->addWidget(phantom_definition_);
+  definition->addWidget(phantom_definition_label_, 1);
+  form->addRow("wires", definition);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(simulate_);
   buttons->addWidget(open_sequence_);
@@ -72,7 +84,13 @@ DataSourceWidget::DataSourceWidget(SessionController* controller, QWidget* paren
                                                       "uscal sessions (*.json)");
     if (!path.isEmpty()) OpenSession(path);
   });
+  connect(phantom_definition_, &QPushButton::clicked, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, "Open a phantom definition", {},
+                                                      "Phantom definitions (*.json)");
+    if (!path.isEmpty()) SetPhantomDefinition(path);
+  });
   connect(phantom_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
+    ShowPhantomDefinition();
     // With data loaded, the choice says what the frames show (a sequence's phantom).
     if (controller_->Accepts(SessionInput::kRequestSetPhantom) &&
         controller_->session().document().phantom != phantom()) {
@@ -104,6 +122,35 @@ void DataSourceWidget::OpenSession(const QString& path) {
   controller_->session().RequestOpenSession(path.toStdString());
 }
 
+bool DataSourceWidget::SetPhantomDefinition(const QString& path) {
+  return controller_->session().RequestSetPhantomDefinition(path.toStdString());
+}
+
+void DataSourceWidget::ShowPhantomDefinition() {
+  const CalibrationSessionComponent& session = controller_->session();
+  const SessionDocument& document = session.document();
+  const bool wires =
+      phantom() == SimulatedPhantom::kThreeWire || phantom() == SimulatedPhantom::kWire;
+  const bool simulated = session.sequence() && document.source.kind == DataSourceKind::kSimulated;
+  phantom_definition_->setEnabled(wires && !simulated &&
+                                  controller_->Accepts(SessionInput::kRequestSetPhantomDefinition));
+  QString text;
+  if (!wires) {
+    text = "only for wire phantoms";
+  } else if (simulated) {
+    text = "the simulated scan's own";
+  } else if (document.phantom_definition) {
+    text = QString("%1 (%2 wires)")
+               .arg(QFileInfo(QString::fromStdString(document.phantom_definition_path)).fileName())
+               .arg(document.phantom_definition->wires.size());
+  } else if (phantom() == SimulatedPhantom::kThreeWire) {
+    text = "the built-in three-wire phantom";
+  } else {
+    text = "none yet: needed to calibrate a recorded wire phantom";
+  }
+  phantom_definition_label_->setText(text);
+}
+
 void DataSourceWidget::ShowState() {
   simulate_->setEnabled(controller_->Accepts(SessionInput::kRequestLoadSimulated));
   open_sequence_->setEnabled(controller_->Accepts(SessionInput::kRequestLoadSequence));
@@ -115,6 +162,7 @@ void DataSourceWidget::ShowDocument() {
   const CalibrationSessionComponent& session = controller_->session();
   if (!session.sequence()) {
     source_->setText(session.state() == SessionState::kLoading ? "Loading..." : "No data loaded.");
+    ShowPhantomDefinition();
     return;
   }
   const QSignalBlocker block(phantom_);
@@ -124,6 +172,7 @@ void DataSourceWidget::ShowDocument() {
                        .arg(session.frame_count())
                        .arg(session.sequence()->width)
                        .arg(session.sequence()->height));
+  ShowPhantomDefinition();  // after the choice shows the session's phantom
 }
 
 }  // namespace uscal::ui

@@ -1,7 +1,8 @@
 #pragma once
 // Step 1: which phantom the frames show and where they come from: the simulated device
 // (the default, in-process: no files, no hardware), a recorded sequence (.igs.mha/.igs.mhd),
-// or a saved session. Live devices are in the Live tab (ui/live_view_widget.h).
+// or a saved session; for a recorded wire phantom, its definition file. Live devices are in
+// the Live tab (ui/live_view_widget.h).
 #include <QComboBox>
 #include <QLabel>
 #include <QPushButton>
@@ -22,10 +23,13 @@ class DataSourceWidget : public QWidget {
   void LoadSimulated();
   void OpenSequence(const QString& path);
   void OpenSession(const QString& path);
+  // What "Phantom definition..." does with the file chosen (formats.md 2.3).
+  bool SetPhantomDefinition(const QString& path);
 
  private:
   void ShowState();
   void ShowDocument();
+  void ShowPhantomDefinition();
 
   SessionController* controller_;
   QComboBox* phantom_;
@@ -34,6 +38,8 @@ class DataSourceWidget : public QWidget {
   QPushButton* simulate_;
   QPushButton* open_sequence_;
   QPushButton* open_session_;
+  QPushButton* phantom_definition_;
+  QLabel* phantom_definition_label_;
   QLabel* source_;
 };
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <utility>
 
+#include "core/io/phantom_json.h"
 #include "core/io/points_csv.h"
 #include "core/session/calibration_session_component.h"
 #include "core/session/calibration_session_internal.h"
@@ -50,6 +51,10 @@ bool CalibrationSessionComponent::CheckLabel(const std::string& label) {
   const std::vector<std::string> wires = WireNames();
   if (wires.empty()) {
     if (label.empty()) return true;
+    if (MethodFor(document_.phantom) == CalibrationMethod::kWirePhantom) {
+      return Fail("the wires of this recorded phantom are not known yet: give its definition in "
+                  "step 1 (\"Phantom definition...\", formats.md 2.3)");
+    }
     return Fail(std::string("the ") + PhantomName(document_.phantom) +
                 " phantom has no wires to label a point with ('" + label + "')");
   }
@@ -186,6 +191,24 @@ bool CalibrationSessionComponent::RequestSetStylusTip(const Eigen::Vector3d& tip
   if (!machine_.Process(I::kRequestSetStylusTip)) return false;
   document_.tip_in_stylus = tip_in_stylus;
   AnnotationsChanged();
+  return true;
+}
+
+bool CalibrationSessionComponent::RequestSetPhantomDefinition(const std::string& path) {
+  // Checked only when the machine takes the request: in other states it is refused as any
+  // request is.
+  std::optional<PhantomDefinition> definition;
+  if (machine_.Accepts(I::kRequestSetPhantomDefinition)) {
+    try {
+      definition = ReadPhantomDefinition(path);
+    } catch (const InputError& e) {
+      return Fail(e.what());
+    }
+  }
+  if (!machine_.Process(I::kRequestSetPhantomDefinition)) return false;
+  document_.phantom_definition = std::move(definition);
+  document_.phantom_definition_path = path;
+  AnnotationsChanged();  // the wire names, and the running calibration's phantom
   return true;
 }
 

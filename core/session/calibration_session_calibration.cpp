@@ -117,8 +117,8 @@ bool CalibrationSessionComponent::CalibrationInput(CalibrationData* data, std::s
     if (options.method == CalibrationMethod::kWirePhantom) {
       const auto phantom = WirePhantomOf(document_);
       if (!phantom) {
-        *why = "a wire phantom read from a sequence needs its definition; use the three-wire "
-               "phantom or `uscal calibrate --phantom wire --phantom-def`";
+        *why = "a wire phantom read from a sequence needs its definition (formats.md 2.3): "
+               "give it in step 1 (\"Phantom definition...\") or use the three-wire phantom";
         return false;
       }
       data->phantom = *phantom;

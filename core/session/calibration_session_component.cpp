@@ -47,6 +47,7 @@ const char* RequestWords(I input) {
     case I::kRequestExportPoints: return "Exporting the points";
     case I::kRequestImportPoints: return "Importing points";
     case I::kRequestSetStylusTip: return "Setting the stylus tip";
+    case I::kRequestSetPhantomDefinition: return "Setting the phantom definition";
     default: return nullptr;  // outcomes of jobs, not requests
   }
 }
@@ -133,13 +134,13 @@ CalibrationSessionComponent::Table() {
     for (S s : kResultStates) table.push_back({s, edit, S::kFeaturesReady, clear_result});
   }
   for (S s : kDataStates) table.push_back({s, I::kRequestExportPoints, s, nullptr});
-  // The tip may come before the data (a pivot calibration first); a new tip makes a pointer
-  // calibration stale.
-  for (S s : {S::kNoData, S::kFramesLoaded, S::kFeaturesReady}) {
-    table.push_back({s, I::kRequestSetStylusTip, s, nullptr});
-  }
-  for (S s : kResultStates) {
-    table.push_back({s, I::kRequestSetStylusTip, S::kFeaturesReady, clear_result});
+  // The stylus tip (a pivot calibration) and the phantom's definition may come before the
+  // data; a new one makes a calibration that used the old one stale.
+  for (I setting : {I::kRequestSetStylusTip, I::kRequestSetPhantomDefinition}) {
+    for (S s : {S::kNoData, S::kFramesLoaded, S::kFeaturesReady}) {
+      table.push_back({s, setting, s, nullptr});
+    }
+    for (S s : kResultStates) table.push_back({s, setting, S::kFeaturesReady, clear_result});
   }
   return table;
 }
@@ -187,7 +188,8 @@ CalibrationSessionComponent::CalibrationSessionComponent(JobRunner* runner, uint
                 {I::kRequestAnnotate, "RequestAnnotate"},
                 {I::kRequestExportPoints, "RequestExportPoints"},
                 {I::kRequestImportPoints, "RequestImportPoints"},
-                {I::kRequestSetStylusTip, "RequestSetStylusTip"}},
+                {I::kRequestSetStylusTip, "RequestSetStylusTip"},
+                {I::kRequestSetPhantomDefinition, "RequestSetPhantomDefinition"}},
                Table()),
       load_job_("LoadJob", runner),
       detection_job_("DetectionJob", runner),

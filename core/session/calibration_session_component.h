@@ -95,6 +95,8 @@ enum class SessionInput {
   kRequestExportPoints,
   kRequestImportPoints,
   kRequestSetStylusTip,
+  // A wire phantom's geometry from a file, for sequences that show a wire phantom.
+  kRequestSetPhantomDefinition,
 };
 
 // Calibration files the session writes and reads (formats.md 1.2-1.4): IGSTK's
@@ -214,6 +216,10 @@ class CalibrationSessionComponent {
   bool RequestImportPoints(const std::string& path);
   // The pointer method's stylus tip (mm, Stylus frame), e.g. from a pivot calibration.
   bool RequestSetStylusTip(const Eigen::Vector3d& tip_in_stylus);
+  // The wire phantom's definition (formats.md 2.3) for recorded sequences: read from `path`,
+  // kept in the session (not the path alone) and carried over to the next sequence. A
+  // simulated scan keeps its own; a malformed file is refused with the file's message.
+  bool RequestSetPhantomDefinition(const std::string& path);
 
 
   // --- What the UI shows. ---

@@ -24,12 +24,14 @@ inline CalibrationMethod MethodFor(SimulatedPhantom phantom) {
   return CalibrationMethod::kPlane;
 }
 
-// The wire phantom's definition: the simulation's, or the built-in three-wire phantom.
+// The wire phantom's definition: the simulation's; for a sequence the one the user gave,
+// else the built-in three-wire phantom.
 inline std::optional<PhantomDefinition> WirePhantomOf(const SessionDocument& document) {
   if (MethodFor(document.phantom) != CalibrationMethod::kWirePhantom) return std::nullopt;
   if (document.source.kind == DataSourceKind::kSimulated) {
     return document.source.simulation.phantom_definition;
   }
+  if (document.phantom_definition) return document.phantom_definition;
   if (document.phantom == SimulatedPhantom::kThreeWire) return BuiltInThreeWirePhantom();
   return std::nullopt;
 }

@@ -117,6 +117,12 @@ void CalibrationSessionComponent::FinishLoad(const JobOutcome& outcome) {
   document.line_detector = document_.line_detector;
   document.calibration.ransac.max_error = DefaultRansacThreshold(MethodFor(load_phantom_));
   document.tip_in_stylus = document_.tip_in_stylus;
+  // The same phantom is scanned again: its definition carries over to recorded sequences (a
+  // simulated scan brings its own).
+  if (loaded->source.kind == DataSourceKind::kSequenceFile) {
+    document.phantom_definition = document_.phantom_definition;
+    document.phantom_definition_path = document_.phantom_definition_path;
+  }
   if (pending_restore_) document = std::move(*pending_restore_);
   pending_restore_.reset();
   if (!document.roi || !document.roi->ToRegion().FitsInImage(sequence_->width, sequence_->height)) {

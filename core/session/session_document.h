@@ -11,6 +11,7 @@
 
 #include "core/calibration/calibration_options.h"
 #include "core/data/line_record.h"
+#include "core/data/phantom_definition.h"
 #include "core/session/frame_annotation.h"
 #include "core/segmentation/line_detector_options.h"
 #include "core/session/roi_shape.h"
@@ -55,6 +56,11 @@ struct SessionDocument {
   // The pointer method's tip in the Stylus frame (mm), from a pivot calibration: with each
   // frame's StylusToTracker it gives TipInTracker. Carried over to new data.
   std::optional<Eigen::Vector3d> tip_in_stylus;
+  // A wire phantom's definition read from a file (formats.md 2.3) and that file: the
+  // phantom's geometry for recorded sequences (a simulated scan has its own, and the
+  // three-wire phantom a built-in one). Carried over to new sequences.
+  std::optional<PhantomDefinition> phantom_definition;
+  std::string phantom_definition_path;
   // Solver, RANSAC and its seed; method, phantom name and image size are set from the
   // session when a calibration starts.
   CalibrationOptions calibration;

@@ -4,6 +4,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
+#include "core/io/phantom_json.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
 
@@ -329,6 +330,10 @@ std::string SessionToJson(const SessionDocument& d) {
   if (d.tip_in_stylus) {
     json["tip_in_stylus"] = {d.tip_in_stylus->x(), d.tip_in_stylus->y(), d.tip_in_stylus->z()};
   }
+  if (d.phantom_definition) {
+    const std::string text = PhantomDefinitionText(*d.phantom_definition, d.phantom_definition_path);
+    json["phantom_definition"] = {{"path", d.phantom_definition_path}, {"definition", Json::parse(text)}};
+  }
   json["calibration"] = CalibrationOptionsToJson(d.calibration);
   if (d.result) json["result"] = ResultToJson(*d.result);
   json["exported_path"] = d.exported_path;
@@ -400,6 +405,13 @@ SessionDocument SessionFromJson(const std::string& text, const std::string& file
       root.Fail("tip_in_stylus", "expected [x, y, z] in mm");
     }
     d.tip_in_stylus = Eigen::Vector3d(tip[0].get<double>(), tip[1].get<double>(), tip[2].get<double>());
+  }
+  if (root.Has("phantom_definition")) {
+    const Fields definition = root.Object("phantom_definition");
+    d.phantom_definition_path = definition.String("path");
+    // Errors name the session file and the key; the definition's own checks apply.
+    d.phantom_definition = ParsePhantomDefinition(definition.Get("definition").dump(),
+                                                  file + ": phantom_definition.definition");
   }
   d.calibration = CalibrationOptionsFromJson(root.Object("calibration"));
   if (root.Has("result")) d.result = ResultFromJson(root.Object("result"));

@@ -8,6 +8,7 @@ uscal_add_gtest(ui_tests LABELS gui SOURCES
   detector_overlay_test.cpp
   invalid_request_test.cpp
   live_view_test.cpp
+  phantom_definition_test.cpp
   pivot_evaluation_test.cpp
   plane_workflow_test.cpp
   roi_editing_test.cpp

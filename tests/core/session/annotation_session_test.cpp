@@ -9,10 +9,13 @@
 #include <random>
 
 #include "core/calibration/calibrate.h"
+#include "core/io/phantom_json.h"
 #include "core/io/points_csv.h"
+#include "core/io/sequence_metafile.h"
 #include "core/session/calibration_session_component.h"
 #include "core/session/session_file.h"
 #include "core/simulation/demo_scans.h"
+#include "core/util/atomic_file.h"
 #include "tests/core/session/stepped_job_runner.h"
 #include "tests/test_support.h"
 
@@ -220,6 +223,59 @@ TEST(AnnotationSessionTest, ThePointerNeedsTheStylusTipWhichCarriesOverToNewData
   ASSERT_TRUE(session.RequestCalibrate());
   ASSERT_EQ(session.state(), SessionState::kCalibrated) << session.last_error();
   EXPECT_LT(session.report()->rms_mm, 3.0);
+}
+
+// The same clicks on a simulated wire-phantom scan and on that scan read back from a file:
+// the file needs the phantom's definition, given from a file and kept in the session.
+TEST(AnnotationSessionTest, ARecordedWirePhantomCalibratesWithItsDefinitionFromAFile) {
+  const std::string dir = testing::TempDir("annotation_wire_definition");
+  InlineJobRunner runner;
+  CalibrationSessionComponent simulated(&runner);
+  const SimulationOptions options = DemoOptions(SimulatedPhantom::kWire);
+  ASSERT_TRUE(simulated.RequestLoadSimulated(options));
+  ClickTheTruth(simulated, 6, 0.5);
+  ASSERT_TRUE(simulated.RequestCalibrate());
+  ASSERT_EQ(simulated.state(), SessionState::kCalibrated) << simulated.last_error();
+  const std::string sequence = dir + "/wire.igs.mha", definition = dir + "/wire.json";
+  WriteSequenceMetafile(*simulated.sequence(), sequence);
+  WritePhantomDefinition(options.phantom_definition, definition);
+  WriteFileAtomically(dir + "/broken.json", "{\"units\": \"mm\", \"wires\": [");
+
+  CalibrationSessionComponent recorded(&runner);
+  ASSERT_TRUE(recorded.RequestLoadSequence(sequence, SimulatedPhantom::kWire));
+  ASSERT_EQ(recorded.state(), SessionState::kFramesLoaded) << recorded.last_error();
+  EXPECT_TRUE(recorded.WireNames().empty()) << "no definition yet";
+  const AnnotatedPoint& first = simulated.document().annotations.begin()->second.points.at(0);
+  EXPECT_FALSE(recorded.RequestAnnotate(0, first.u, first.v, first.label));
+  EXPECT_NE(recorded.last_error().find("Phantom definition"), std::string::npos)
+      << recorded.last_error();
+  EXPECT_FALSE(recorded.RequestSetPhantomDefinition(dir + "/broken.json"));
+  EXPECT_NE(recorded.last_error().find("broken.json"), std::string::npos) << recorded.last_error();
+
+  ASSERT_TRUE(recorded.RequestSetPhantomDefinition(definition)) << recorded.last_error();
+  std::vector<std::string> names;
+  for (const Wire& wire : options.phantom_definition.wires) names.push_back(wire.name);
+  EXPECT_EQ(recorded.WireNames(), names);
+  for (const auto& [frame, annotation] : simulated.document().annotations) {
+    for (const AnnotatedPoint& point : annotation.points) {
+      ASSERT_TRUE(recorded.RequestAnnotate(frame, point.u, point.v, point.label))
+          << recorded.last_error();
+    }
+  }
+  ASSERT_TRUE(recorded.RequestCalibrate());
+  ASSERT_EQ(recorded.state(), SessionState::kCalibrated) << recorded.last_error();
+  EXPECT_MATRIX_NEAR(recorded.document().result->probe_from_image,
+                     simulated.document().result->probe_from_image, 1e-9);
+
+  // Kept in the session file (the definition itself, not only its path) and carried over to
+  // the next sequence.
+  recorded.SetAutosavePath(dir + "/session.json");
+  const SessionDocument reopened = ReadSessionFile(dir + "/session.json");
+  ASSERT_TRUE(reopened.phantom_definition.has_value());
+  EXPECT_EQ(reopened.phantom_definition_path, definition);
+  EXPECT_EQ(reopened.phantom_definition->wires.size(), names.size());
+  ASSERT_TRUE(recorded.RequestLoadSequence(sequence, SimulatedPhantom::kWire));
+  EXPECT_EQ(recorded.WireNames(), names);
 }
 
 TEST(AnnotationSessionTest, TheRunningCalibrationIsCoalescedAndOffTheOwnersThread) {

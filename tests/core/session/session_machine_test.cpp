@@ -8,6 +8,7 @@
 #include <set>
 #include <tuple>
 
+#include "core/io/phantom_json.h"
 #include "core/io/sequence_metafile.h"
 #include "core/session/calibration_session_component.h"
 #include "core/util/atomic_file.h"
@@ -67,8 +68,10 @@ const std::map<std::pair<S, I>, S>& ExpectedTable() {
       for (S s : data) t[{s, edit}] = S::kFeaturesReady;
     }
     for (S s : data) t[{s, I::kRequestExportPoints}] = s;
-    for (S s : {S::kNoData, S::kFramesLoaded, S::kFeaturesReady}) t[{s, I::kRequestSetStylusTip}] = s;
-    for (S s : {S::kCalibrated, S::kExported}) t[{s, I::kRequestSetStylusTip}] = S::kFeaturesReady;
+    for (I setting : {I::kRequestSetStylusTip, I::kRequestSetPhantomDefinition}) {
+      for (S s : {S::kNoData, S::kFramesLoaded, S::kFeaturesReady}) t[{s, setting}] = s;
+      for (S s : {S::kCalibrated, S::kExported}) t[{s, setting}] = S::kFeaturesReady;
+    }
     return t;
   }();
   return table;
@@ -81,7 +84,9 @@ const std::vector<S> kAllStates = {S::kNoData,      S::kLoading,    S::kFramesLo
 
 std::vector<I> AllInputs() {
   std::vector<I> inputs;
-  for (int i = 0; i <= static_cast<int>(I::kRequestSetStylusTip); ++i) inputs.push_back(static_cast<I>(i));
+  for (int i = 0; i <= static_cast<int>(I::kRequestSetPhantomDefinition); ++i) {
+    inputs.push_back(static_cast<I>(i));
+  }
   return inputs;
 }
 
@@ -101,7 +106,7 @@ SimulationOptions SmallScan(ScanProtocol protocol = ScanProtocol::kPaper) {
 // Files every test may use: a sequence, a saved session with lines, a calibration XML and
 // a broken one.
 struct Files {
-  std::string dir, sequence, session_with_lines, calibration, broken, points;
+  std::string dir, sequence, session_with_lines, calibration, broken, points, phantom_definition;
 };
 
 const Files& SharedFiles() {
@@ -113,6 +118,8 @@ const Files& SharedFiles() {
     f.calibration = f.dir + "/calibration.xml";
     f.broken = f.dir + "/broken.xml";
     f.points = f.dir + "/points.csv";
+    f.phantom_definition = f.dir + "/three_wire.json";
+    WritePhantomDefinition(BuiltInThreeWirePhantom(), f.phantom_definition);
     InlineJobRunner runner;
     CalibrationSessionComponent session(&runner);
     session.RequestLoadSimulated(SmallScan());
@@ -208,6 +215,8 @@ class SessionDriver {
       case I::kRequestExportPoints: return session_.RequestExportPoints(f.dir + "/exported_points.csv");
       case I::kRequestImportPoints: return session_.RequestImportPoints(f.points);
       case I::kRequestSetStylusTip: return session_.RequestSetStylusTip({0, 0, 150});
+      case I::kRequestSetPhantomDefinition:
+        return session_.RequestSetPhantomDefinition(f.phantom_definition);
       default: ADD_FAILURE() << "not a request"; return false;
     }
   }
