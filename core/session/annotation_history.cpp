@@ -1,5 +1,7 @@
 #include "core/session/annotation_history.h"
 
+#include <utility>
+
 namespace uscal {
 
 void AnnotationHistory::Set(FrameAnnotations* annotations, int frame,
@@ -36,6 +38,33 @@ std::optional<int> AnnotationHistory::Redo(FrameAnnotations* annotations) {
   const Command& command = commands_[next_++];
   Set(annotations, command.frame, command.after);
   return command.frame;
+}
+
+std::optional<AnnotationHistory> AnnotationHistory::Restore(std::vector<Command> commands,
+                                                           size_t done) {
+  if (done > commands.size()) return std::nullopt;
+  AnnotationHistory history;
+  history.commands_ = std::move(commands);
+  history.next_ = done;
+  return history;
+}
+
+bool AnnotationHistory::EndsAt(const FrameAnnotations& annotations) const {
+  const auto holds = [](const FrameAnnotations& now, int frame, const FrameAnnotation& expected) {
+    const auto it = now.find(frame);
+    return it != now.end() ? it->second == expected : expected.empty();
+  };
+  FrameAnnotations walked = annotations;
+  for (size_t i = next_; i-- > 0;) {
+    if (!holds(walked, commands_[i].frame, commands_[i].after)) return false;
+    Set(&walked, commands_[i].frame, commands_[i].before);
+  }
+  walked = annotations;
+  for (size_t i = next_; i < commands_.size(); ++i) {
+    if (!holds(walked, commands_[i].frame, commands_[i].before)) return false;
+    Set(&walked, commands_[i].frame, commands_[i].after);
+  }
+  return true;
 }
 
 void AnnotationHistory::Clear() {

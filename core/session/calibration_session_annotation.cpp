@@ -69,7 +69,7 @@ bool CalibrationSessionComponent::CheckLabel(const std::string& label) {
 
 bool CalibrationSessionComponent::Edit(int frame, const FrameAnnotation& after) {
   if (!machine_.Process(I::kRequestAnnotate)) return false;
-  history_.Apply(&document_.annotations, frame, after);
+  document_.annotation_history.Apply(&document_.annotations, frame, after);
   last_edited_frame_ = frame;
   AnnotationsChanged();
   return true;
@@ -124,17 +124,17 @@ bool CalibrationSessionComponent::RequestClearFrame(int frame) {
 }
 
 bool CalibrationSessionComponent::RequestUndo() {
-  if (machine_.Accepts(I::kRequestAnnotate) && !history_.CanUndo()) return Fail("nothing to undo");
+  if (machine_.Accepts(I::kRequestAnnotate) && !CanUndo()) return Fail("nothing to undo");
   if (!machine_.Process(I::kRequestAnnotate)) return false;
-  last_edited_frame_ = *history_.Undo(&document_.annotations);
+  last_edited_frame_ = *document_.annotation_history.Undo(&document_.annotations);
   AnnotationsChanged();
   return true;
 }
 
 bool CalibrationSessionComponent::RequestRedo() {
-  if (machine_.Accepts(I::kRequestAnnotate) && !history_.CanRedo()) return Fail("nothing to redo");
+  if (machine_.Accepts(I::kRequestAnnotate) && !CanRedo()) return Fail("nothing to redo");
   if (!machine_.Process(I::kRequestAnnotate)) return false;
-  last_edited_frame_ = *history_.Redo(&document_.annotations);
+  last_edited_frame_ = *document_.annotation_history.Redo(&document_.annotations);
   AnnotationsChanged();
   return true;
 }
@@ -176,7 +176,7 @@ bool CalibrationSessionComponent::RequestImportPoints(const std::string& path) {
   for (const auto& entry : imported) frames.push_back(entry.first);
   for (int frame : frames) {
     const auto it = imported.find(frame);
-    history_.Apply(&document_.annotations, frame,
+    document_.annotation_history.Apply(&document_.annotations, frame,
                    it != imported.end() ? it->second : FrameAnnotation());
   }
   last_edited_frame_ = imported.empty() ? -1 : imported.begin()->first;

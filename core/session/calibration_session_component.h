@@ -263,8 +263,8 @@ class CalibrationSessionComponent {
   // The suggestions' detector options for the session's phantom (a cross-wire's crossing is
   // found as a cross, every other target as a dot).
   PointTargetDetectorOptions point_detector_options() const;
-  bool CanUndo() const { return history_.CanUndo(); }
-  bool CanRedo() const { return history_.CanRedo(); }
+  bool CanUndo() const { return document_.annotation_history.CanUndo(); }
+  bool CanRedo() const { return document_.annotation_history.CanRedo(); }
   // The frame the last edit, undo or redo changed (-1 before any).
   int last_edited_frame() const { return last_edited_frame_; }
   AnnotationProgress Progress() const { return ProgressOf(document_.annotations, frame_count()); }
@@ -331,7 +331,6 @@ class CalibrationSessionComponent {
   std::optional<SimulationTruth> truth_;
   std::vector<LineDetection> detections_;
   std::optional<CalibrationReport> report_;
-  AnnotationHistory history_;
   int last_edited_frame_ = -1;
   PointTargetDetectorOptions point_detector_options_;
   std::vector<std::optional<PointTargetCandidate>> suggestions_;  // by frame

@@ -107,7 +107,6 @@ void CalibrationSessionComponent::FinishLoad(const JobOutcome& outcome) {
   truth_ = std::move(loaded->truth);
   detections_.clear();
   ++data_generation_;
-  history_.Clear();
   last_edited_frame_ = -1;
   running_ = RunningCalibration();
   // A new data source starts a new document; the detector's parameters carry over.
@@ -135,6 +134,7 @@ void CalibrationSessionComponent::FinishLoad(const JobOutcome& outcome) {
          std::to_string(document.annotations.rbegin()->first) + " but the data has " +
          std::to_string(frame_count()) + " frames; annotate again");
     document.annotations.clear();
+    document.annotation_history.Clear();
   }
   const bool has_features = has_lines || ProgressOf(document.annotations, frame_count()).points > 0;
   // A restored session that had a calibration gets it again by calibrating the same

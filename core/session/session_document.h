@@ -12,6 +12,7 @@
 #include "core/calibration/calibration_options.h"
 #include "core/data/line_record.h"
 #include "core/data/phantom_definition.h"
+#include "core/session/annotation_history.h"
 #include "core/session/frame_annotation.h"
 #include "core/segmentation/line_detector_options.h"
 #include "core/session/roi_shape.h"
@@ -53,6 +54,8 @@ struct SessionDocument {
   // frame, and the wire of each frame range (wire phantoms).
   FrameAnnotations annotations;
   WireRanges wire_ranges;
+  // Undo and redo of the annotations, saved with them.
+  AnnotationHistory annotation_history;
   // The pointer method's tip in the Stylus frame (mm), from a pivot calibration: with each
   // frame's StylusToTracker it gives TipInTracker. Carried over to new data.
   std::optional<Eigen::Vector3d> tip_in_stylus;

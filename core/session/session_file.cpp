@@ -323,6 +323,15 @@ std::string SessionToJson(const SessionDocument& d) {
   for (const auto& [frame, annotation] : d.annotations) {
     if (!annotation.empty()) json["annotations"].push_back(AnnotationToJson(frame, annotation));
   }
+  const AnnotationHistory& history = d.annotation_history;
+  if (!history.commands().empty()) {
+    Json commands = Json::array();
+    for (const AnnotationHistory::Command& c : history.commands()) {
+      commands.push_back({{"before", AnnotationToJson(c.frame, c.before)},
+                          {"after", AnnotationToJson(c.frame, c.after)}});
+    }
+    json["annotation_history"] = {{"done", history.done()}, {"commands", commands}};
+  }
   json["wire_ranges"] = Json::array();
   for (const auto& [first_frame, wire] : d.wire_ranges) {
     json["wire_ranges"].push_back({{"first_frame", first_frame}, {"wire", wire}});
@@ -391,6 +400,27 @@ SessionDocument SessionFromJson(const std::string& text, const std::string& file
       }
       d.annotations[frame] = std::move(annotation);
     }
+  }
+  if (root.Has("annotation_history")) {
+    const Fields history = root.Object("annotation_history");
+    const Json& commands = history.Array("commands");
+    std::vector<AnnotationHistory::Command> read;
+    for (size_t i = 0; i < commands.size(); ++i) {
+      const Fields command(commands[i], history.Key("commands[" + std::to_string(i) + "]"), file);
+      auto [frame, before] = AnnotationFromJson(command.Object("before"));
+      auto [after_frame, after] = AnnotationFromJson(command.Object("after"));
+      if (after_frame != frame) command.Fail(command.Key("after.frame"), "not the frame of before");
+      read.push_back({frame, std::move(before), std::move(after)});
+    }
+    const auto restored = AnnotationHistory::Restore(std::move(read), history.Unsigned("done"));
+    if (!restored) history.Fail(history.Key("done"), "more than the commands");
+    // Written with the annotations in one file: a history that does not end at them was
+    // edited by hand.
+    if (!restored->EndsAt(d.annotations)) {
+      history.Fail(root.Key("annotation_history"),
+                   "does not end at the annotations (remove it to open the session without undo)");
+    }
+    d.annotation_history = *restored;
   }
   if (root.Has("wire_ranges")) {
     const Json& ranges = root.Array("wire_ranges");

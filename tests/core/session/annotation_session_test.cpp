@@ -164,6 +164,16 @@ TEST(AnnotationSessionTest, CalibrationEqualsTheEngineOnTheExportedPointsAndReop
   EXPECT_EQ(reopened.state(), SessionState::kCalibrated) << reopened.last_error();
   EXPECT_EQ(reopened.document().annotations, session.document().annotations);
   EXPECT_MATRIX_NEAR(reopened.report()->probe_from_image.Matrix4(), session.report()->probe_from_image.Matrix4(), 1e-9);
+  // ... and the undo history: the last edit undone in the reopened session is the last one
+  // made before it was closed, and redoing it gives the same annotations back.
+  ASSERT_TRUE(reopened.CanUndo());
+  EXPECT_FALSE(reopened.CanRedo());
+  const int last_edited = session.document().annotation_history.commands().back().frame;
+  ASSERT_TRUE(reopened.RequestUndo());
+  EXPECT_NE(reopened.document().annotations, session.document().annotations);
+  EXPECT_EQ(reopened.document().annotations.count(last_edited), 0u) << "its frame was empty before";
+  ASSERT_TRUE(reopened.RequestRedo());
+  EXPECT_EQ(reopened.document().annotations, session.document().annotations);
 
   // Import into a fresh session of the same data: the same annotations, undoable.
   CalibrationSessionComponent imported(&runner);

@@ -97,6 +97,34 @@ TEST(AnnotationHistoryTest, UndoAndRedoWalkThroughTheEdits) {
   EXPECT_TRUE(annotations.empty());
 }
 
+TEST(AnnotationHistoryTest, ARestoredHistoryUndoesAndRedoesAsTheOriginal) {
+  FrameAnnotations annotations;
+  AnnotationHistory history;
+  history.Apply(&annotations, 4, Point(10.5, 20.25));
+  history.Apply(&annotations, 4, Point(11.5, 21.25));
+  history.Apply(&annotations, 7, Skipped());
+  history.Undo(&annotations);
+  EXPECT_TRUE(history.EndsAt(annotations));
+  FrameAnnotations other = annotations;
+  other[4] = Point(0, 0);
+  EXPECT_FALSE(history.EndsAt(other)) << "frame 4 is not where the last command left it";
+  other = annotations;
+  other[7] = Skipped();
+  EXPECT_FALSE(history.EndsAt(other)) << "frame 7's command is undone: its frame must be empty";
+
+  auto restored = AnnotationHistory::Restore(history.commands(), history.done());
+  ASSERT_TRUE(restored.has_value());
+  FrameAnnotations copy = annotations;
+  EXPECT_EQ(restored->Redo(&copy), history.Redo(&annotations));
+  EXPECT_EQ(copy, annotations);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(restored->Undo(&copy), history.Undo(&annotations));
+    EXPECT_EQ(copy, annotations);
+  }
+  EXPECT_TRUE(copy.empty());
+  EXPECT_FALSE(AnnotationHistory::Restore(history.commands(), 4).has_value()) << "3 commands";
+}
+
 TEST(AnnotationHistoryTest, RandomEditsUndoneInFullRestoreEveryState) {
   for (uint64_t seed = 1; seed <= 20; ++seed) {
     std::mt19937_64 random(seed);

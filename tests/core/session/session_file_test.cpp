@@ -165,6 +165,38 @@ TEST(SessionFileTest, AnnotationsWireRangesAndTipRoundTripExactly) {
   EXPECT_EQ(nlohmann::json::parse(SessionToJson(d))["version"], 2);
 }
 
+// The undo history is saved with the annotations: a reopened session undoes as before.
+TEST(SessionFileTest, TheUndoHistoryRoundTripsAndMustEndAtTheAnnotations) {
+  SessionDocument d = AnnotatedDocument();
+  FrameAnnotation moved = d.annotations.at(3);
+  moved.points[0].u += 2;
+  d.annotation_history.Apply(&d.annotations, 3, moved);
+  d.annotation_history.Apply(&d.annotations, 9, d.annotations.at(8));
+  d.annotation_history.Undo(&d.annotations);  // one to redo
+  const SessionDocument back = SessionFromJson(SessionToJson(d), "s.json");
+  EXPECT_EQ(back.annotations, d.annotations);
+  ASSERT_EQ(back.annotation_history.commands().size(), 2u);
+  EXPECT_EQ(back.annotation_history.done(), 1u);
+  for (size_t i = 0; i < 2; ++i) {
+    const AnnotationHistory::Command& read = back.annotation_history.commands()[i];
+    const AnnotationHistory::Command& written = d.annotation_history.commands()[i];
+    EXPECT_EQ(read.frame, written.frame);
+    EXPECT_EQ(read.before, written.before);
+    EXPECT_EQ(read.after, written.after);
+  }
+  nlohmann::json json = nlohmann::json::parse(SessionToJson(d));
+  json["annotation_history"]["done"] = 3;
+  ExpectBroken(json.dump(), "annotation_history.done: more than the commands");
+  json = nlohmann::json::parse(SessionToJson(d));
+  json["annotations"][0]["points"][0]["u"] = 1.0;  // frame 3 edited by hand
+  ExpectBroken(json.dump(), "annotation_history: does not end at the annotations");
+  json = nlohmann::json::parse(SessionToJson(d));
+  json["annotation_history"]["commands"][1]["after"]["frame"] = 10;
+  ExpectBroken(json.dump(), "annotation_history.commands[1].after.frame: not the frame of before");
+  const nlohmann::json unedited = nlohmann::json::parse(SessionToJson(AnnotatedDocument()));
+  EXPECT_FALSE(unedited.contains("annotation_history")) << "no edits, no history";
+}
+
 TEST(SessionFileTest, AVersionOneFileWithoutAnnotationsStillOpens) {
   nlohmann::json json = nlohmann::json::parse(SessionToJson(FullDocument()));
   json["version"] = 1;
