@@ -160,26 +160,31 @@ int RunBench(const BenchDetectLinesArguments& args) {
   const Rate read_all_threads = FramesPerSecond(images.size(), threads, args.seconds, read);
   const Rate one_thread = FramesPerSecond(images.size(), 1, args.seconds, detect);
   const Rate all_threads = FramesPerSecond(images.size(), threads, args.seconds, detect);
-  // The whole batch controller (bounded queue, worker pool, results in order), run over the
-  // frames as many times as a round allows.
-  LineDetectionJobOptions job_options;
-  job_options.detector = options;
-  const Rate batch = FastestRound(args.seconds, [&](double round_seconds) {
-    using Clock = std::chrono::steady_clock;
-    const auto start = Clock::now();
-    size_t done = 0;
-    while (std::chrono::duration<double>(Clock::now() - start).count() < round_seconds) {
-      size_t next = 0;
-      LineDetectionJob job(job_options, width, height, [&](TrackedFrame* frame) {
-        if (next >= images.size()) return false;
-        frame->image = images[next++];
-        return true;
-      });
-      job.Run(nullptr);
-      done += images.size();
-    }
-    return Rate{done / std::chrono::duration<double>(Clock::now() - start).count(), 0};
-  });
+  // The whole batch controller (a reader thread, the bounded queue, `workers` workers,
+  // results in order), run over the frames as many times as a round allows.
+  const auto batch_job = [&](int workers) {
+    LineDetectionJobOptions job_options;
+    job_options.detector = options;
+    job_options.threads = workers;
+    return FastestRound(args.seconds, [&](double round_seconds) {
+      using Clock = std::chrono::steady_clock;
+      const auto start = Clock::now();
+      size_t done = 0;
+      while (std::chrono::duration<double>(Clock::now() - start).count() < round_seconds) {
+        size_t next = 0;
+        LineDetectionJob job(job_options, width, height, [&](TrackedFrame* frame) {
+          if (next >= images.size()) return false;
+          frame->image = images[next++];
+          return true;
+        });
+        job.Run(nullptr);
+        done += images.size();
+      }
+      return Rate{done / std::chrono::duration<double>(Clock::now() - start).count(), 0};
+    });
+  };
+  const Rate batch_one_worker = batch_job(1);
+  const Rate batch = batch_job(static_cast<int>(threads));
 
   std::printf("source: %s\n", source.c_str());
   PrintFigure("frames", static_cast<double>(images.size()), "");
@@ -192,10 +197,12 @@ int RunBench(const BenchDetectLinesArguments& args) {
   PrintFigure("read_only_frames_per_s_all_threads", read_all_threads.per_wall_s, "frames/s");
   PrintFigure("frames_per_s_1_thread", one_thread.per_wall_s, "frames/s");
   PrintFigure("frames_per_s_all_threads", all_threads.per_wall_s, "frames/s");
+  PrintFigure("batch_job_frames_per_s_1_worker", batch_one_worker.per_wall_s, "frames/s");
   PrintFigure("batch_job_frames_per_s_all_threads", batch.per_wall_s, "frames/s");
   PrintFigure("detect_cost_in_full_reads", read_one_thread.per_wall_s / one_thread.per_wall_s,
               "reads");
   PrintFigure("thread_scaling", all_threads.per_wall_s / one_thread.per_wall_s, "x");
+  PrintFigure("batch_job_thread_scaling", batch.per_wall_s / batch_one_worker.per_wall_s, "x");
   // What the machine itself allows: the full read's own scaling with threads.
   PrintFigure("read_only_thread_scaling",
               read_all_threads.per_wall_s / read_one_thread.per_wall_s, "x");

@@ -33,7 +33,11 @@ class BoundedQueue {
     if (items_.empty()) return false;
     *item = std::move(items_.front());
     items_.pop_front();
-    not_full_.notify_one();
+    // The producer is woken when the queue is down to half, not after every item: it then
+    // refills it in one go. Waking it for every item cost a wake-up (a system call, and a
+    // worker put aside on a busy core) per frame: the batch job ran 30 % slower with one
+    // worker than the bare detector (`uscal bench detect-lines`, batch_job_*).
+    if (items_.size() <= capacity_ / 2) not_full_.notify_one();
     return true;
   }
 

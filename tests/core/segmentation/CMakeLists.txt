@@ -5,6 +5,7 @@ uscal_add_gtest(core_segmentation_tests LABELS unit SOURCES
   line_estimator_test.cpp
   pair_line_search_test.cpp
   line_detector_test.cpp
+  bounded_queue_test.cpp
   line_detection_job_test.cpp
   line_overlay_test.cpp
   line_detector_water_tank_test.cpp
