@@ -3,7 +3,9 @@
 #include <QFileDialog>
 #include <QGridLayout>
 #include <QHBoxLayout>
+#include <QSignalBlocker>
 #include <QVBoxLayout>
+#include <utility>
 
 namespace uscal::ui {
 
@@ -52,6 +54,23 @@ AnnotationPanel::AnnotationPanel(SessionController* controller, AnnotationWorksp
   keys->setWordWrap(true);
   keys->setStyleSheet("QLabel { color: #555; }");
 
+  suggestion_sigma_ = SuggestionBox("suggestionSigma", 0.5, 30, 1,
+                                    "Smoothing before the blob test, pixels: about half a "
+                                    "dot's size");
+  suggestion_score_ = SuggestionBox("suggestionMinScore", 0.5, 10000, 1,
+                                    "Least score: the response above the ROI's median in robust "
+                                    "standard deviations; lower finds fainter targets");
+  suggestion_roundness_ = SuggestionBox("suggestionRoundness", 0, 1, 2,
+                                        "Least roundness: 1 a round blob, 0 a ridge (a wire seen "
+                                        "lengthwise, a wall)");
+  auto* suggestion_row = new QHBoxLayout;
+  suggestion_row->addWidget(new QLabel("suggest: size", this));
+  suggestion_row->addWidget(suggestion_sigma_);
+  suggestion_row->addWidget(new QLabel("score", this));
+  suggestion_row->addWidget(suggestion_score_);
+  suggestion_row->addWidget(new QLabel("round", this));
+  suggestion_row->addWidget(suggestion_roundness_);
+
   auto* wire_row = new QHBoxLayout;
   wire_row->addWidget(wire_label_);
   wire_row->addWidget(wire_, 1);
@@ -59,6 +78,7 @@ AnnotationPanel::AnnotationPanel(SessionController* controller, AnnotationWorksp
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(progress_);
   layout->addWidget(suggestions_);
+  layout->addLayout(suggestion_row);
   layout->addLayout(wire_row);
   layout->addLayout(grid);
   layout->addWidget(running_);
@@ -108,6 +128,27 @@ QPushButton* AnnotationPanel::CommandButton(const QString& text, const QString& 
   return button;
 }
 
+QDoubleSpinBox* AnnotationPanel::SuggestionBox(const char* name, double low, double high,
+                                               int decimals, const QString& tip) {
+  auto* box = new QDoubleSpinBox(this);
+  box->setObjectName(name);
+  box->setRange(low, high);
+  box->setDecimals(decimals);
+  box->setToolTip(tip);
+  box->setKeyboardTracking(false);  // one request when the value is entered, not per key
+  connect(box, &QDoubleSpinBox::valueChanged, this, &AnnotationPanel::RequestSuggestionOptions);
+  return box;
+}
+
+void AnnotationPanel::RequestSuggestionOptions() {
+  PointTargetDetectorOptions options = controller_->session().document().point_detector;
+  options.sigma = suggestion_sigma_->value();
+  options.min_score = suggestion_score_->value();
+  options.min_roundness = suggestion_roundness_->value();
+  // A refused value snaps back; the session says why (the window's banner).
+  if (!controller_->session().RequestSetSuggestionOptions(options)) Refresh();
+}
+
 bool AnnotationPanel::ExportPointsTo(const QString& path) {
   return controller_->session().RequestExportPoints(path.toStdString());
 }
@@ -124,6 +165,15 @@ void AnnotationPanel::Refresh() {
   export_->setEnabled(session.Accepts(SessionInput::kRequestExportPoints) &&
                       session.Progress().points > 0);
   import_->setEnabled(session.Accepts(SessionInput::kRequestImportPoints));
+  const PointTargetDetectorOptions& detector = session.document().point_detector;
+  const bool tunable = session.Accepts(SessionInput::kRequestSetSuggestionOptions);
+  for (auto [box, value] : {std::pair{suggestion_sigma_, detector.sigma},
+                            std::pair{suggestion_score_, detector.min_score},
+                            std::pair{suggestion_roundness_, detector.min_roundness}}) {
+    const QSignalBlocker block(box);
+    box->setValue(value);
+    box->setEnabled(tunable);
+  }
   progress_->setText(QString::fromStdString(session.Progress().Text()));
   const int count = session.frame_count();
   if (session.suggested_frame_count() == count && count > 0) {

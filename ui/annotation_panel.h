@@ -2,8 +2,10 @@
 // Step 2 for point-target phantoms (issue 8): progress (annotated / skipped / left), the wire
 // picker of wire phantoms (the wire of the frame range starting at the current frame,
 // remembered from frame to frame), buttons for the annotation keys, export and import of
-// the tracked points CSV (formats.md 2.1), the running calibration's state, and the keys.
+// the tracked points CSV (formats.md 2.1), the running calibration's state, the keys, and
+// the suggestions' detector (dot size, least score, roundness: tuned on the frames shown).
 #include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QLabel>
 #include <QPushButton>
 #include <QWidget>
@@ -28,6 +30,9 @@ class AnnotationPanel : public QWidget {
   void Refresh();
   QPushButton* CommandButton(const QString& text, const QString& keys, const char* name,
                              AnnotationCommand command);
+  QDoubleSpinBox* SuggestionBox(const char* name, double low, double high, int decimals,
+                                const QString& tip);
+  void RequestSuggestionOptions();
 
   SessionController* controller_;
   AnnotationWorkspace* workspace_;
@@ -39,6 +44,9 @@ class AnnotationPanel : public QWidget {
   QPushButton* export_;
   QPushButton* import_;
   QLabel* running_;
+  QDoubleSpinBox* suggestion_sigma_;
+  QDoubleSpinBox* suggestion_score_;
+  QDoubleSpinBox* suggestion_roundness_;
 };
 
 }  // namespace uscal::ui

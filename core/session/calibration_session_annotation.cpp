@@ -223,11 +223,23 @@ void CalibrationSessionComponent::KeepAnnotatedFeatures() {
   }
 }
 
-PointTargetDetectorOptions CalibrationSessionComponent::point_detector_options() const {
-  PointTargetDetectorOptions options = point_detector_options_;
-  if (document_.phantom == SimulatedPhantom::kCrossWire) {
-    options.shape = PointTargetDetectorOptions::Shape::kCross;
+bool CalibrationSessionComponent::RequestSetSuggestionOptions(
+    const PointTargetDetectorOptions& options) {
+  if (machine_.Accepts(I::kRequestSetSuggestionOptions)) {
+    std::string why;
+    if (!options.IsValid(&why)) return Fail("suggestions: " + why);
   }
+  if (!machine_.Process(I::kRequestSetSuggestionOptions)) return false;
+  document_.point_detector = options;
+  StartSuggestions();
+  Changed();
+  return true;
+}
+
+PointTargetDetectorOptions CalibrationSessionComponent::point_detector_options() const {
+  PointTargetDetectorOptions options = document_.point_detector;
+  using Shape = PointTargetDetectorOptions::Shape;
+  options.shape = document_.phantom == SimulatedPhantom::kCrossWire ? Shape::kCross : Shape::kDot;
   return options;
 }
 

@@ -48,6 +48,7 @@ const char* RequestWords(I input) {
     case I::kRequestImportPoints: return "Importing points";
     case I::kRequestSetStylusTip: return "Setting the stylus tip";
     case I::kRequestSetPhantomDefinition: return "Setting the phantom definition";
+    case I::kRequestSetSuggestionOptions: return "Changing the suggestions' detector";
     default: return nullptr;  // outcomes of jobs, not requests
   }
 }
@@ -136,6 +137,9 @@ CalibrationSessionComponent::Table() {
   for (S s : kDataStates) table.push_back({s, I::kRequestExportPoints, s, nullptr});
   // The stylus tip (a pivot calibration) and the phantom's definition may come before the
   // data; a new one makes a calibration that used the old one stale.
+  // The suggestions' detector, any time: suggestions are not features.
+  table.push_back({S::kNoData, I::kRequestSetSuggestionOptions, S::kNoData, nullptr});
+  for (S s : kDataStates) table.push_back({s, I::kRequestSetSuggestionOptions, s, nullptr});
   for (I setting : {I::kRequestSetStylusTip, I::kRequestSetPhantomDefinition}) {
     for (S s : {S::kNoData, S::kFramesLoaded, S::kFeaturesReady}) {
       table.push_back({s, setting, s, nullptr});
@@ -189,7 +193,8 @@ CalibrationSessionComponent::CalibrationSessionComponent(JobRunner* runner, uint
                 {I::kRequestExportPoints, "RequestExportPoints"},
                 {I::kRequestImportPoints, "RequestImportPoints"},
                 {I::kRequestSetStylusTip, "RequestSetStylusTip"},
-                {I::kRequestSetPhantomDefinition, "RequestSetPhantomDefinition"}},
+                {I::kRequestSetPhantomDefinition, "RequestSetPhantomDefinition"},
+                {I::kRequestSetSuggestionOptions, "RequestSetSuggestionOptions"}},
                Table()),
       load_job_("LoadJob", runner),
       detection_job_("DetectionJob", runner),

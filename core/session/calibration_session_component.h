@@ -97,6 +97,8 @@ enum class SessionInput {
   kRequestSetStylusTip,
   // A wire phantom's geometry from a file, for sequences that show a wire phantom.
   kRequestSetPhantomDefinition,
+  // The point-target detector behind the suggestions (its dot size, least score, roundness).
+  kRequestSetSuggestionOptions,
 };
 
 // Calibration files the session writes and reads (formats.md 1.2-1.4): IGSTK's
@@ -220,6 +222,9 @@ class CalibrationSessionComponent {
   // kept in the session (not the path alone) and carried over to the next sequence. A
   // simulated scan keeps its own; a malformed file is refused with the file's message.
   bool RequestSetPhantomDefinition(const std::string& path);
+  // The detector that proposes the targets (its shape follows the phantom); the suggestions
+  // are searched again. Changes no state: suggestions are not features.
+  bool RequestSetSuggestionOptions(const PointTargetDetectorOptions& options);
 
 
   // --- What the UI shows. ---
@@ -332,7 +337,6 @@ class CalibrationSessionComponent {
   std::vector<LineDetection> detections_;
   std::optional<CalibrationReport> report_;
   int last_edited_frame_ = -1;
-  PointTargetDetectorOptions point_detector_options_;
   std::vector<std::optional<PointTargetCandidate>> suggestions_;  // by frame
   int suggested_frames_ = 0;
   RunningCalibration running_;

@@ -114,6 +114,7 @@ void CalibrationSessionComponent::FinishLoad(const JobOutcome& outcome) {
   document.source = loaded->source;
   document.phantom = load_phantom_;
   document.line_detector = document_.line_detector;
+  document.point_detector = document_.point_detector;
   document.calibration.ransac.max_error = DefaultRansacThreshold(MethodFor(load_phantom_));
   document.tip_in_stylus = document_.tip_in_stylus;
   // The same phantom is scanned again: its definition carries over to recorded sequences (a

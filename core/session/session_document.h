@@ -15,6 +15,7 @@
 #include "core/session/annotation_history.h"
 #include "core/session/frame_annotation.h"
 #include "core/segmentation/line_detector_options.h"
+#include "core/segmentation/point_target_detector.h"
 #include "core/session/roi_shape.h"
 #include "core/simulation/simulation_options.h"
 
@@ -46,6 +47,8 @@ struct SessionDocument {
   LineDetectorOptions line_detector;
   // The frame the detector preview shows ("another random frame").
   int sample_frame = 0;
+  // The point-target detector behind the suggestions; its shape is set from the phantom.
+  PointTargetDetectorOptions point_detector;
   // One record per frame once lines were detected (formats.md 2.2), empty before.
   LineRecords lines;
   // Frames the user accepted or rejected by hand, overriding the detector's verdict.

@@ -201,6 +201,21 @@ LineDetectorOptions DetectorFromJson(const Fields& f) {
   return o;
 }
 
+// The suggestions' detector: what the user tunes (the rest keeps its defaults).
+Json PointDetectorToJson(const PointTargetDetectorOptions& o) {
+  return {{"sigma", o.sigma}, {"min_score", o.min_score}, {"min_roundness", o.min_roundness}};
+}
+
+PointTargetDetectorOptions PointDetectorFromJson(const Fields& f) {
+  PointTargetDetectorOptions o;
+  o.sigma = f.Number("sigma");
+  o.min_score = f.Number("min_score");
+  o.min_roundness = f.Number("min_roundness");
+  std::string why;
+  if (!o.IsValid(&why)) f.Fail("point_detector", why);
+  return o;
+}
+
 Json LineToJson(const LineRecord& r) {
   Json json = {{"frame", r.frame}, {"accepted", r.accepted}, {"consensus", r.consensus},
                {"m", r.m},         {"reason", r.reason}};
@@ -312,6 +327,7 @@ std::string SessionToJson(const SessionDocument& d) {
   json["phantom"] = PhantomName(d.phantom);
   if (d.roi) json["roi"] = RoiToJson(*d.roi);
   json["line_detector"] = DetectorToJson(d.line_detector);
+  json["point_detector"] = PointDetectorToJson(d.point_detector);
   json["sample_frame"] = d.sample_frame;
   json["lines"] = Json::array();
   for (const LineRecord& r : d.lines) json["lines"].push_back(LineToJson(r));
@@ -378,6 +394,10 @@ SessionDocument SessionFromJson(const std::string& text, const std::string& file
   d.phantom = root.Named("phantom", ParseSimulatedPhantom, AllPhantomNames());
   if (root.Has("roi")) d.roi = RoiFromJson(root.Object("roi"));
   d.line_detector = DetectorFromJson(root.Object("line_detector"));
+  // Sessions saved before the suggestions could be tuned have no key: the defaults.
+  if (root.Has("point_detector")) {
+    d.point_detector = PointDetectorFromJson(root.Object("point_detector"));
+  }
   d.sample_frame = root.Integer("sample_frame", 0, std::numeric_limits<int>::max());
   const Json& lines = root.Array("lines");
   for (size_t i = 0; i < lines.size(); ++i) {

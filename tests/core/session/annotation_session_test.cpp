@@ -69,6 +69,49 @@ TEST(AnnotationSessionTest, EveryFrameGetsTheDetectorsBestCandidateInTheRoi) {
   }
 }
 
+// The suggestions' detector is the user's to tune: a stricter score leaves frames without a
+// suggestion, a bad value is refused, the calibration is kept, and the session keeps it.
+TEST(AnnotationSessionTest, TheSuggestionsDetectorIsTunedAndKept) {
+  const std::string dir = testing::TempDir("annotation_suggestion_options");
+  InlineJobRunner runner;
+  CalibrationSessionComponent session(&runner);
+  session.SetAutosavePath(dir + "/session.json");
+  ASSERT_TRUE(session.RequestLoadSimulated(DemoOptions(SimulatedPhantom::kCrossWire)));
+  const auto suggested = [&] {
+    int count = 0;
+    for (int frame = 0; frame < session.frame_count(); ++frame) {
+      count += session.Suggestion(frame).has_value();
+    }
+    return count;
+  };
+  const int by_default = suggested();
+  ClickTheTruth(session, 7, 0.5);
+  ASSERT_TRUE(session.RequestCalibrate());
+  ASSERT_EQ(session.state(), SessionState::kCalibrated) << session.last_error();
+
+  PointTargetDetectorOptions strict = session.document().point_detector;
+  strict.min_score = 1e6;
+  ASSERT_TRUE(session.RequestSetSuggestionOptions(strict)) << session.last_error();
+  EXPECT_EQ(session.state(), SessionState::kCalibrated) << "suggestions are not features";
+  EXPECT_EQ(suggested(), 0) << "no frame scores a million";
+  EXPECT_EQ(session.point_detector_options().shape, PointTargetDetectorOptions::Shape::kCross)
+      << "the shape follows the phantom";
+  PointTargetDetectorOptions bad = strict;
+  bad.sigma = 0.1;
+  EXPECT_FALSE(session.RequestSetSuggestionOptions(bad));
+  EXPECT_NE(session.last_error().find("sigma"), std::string::npos) << session.last_error();
+  EXPECT_EQ(ReadSessionFile(dir + "/session.json").point_detector.min_score, 1e6);
+
+  PointTargetDetectorOptions wider;
+  wider.sigma = 4.5;
+  ASSERT_TRUE(session.RequestSetSuggestionOptions(wider));
+  EXPECT_GT(suggested(), 0);
+  EXPECT_GT(by_default, 0);
+  CalibrationSessionComponent reopened(&runner);
+  ASSERT_TRUE(reopened.RequestOpenSession(dir + "/session.json"));
+  EXPECT_EQ(reopened.document().point_detector.sigma, 4.5);
+}
+
 TEST(AnnotationSessionTest, ClicksUndoRedoSkipAndTheRunningCalibration) {
   InlineJobRunner runner;
   CalibrationSessionComponent session(&runner);

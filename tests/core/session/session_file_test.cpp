@@ -26,6 +26,9 @@ SessionDocument FullDocument() {
   d.line_detector.distance = 3;
   d.line_detector.fraction = 0.7;
   d.line_detector.max_tilt_deg = 35;
+  d.point_detector.sigma = 4.25;
+  d.point_detector.min_score = 12.5;
+  d.point_detector.min_roundness = 0.45;
   d.sample_frame = 17;
   LineRecord accepted;
   accepted.frame = 0;
@@ -61,6 +64,9 @@ TEST(SessionFileTest, RoundTripKeepsEveryField) {
   EXPECT_EQ(back.line_detector.num_scan_lines, 33);
   EXPECT_DOUBLE_EQ(back.line_detector.fraction, 0.7);
   EXPECT_DOUBLE_EQ(back.line_detector.max_tilt_deg, 35);
+  EXPECT_DOUBLE_EQ(back.point_detector.sigma, 4.25);
+  EXPECT_DOUBLE_EQ(back.point_detector.min_score, 12.5);
+  EXPECT_DOUBLE_EQ(back.point_detector.min_roundness, 0.45);
   EXPECT_EQ(back.sample_frame, 17);
   ASSERT_EQ(back.lines.size(), 2u);
   EXPECT_TRUE(back.lines[0].has_line);
@@ -228,6 +234,10 @@ TEST(SessionFileTest, MalformedAnnotationsNameTheKey) {
   ExpectBroken(edited([](auto& j) { j["annotations"][1].erase("points"); }), "annotations[1].points: missing");
   ExpectBroken(edited([](auto& j) { j["wire_ranges"][1]["wire"] = 7; }), "wire_ranges[1].wire: expected a string");
   ExpectBroken(edited([](auto& j) { j["tip_in_stylus"] = {1, 2}; }), "tip_in_stylus: expected [x, y, z]");
+  ExpectBroken(edited([](auto& j) { j["point_detector"]["min_score"] = 0; }),
+               "point_detector: min_score must be > 0");
+  ExpectBroken(edited([](auto& j) { j["point_detector"].erase("sigma"); }),
+               "point_detector.sigma: missing");
 }
 
 }  // namespace

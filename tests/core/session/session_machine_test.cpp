@@ -68,6 +68,9 @@ const std::map<std::pair<S, I>, S>& ExpectedTable() {
       for (S s : data) t[{s, edit}] = S::kFeaturesReady;
     }
     for (S s : data) t[{s, I::kRequestExportPoints}] = s;
+    for (S s : {S::kNoData, S::kFramesLoaded, S::kFeaturesReady, S::kCalibrated, S::kExported}) {
+      t[{s, I::kRequestSetSuggestionOptions}] = s;
+    }
     for (I setting : {I::kRequestSetStylusTip, I::kRequestSetPhantomDefinition}) {
       for (S s : {S::kNoData, S::kFramesLoaded, S::kFeaturesReady}) t[{s, setting}] = s;
       for (S s : {S::kCalibrated, S::kExported}) t[{s, setting}] = S::kFeaturesReady;
@@ -84,7 +87,7 @@ const std::vector<S> kAllStates = {S::kNoData,      S::kLoading,    S::kFramesLo
 
 std::vector<I> AllInputs() {
   std::vector<I> inputs;
-  for (int i = 0; i <= static_cast<int>(I::kRequestSetPhantomDefinition); ++i) {
+  for (int i = 0; i <= static_cast<int>(I::kRequestSetSuggestionOptions); ++i) {
     inputs.push_back(static_cast<I>(i));
   }
   return inputs;
@@ -217,6 +220,11 @@ class SessionDriver {
       case I::kRequestSetStylusTip: return session_.RequestSetStylusTip({0, 0, 150});
       case I::kRequestSetPhantomDefinition:
         return session_.RequestSetPhantomDefinition(f.phantom_definition);
+      case I::kRequestSetSuggestionOptions: {
+        PointTargetDetectorOptions options;
+        options.sigma = 2.5;
+        return session_.RequestSetSuggestionOptions(options);
+      }
       default: ADD_FAILURE() << "not a request"; return false;
     }
   }
