@@ -34,9 +34,9 @@ class BoundedQueue {
     *item = std::move(items_.front());
     items_.pop_front();
     // The producer is woken when the queue is down to half, not after every item: it then
-    // refills it in one go. Waking it for every item cost a wake-up (a system call, and a
-    // worker put aside on a busy core) per frame: the batch job ran 30 % slower with one
-    // worker than the bare detector (`uscal bench detect-lines`, batch_job_*).
+    // refills it in one go, one wake-up (a system call) per half queue instead of per item.
+    // In `uscal bench detect-lines` (batch_job_*) that measured a few per cent, within the
+    // machine's noise (docs/line-detection.md).
     if (items_.size() <= capacity_ / 2) not_full_.notify_one();
     return true;
   }
