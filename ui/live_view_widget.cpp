@@ -150,9 +150,10 @@ LiveViewWidget::LiveViewWidget(LiveController* controller, QWidget* parent)
     const DeviceSetOptions source = source_->Options();
     poses_only_tool_ = QString::fromStdString(source.poses_only);
     view_->SetImage(GrayImage());
-    view_->SetEmptyText(poses_only_tool_.isEmpty()
-                            ? "No video yet: connecting."
-                            : QString("Poses only: a frame for every pose of %1, no images.").arg(poses_only_tool_));
+    view_->SetEmptyText(
+        poses_only_tool_.isEmpty()
+            ? "No video yet: connecting."
+            : QString("Poses only: a frame for every pose of %1, no images.").arg(poses_only_tool_));
     controller_->RequestConnect(source);
   });
   connect(disconnect_, &QPushButton::clicked, controller_, &LiveController::RequestDisconnect);
@@ -228,8 +229,8 @@ void LiveViewWidget::EnableButtons() {
 
 void LiveViewWidget::ShowStats() {
   const AcquisitionStats stats = controller_->stats();
-  video_rate_->setText(Rate(poses_only_tool_.isEmpty() ? "Video" : "Frames (one per pose)", stats.video_rate_hz,
-                            "frames/s"));
+  const char* frames = poses_only_tool_.isEmpty() ? "Video" : "Frames (one per pose)";
+  video_rate_->setText(Rate(frames, stats.video_rate_hz, "frames/s"));
   tracker_rate_->setText(Rate("Tracker", stats.tracker_rate_hz, "Hz"));
   counters_->setText(QString("%1 received, %2 recorded, %3 dropped, %4 without pose%5")
                          .arg(stats.frames_received)

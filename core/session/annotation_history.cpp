@@ -49,7 +49,7 @@ std::optional<AnnotationHistory> AnnotationHistory::Restore(std::vector<Command>
   return history;
 }
 
-bool AnnotationHistory::EndsAt(const FrameAnnotations& annotations) const {
+bool AnnotationHistory::Fits(const FrameAnnotations& annotations) const {
   const auto holds = [](const FrameAnnotations& now, int frame, const FrameAnnotation& expected) {
     const auto it = now.find(frame);
     return it != now.end() ? it->second == expected : expected.empty();

@@ -35,7 +35,7 @@ class AnnotationHistory {
   size_t done() const { return next_; }
   // Whether the history fits `annotations`: undoing every done command, and redoing every
   // undone one, each finds its frame as the command expects it.
-  bool EndsAt(const FrameAnnotations& annotations) const;
+  bool Fits(const FrameAnnotations& annotations) const;
 
  private:
   static void Set(FrameAnnotations* annotations, int frame, const FrameAnnotation& annotation);

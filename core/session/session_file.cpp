@@ -436,7 +436,7 @@ SessionDocument SessionFromJson(const std::string& text, const std::string& file
     if (!restored) history.Fail(history.Key("done"), "more than the commands");
     // Written with the annotations in one file: a history that does not end at them was
     // edited by hand.
-    if (!restored->EndsAt(d.annotations)) {
+    if (!restored->Fits(d.annotations)) {
       history.Fail(root.Key("annotation_history"),
                    "does not end at the annotations (remove it to open the session without undo)");
     }

@@ -104,13 +104,13 @@ TEST(AnnotationHistoryTest, ARestoredHistoryUndoesAndRedoesAsTheOriginal) {
   history.Apply(&annotations, 4, Point(11.5, 21.25));
   history.Apply(&annotations, 7, Skipped());
   history.Undo(&annotations);
-  EXPECT_TRUE(history.EndsAt(annotations));
+  EXPECT_TRUE(history.Fits(annotations));
   FrameAnnotations other = annotations;
   other[4] = Point(0, 0);
-  EXPECT_FALSE(history.EndsAt(other)) << "frame 4 is not where the last command left it";
+  EXPECT_FALSE(history.Fits(other)) << "frame 4 is not where the last command left it";
   other = annotations;
   other[7] = Skipped();
-  EXPECT_FALSE(history.EndsAt(other)) << "frame 7's command is undone: its frame must be empty";
+  EXPECT_FALSE(history.Fits(other)) << "frame 7's command is undone: its frame must be empty";
 
   auto restored = AnnotationHistory::Restore(history.commands(), history.done());
   ASSERT_TRUE(restored.has_value());
