@@ -1,3 +1,9 @@
+# The files a user of the studio's Pivot and Evaluation tabs would have, simulated: for the
+# demo and screenshot drivers and the tests, not for the product's code paths.
+add_library(uscal_demo_files STATIC demo/studio_demo_files.cpp)
+target_link_libraries(uscal_demo_files PUBLIC uscal_core)
+uscal_target_warnings(uscal_demo_files)
+
 # Thin mains. The CLI's subcommands live in app/cli/, one file each; they parse flags into
 # core options structs and call core components.
 add_executable(uscal

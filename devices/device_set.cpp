@@ -64,7 +64,7 @@ std::vector<std::shared_ptr<Device>> MakeFrameGrabberSet(const DeviceSetOptions&
 std::shared_ptr<Device> MakeSimulatedPair(const DeviceSetOptions& options,
                                           const PlaybackOptions& playback) {
   SimulationOptions simulation = options.simulation;
-  const auto phantom = ParseSimulatedPhantom(options.simulated);
+  const auto phantom = ParsePhantom(options.simulated);
   if (!phantom) throw InputError("--simulated: '" + options.simulated + "' is not one of " + AllPhantomNames());
   const auto protocol = ParseScanProtocol(options.protocol);
   if (!protocol) throw InputError("--protocol: '" + options.protocol + "' is not one of " + AllProtocolNames());
@@ -72,7 +72,7 @@ std::shared_ptr<Device> MakeSimulatedPair(const DeviceSetOptions& options,
   simulation.protocol = *protocol;
   std::string why;
   if (!simulation.IsValid(&why)) throw InputError("--simulated: " + why);
-  if (simulation.phantom != SimulatedPhantom::kPivot) {
+  if (simulation.phantom != Phantom::kPivot) {
     return MakeSimulatedUltrasound(simulation, playback);
   }
   // The stylus pivoting in its divot: a tracker without images.

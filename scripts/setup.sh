@@ -18,6 +18,8 @@ PACKAGES=(
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev libvtk9-dev libgl1-mesa-dri
   # tests
   libgtest-dev libgmock-dev xvfb xauth python3 python3-venv
+  # docs: the state machines' pictures (dot -Tsvg docs/state-machines/NAME.dot)
+  graphviz
 )
 
 SUDO=""

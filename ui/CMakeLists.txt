@@ -37,7 +37,9 @@ add_library(uscal_ui STATIC
   session_controller.cpp
   surface_format.cpp
 )
-target_link_libraries(uscal_ui PUBLIC uscal_core uscal_devices Qt6::Widgets Qt6::OpenGLWidgets
+# uscal_demo_files: for demo_workflow.cpp, the screenshot driver, until it leaves ui/.
+target_link_libraries(uscal_ui PUBLIC uscal_core uscal_devices uscal_demo_files
+  Qt6::Widgets Qt6::OpenGLWidgets
   Qt6::Charts PRIVATE ${VTK_LIBRARIES})
 vtk_module_autoinit(TARGETS uscal_ui MODULES ${VTK_LIBRARIES})
 uscal_target_warnings(uscal_ui)

@@ -34,7 +34,7 @@ AnnotationDemo::AnnotationDemo(MainWindow* window, Goal goal, QObject* parent)
 }
 
 void AnnotationDemo::Start() {
-  SimulationOptions options = DemoOptions(SimulatedPhantom::kCrossWire);
+  SimulationOptions options = DemoOptions(Phantom::kCrossWire);
   if (goal_ == Goal::kWalkthrough) options.frames = kWalkthroughFrames;
   window_->controller()->session().RequestLoadSimulated(options);
 }
@@ -42,7 +42,7 @@ void AnnotationDemo::Start() {
 void AnnotationDemo::OnResults() {
   const CalibrationSessionComponent& session = window_->controller()->session();
   if (annotating_ || session.frame_count() == 0 ||
-      session.suggested_frame_count() < session.frame_count()) {
+      session.points().suggested_frame_count() < session.frame_count()) {
     return;
   }
   annotating_ = true;
@@ -52,7 +52,7 @@ void AnnotationDemo::OnResults() {
     std::vector<double> errors;
     for (int frame = 0; frame < session.frame_count(); ++frame) {
       const auto target = TrueTarget(session, frame);
-      const auto suggestion = session.Suggestion(frame);
+      const auto suggestion = session.points().Suggestion(frame);
       if (target && suggestion) {
         errors.push_back(std::hypot(suggestion->u - target->x(), suggestion->v - target->y()));
       }
@@ -96,7 +96,7 @@ void AnnotationDemo::AnnotateByHand() {
       PressKey(Qt::Key_S);  // nothing to click (and a few left for later)
       continue;
     }
-    if (frame % 4 == 1 && session.Suggestion(frame)) {
+    if (frame % 4 == 1 && session.points().Suggestion(frame)) {
       PressKey(Qt::Key_Return);
       continue;
     }
@@ -106,7 +106,7 @@ void AnnotationDemo::AnnotateByHand() {
     ClickImagePoint(target->x() + noise(random_) + slip, target->y() + noise(random_));
   }
   // The last frames stay to do, so the picture shows all three states.
-  for (int frame = count - 4; frame < count; ++frame) session.RequestClearFrame(frame);
+  for (int frame = count - 4; frame < count; ++frame) session.points().RequestClearFrame(frame);
   // The annotate picture: a clicked frame (its cross beside the suggestion's ring).
   int clicked = count / 3;
   while (clicked < count - 1 &&
@@ -125,15 +125,15 @@ void AnnotationDemo::AnnotateByHand() {
   // Wait for the running calibration of the last click, then picture it.
   connect(window_->controller(), &SessionController::annotationResultsChanged, this, [this, shown] {
     const CalibrationSessionComponent& s = window_->controller()->session();
-    if (s.running_calibration_busy() || !s.running_calibration().report) return;
+    if (s.points().running_calibration_busy() || !s.points().running_calibration().report) return;
     if (goal_ == Goal::kResiduals) {
       window_->ShowTab("Residuals");
       window_->residual_list()->table()->sortByColumn(2, Qt::DescendingOrder);
       window_->residual_list()->table()->selectRow(0);
     }
     Finish(true, QString("annotated: %1; %2; frame %3 shown")
-                     .arg(QString::fromStdString(s.Progress().Text()),
-                          QString::fromStdString(s.running_calibration().status))
+                     .arg(QString::fromStdString(s.points().Progress().Text()),
+                          QString::fromStdString(s.points().running_calibration().status))
                      .arg(shown));
   });
 }
@@ -142,10 +142,10 @@ void AnnotationDemo::WalkthroughStep() {
   CalibrationSessionComponent& session = window_->controller()->session();
   AnnotationWorkspace* workspace = window_->annotation_workspace();
   const int frame = workspace->current_frame();
-  if (session.Progress().left == 0) {
+  if (session.points().Progress().left == 0) {
     const double elapsed_s = clock_.nsecsElapsed() * 1e-9;
     const SampleSummary accepted = Summarize(accepted_errors_px_);
-    const AnnotationProgress progress = session.Progress();
+    const AnnotationProgress progress = session.points().Progress();
     std::printf("walkthrough_frames: %d frames\n", session.frame_count());
     std::printf("walkthrough_key_presses: %d keys\n", keys_);
     std::printf("walkthrough_suggestions_accepted: %d frames\n", progress.annotated);
@@ -160,7 +160,7 @@ void AnnotationDemo::WalkthroughStep() {
   }
   // The simulated user looks at the ring: on the cross, Enter; otherwise S.
   const auto target = TrueTarget(session, frame);
-  const auto suggestion = session.Suggestion(frame);
+  const auto suggestion = session.points().Suggestion(frame);
   const double error = target && suggestion
                            ? std::hypot(suggestion->u - target->x(), suggestion->v - target->y())
                            : std::numeric_limits<double>::infinity();

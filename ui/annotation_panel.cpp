@@ -86,7 +86,7 @@ AnnotationPanel::AnnotationPanel(SessionController* controller, AnnotationWorksp
   layout->addStretch(1);
 
   connect(wire_, &QComboBox::activated, this, [this](int index) {
-    controller_->session().RequestSetWire(workspace_->current_frame(),
+    controller_->session().points().RequestSetWire(workspace_->current_frame(),
                                           wire_->itemText(index).toStdString());
     workspace_->view()->setFocus();
   });
@@ -146,15 +146,15 @@ void AnnotationPanel::RequestSuggestionOptions() {
   options.min_score = suggestion_score_->value();
   options.min_roundness = suggestion_roundness_->value();
   // A refused value snaps back; the session says why (the window's banner).
-  if (!controller_->session().RequestSetSuggestionOptions(options)) Refresh();
+  if (!controller_->session().points().RequestSetSuggestionOptions(options)) Refresh();
 }
 
 bool AnnotationPanel::ExportPointsTo(const QString& path) {
-  return controller_->session().RequestExportPoints(path.toStdString());
+  return controller_->session().points().RequestExportPoints(path.toStdString());
 }
 
 bool AnnotationPanel::ImportPointsFrom(const QString& path) {
-  return controller_->session().RequestImportPoints(path.toStdString());
+  return controller_->session().points().RequestImportPoints(path.toStdString());
 }
 
 void AnnotationPanel::Refresh() {
@@ -163,7 +163,7 @@ void AnnotationPanel::Refresh() {
       session.Accepts(SessionInput::kRequestAnnotate) && session.sequence() != nullptr;
   for (QPushButton* button : command_buttons_) button->setEnabled(editable);
   export_->setEnabled(session.Accepts(SessionInput::kRequestExportPoints) &&
-                      session.Progress().points > 0);
+                      session.points().Progress().points > 0);
   import_->setEnabled(session.Accepts(SessionInput::kRequestImportPoints));
   const PointTargetDetectorOptions& detector = session.document().point_detector;
   const bool tunable = session.Accepts(SessionInput::kRequestSetSuggestionOptions);
@@ -174,14 +174,14 @@ void AnnotationPanel::Refresh() {
     box->setValue(value);
     box->setEnabled(tunable);
   }
-  progress_->setText(QString::fromStdString(session.Progress().Text()));
+  progress_->setText(QString::fromStdString(session.points().Progress().Text()));
   const int count = session.frame_count();
-  if (session.suggested_frame_count() == count && count > 0) {
+  if (session.points().suggested_frame_count() == count && count > 0) {
     int with = 0;
-    for (int frame = 0; frame < count; ++frame) with += session.Suggestion(frame) ? 1 : 0;
+    for (int frame = 0; frame < count; ++frame) with += session.points().Suggestion(frame) ? 1 : 0;
     suggestions_->setText(QString("Suggestions: %1 of %2 frames have one").arg(with).arg(count));
   }
-  const std::vector<std::string> wires = session.WireNames();
+  const std::vector<std::string> wires = session.points().WireNames();
   wire_label_->setVisible(!wires.empty());
   wire_->setVisible(!wires.empty());
   if (wire_->count() != static_cast<int>(wires.size())) {
@@ -192,8 +192,8 @@ void AnnotationPanel::Refresh() {
       WireOfFrame(session.document().wire_ranges, workspace_->current_frame());
   wire_->setCurrentIndex(current.empty() ? -1 : wire_->findText(QString::fromStdString(current)));
   wire_->setEnabled(editable);
-  QString running = QString::fromStdString(session.running_calibration().status);
-  if (session.running_calibration_busy()) running += " (recalibrating...)";
+  QString running = QString::fromStdString(session.points().running_calibration().status);
+  if (session.points().running_calibration_busy()) running += " (recalibrating...)";
   running_->setText("Running calibration: " + running);
 }
 

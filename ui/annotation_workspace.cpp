@@ -31,7 +31,7 @@ std::string AnnotationWorkspace::LabelOfFrame(int frame) const {
 }
 
 void AnnotationWorkspace::Click(double u, double v) {
-  controller_->session().RequestAnnotate(frame_, u, v, LabelOfFrame(frame_));
+  controller_->session().points().RequestAnnotate(frame_, u, v, LabelOfFrame(frame_));
 }
 
 void AnnotationWorkspace::SetCurrentFrame(int frame) {
@@ -49,14 +49,15 @@ bool AnnotationWorkspace::Execute(AnnotationCommand command) {
     case AnnotationCommand::kNext: SetCurrentFrame(frame_ + 1); return true;
     case AnnotationCommand::kPrevious: SetCurrentFrame(frame_ - 1); return true;
     case AnnotationCommand::kSkip:
-      if (!session.RequestSkipFrame(frame_)) return false;
+      if (!session.points().RequestSkipFrame(frame_)) return false;
       SetCurrentFrame(frame_ + 1);
       return true;
     case AnnotationCommand::kUndo:
     case AnnotationCommand::kRedo: {
       const bool done =
-          command == AnnotationCommand::kUndo ? session.RequestUndo() : session.RequestRedo();
-      if (done) SetCurrentFrame(session.last_edited_frame());
+          command == AnnotationCommand::kUndo ? session.points().RequestUndo()
+                                              : session.points().RequestRedo();
+      if (done) SetCurrentFrame(session.points().last_edited_frame());
       return done;
     }
     case AnnotationCommand::kNextUnannotated: {
@@ -66,7 +67,7 @@ bool AnnotationWorkspace::Execute(AnnotationCommand command) {
       return next.has_value();
     }
     case AnnotationCommand::kAcceptSuggestion:
-      if (!session.RequestAcceptSuggestion(frame_)) return false;
+      if (!session.points().RequestAcceptSuggestion(frame_)) return false;
       SetCurrentFrame(frame_ + 1);
       return true;
   }
@@ -93,9 +94,9 @@ void AnnotationWorkspace::Refresh() {
     shown_sequence_ = sequence.get();
   }
   const SessionDocument& document = session.document();
-  const RunningCalibration& running = session.running_calibration();
+  const RunningCalibration& running = session.points().running_calibration();
   AnnotationOverlay overlay;
-  overlay.suggestion = session.Suggestion(frame_);
+  overlay.suggestion = session.points().Suggestion(frame_);
   if (const auto it = document.annotations.find(frame_); it != document.annotations.end()) {
     overlay.annotation = it->second;
   }
@@ -130,16 +131,16 @@ void AnnotationWorkspace::Refresh() {
     }
   }
   const std::string wire = LabelOfFrame(frame_);
-  if (!session.WireNames().empty()) {
+  if (!session.points().WireNames().empty()) {
     line += wire.empty() ? " | no wire chosen for this frame"
                          : QString(" | wire %1").arg(QString::fromStdString(wire));
   }
-  if (const auto suggestion = session.Suggestion(frame_)) {
+  if (const auto suggestion = session.points().Suggestion(frame_)) {
     line += QString(" | suggestion (%1, %2), score %3: Enter accepts")
                 .arg(suggestion->u, 0, 'f', 1)
                 .arg(suggestion->v, 0, 'f', 1)
                 .arg(suggestion->score, 0, 'f', 0);
-  } else if (session.suggested_frame_count() < count) {
+  } else if (session.points().suggested_frame_count() < count) {
     line += " | suggestions are being computed";
   } else {
     line += " | no suggestion";

@@ -56,7 +56,7 @@ CalibratePanel::CalibratePanel(SessionController* controller, QWidget* parent)
   connect(threshold_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
           &CalibratePanel::SendOptions);
   connect(seed_, qOverload<int>(&QSpinBox::valueChanged), this, &CalibratePanel::SendOptions);
-  connect(calibrate_, &QPushButton::clicked, this, [this] { controller_->session().RequestCalibrate(); });
+  connect(calibrate_, &QPushButton::clicked, this, [this] { controller_->session().calibration().RequestCalibrate(); });
   connect(cancel_, &QPushButton::clicked, this, [this] { controller_->session().RequestCancel(); });
   connect(controller_, &SessionController::documentChanged, this, &CalibratePanel::ShowDocument);
   connect(controller_, &SessionController::stateChanged, this, &CalibratePanel::ShowState);
@@ -66,7 +66,8 @@ CalibratePanel::CalibratePanel(SessionController* controller, QWidget* parent)
 }
 
 void CalibratePanel::ShowDocument() {
-  const CalibrationOptions options = controller_->session().EffectiveCalibrationOptions();
+  const CalibrationOptions options =
+      controller_->session().calibration().EffectiveCalibrationOptions();
   method_->setText(QString("%1 (%2 phantom)")
                        .arg(MethodName(options.method), QString::fromStdString(options.phantom_name)));
   const QSignalBlocker b1(solver_), b2(ransac_), b3(threshold_), b4(seed_);
@@ -96,7 +97,7 @@ void CalibratePanel::SendOptions() {
   options.use_ransac = ransac_->isChecked();
   options.ransac.max_error = threshold_->value();
   options.ransac.seed = static_cast<uint64_t>(seed_->value());
-  if (!controller_->session().RequestSetCalibrationOptions(options)) ShowDocument();
+  if (!controller_->session().calibration().RequestSetCalibrationOptions(options)) ShowDocument();
 }
 
 void CalibratePanel::ShowProgress(const QString& stage, qint64 done, qint64 total) {

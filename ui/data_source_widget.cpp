@@ -14,9 +14,9 @@ namespace {
 
 // The phantoms of seed 000 and seed 001 that a calibration can use, plane phantoms first
 // (the workflow this window completes).
-constexpr SimulatedPhantom kPhantoms[] = {SimulatedPhantom::kCambridge, SimulatedPhantom::kSingleWall,
-                                          SimulatedPhantom::kCrossWire, SimulatedPhantom::kThreeWire,
-                                          SimulatedPhantom::kWire, SimulatedPhantom::kPointer};
+constexpr Phantom kPhantoms[] = {Phantom::kCambridge, Phantom::kSingleWall,
+                                          Phantom::kCrossWire, Phantom::kThreeWire,
+                                          Phantom::kWire, Phantom::kPointer};
 
 }  // namespace
 
@@ -24,7 +24,7 @@ DataSourceWidget::DataSourceWidget(SessionController* controller, QWidget* paren
     : QWidget(parent), controller_(controller) {
   phantom_ = new QComboBox(this);
   phantom_->setObjectName("phantomChoice");
-  for (SimulatedPhantom p : kPhantoms) phantom_->addItem(PhantomName(p), static_cast<int>(p));
+  for (Phantom p : kPhantoms) phantom_->addItem(PhantomName(p), static_cast<int>(p));
   seed_ = new QSpinBox(this);
   seed_->setObjectName("simulationSeed");
   seed_->setRange(0, 1 << 30);
@@ -103,8 +103,8 @@ DataSourceWidget::DataSourceWidget(SessionController* controller, QWidget* paren
   ShowDocument();
 }
 
-SimulatedPhantom DataSourceWidget::phantom() const {
-  return static_cast<SimulatedPhantom>(phantom_->currentData().toInt());
+Phantom DataSourceWidget::phantom() const {
+  return static_cast<Phantom>(phantom_->currentData().toInt());
 }
 
 void DataSourceWidget::LoadSimulated() {
@@ -129,24 +129,24 @@ bool DataSourceWidget::SetPhantomDefinition(const QString& path) {
 void DataSourceWidget::ShowPhantomDefinition() {
   const CalibrationSessionComponent& session = controller_->session();
   const SessionDocument& document = session.document();
-  const bool wires =
-      phantom() == SimulatedPhantom::kThreeWire || phantom() == SimulatedPhantom::kWire;
   const bool simulated = session.sequence() && document.source.kind == DataSourceKind::kSimulated;
-  phantom_definition_->setEnabled(wires && !simulated &&
+  const WireSource wires = WireSourceOf(document, phantom(), simulated);
+  phantom_definition_->setEnabled(wires != WireSource::kNoWires && !simulated &&
                                   controller_->Accepts(SessionInput::kRequestSetPhantomDefinition));
   QString text;
-  if (!wires) {
-    text = "only for wire phantoms";
-  } else if (simulated) {
-    text = "the simulated scan's own";
-  } else if (document.phantom_definition) {
-    text = QString("%1 (%2 wires)")
-               .arg(QFileInfo(QString::fromStdString(document.phantom_definition_path)).fileName())
-               .arg(document.phantom_definition->wires.size());
-  } else if (phantom() == SimulatedPhantom::kThreeWire) {
-    text = "the built-in three-wire phantom";
-  } else {
-    text = "none yet: needed to calibrate a recorded wire phantom";
+  switch (wires) {
+    case WireSource::kNoWires: text = "only for wire phantoms"; break;
+    case WireSource::kSimulation: text = "the simulated scan's own"; break;
+    case WireSource::kFile:
+      text = QString("%1 (%2 wires)")
+                 .arg(QFileInfo(QString::fromStdString(document.phantom_definition_path))
+                          .fileName())
+                 .arg(document.phantom_definition->wires.size());
+      break;
+    case WireSource::kDefault: text = "the built-in three-wire phantom"; break;
+    case WireSource::kMissing:
+      text = "none yet: needed to calibrate a recorded wire phantom";
+      break;
   }
   phantom_definition_label_->setText(text);
 }

@@ -18,7 +18,7 @@ class DataSourceWidget : public QWidget {
  public:
   DataSourceWidget(SessionController* controller, QWidget* parent = nullptr);
 
-  SimulatedPhantom phantom() const;
+  Phantom phantom() const;
   // The simulated scan of the chosen phantom, seed and frame count.
   void LoadSimulated();
   void OpenSequence(const QString& path);

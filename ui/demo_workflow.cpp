@@ -3,7 +3,7 @@
 #include <QSplitter>
 #include <QTimer>
 
-#include "core/evaluation/studio_demo_files.h"
+#include "app/demo/studio_demo_files.h"
 #include "core/simulation/demo_scans.h"
 #include "ui/annotation_demo.h"
 #include "ui/evaluation_panel.h"
@@ -59,7 +59,7 @@ void DemoWorkflow::Start() {
   if (IsAnnotationStep(target_)) return StartAnnotation();
   CalibrationSessionComponent& session = window_->controller()->session();
   if (session.state() == SessionState::kNoData) {
-    session.RequestLoadSimulated(DemoOptions(SimulatedPhantom::kCambridge));
+    session.RequestLoadSimulated(DemoOptions(Phantom::kCambridge));
   } else {
     Advance(session.state());
   }
@@ -80,11 +80,11 @@ void DemoWorkflow::Advance(SessionState state) {
         session.RequestRandomSampleFrame();
         return Finish(true, "ROI drawn");
       }
-      session.RequestDetectLines();
+      session.plane().RequestDetectLines();
       return;
     case SessionState::kFeaturesReady:
       if (target_ == DemoStep::kDetect) return Finish(true, "lines detected");
-      session.RequestCalibrate();
+      session.calibration().RequestCalibrate();
       return;
     case SessionState::kCalibrated:
       if (target_ == DemoStep::kCalibrate) return Finish(true, "calibrated");
@@ -93,7 +93,8 @@ void DemoWorkflow::Advance(SessionState state) {
         window_->scene_view()->RotateCamera(35, 20);
         return Finish(true, "3-D view");
       }
-      session.RequestExport(export_path_.toStdString(), CalibrationFileFormat::kIgstkXml);
+      session.calibration().RequestExport(export_path_.toStdString(),
+                                          CalibrationFileFormat::kIgstkXml);
       return;
     case SessionState::kExported:
       if (target_ == DemoStep::kExport) return Finish(true, "exported to " + export_path_);
@@ -120,7 +121,7 @@ void DemoWorkflow::StartLive() {
     }
   });
   DeviceSetOptions source;
-  source.simulated = PhantomName(SimulatedPhantom::kCambridge);
+  source.simulated = PhantomName(Phantom::kCambridge);
   live->RequestConnect(source);
 }
 

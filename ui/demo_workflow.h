@@ -15,7 +15,7 @@ namespace uscal::ui {
 
 // kLive: the Live tab connected to the simulated device pair, frames flowing. kPivot and
 // kEvaluate: the Pivot and Evaluation tabs on simulated files written by the core into a
-// temporary folder (core/evaluation/studio_demo_files.h).
+// temporary folder (app/demo/studio_demo_files.h).
 // kAnnotate, kResiduals, kWalkthrough: the simulated cross-wire scan annotated (AnnotationDemo).
 enum class DemoStep {
   kLoad, kRoi, kDetect, kCalibrate, kScene, kExport, kLive, kPivot, kEvaluate,

@@ -51,11 +51,11 @@ ExportPanel::ExportPanel(SessionController* controller, QWidget* parent)
 
 bool ExportPanel::ExportTo(const QString& path) {
   const auto format = static_cast<CalibrationFileFormat>(format_->currentData().toInt());
-  return controller_->session().RequestExport(path.toStdString(), format);
+  return controller_->session().calibration().RequestExport(path.toStdString(), format);
 }
 
 bool ExportPanel::ImportFrom(const QString& path) {
-  return controller_->session().RequestImportCalibration(path.toStdString());
+  return controller_->session().calibration().RequestImportCalibration(path.toStdString());
 }
 
 void ExportPanel::ShowState() {

@@ -67,7 +67,7 @@ void FrameReviewWidget::Refresh() {
 void FrameReviewWidget::ToggleSelected() {
   const int row = table_->currentRow();
   if (row < 0) return;
-  controller_->session().RequestToggleFrame(row);
+  controller_->session().plane().RequestToggleFrame(row);
 }
 
 }  // namespace uscal::ui

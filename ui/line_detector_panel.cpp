@@ -102,7 +102,7 @@ LineDetectorPanel::LineDetectorPanel(SessionController* controller, QWidget* par
   connect(random_frame_, &QPushButton::clicked, this,
           [this] { controller_->session().RequestRandomSampleFrame(); });
   connect(detect_all_, &QPushButton::clicked, this,
-          [this] { controller_->session().RequestDetectLines(); });
+          [this] { controller_->session().plane().RequestDetectLines(); });
   connect(cancel_, &QPushButton::clicked, this, [this] { controller_->session().RequestCancel(); });
   connect(controller_, &SessionController::documentChanged, this, &LineDetectorPanel::ShowDocument);
   connect(controller_, &SessionController::stateChanged, this, &LineDetectorPanel::ShowState);
@@ -162,7 +162,7 @@ void LineDetectorPanel::SendOptions() {
   options.fraction = fraction_->value();
   options.max_tilt_deg = max_tilt_->value();
   // A refused edit (an invalid value, or a job running) puts the widgets back.
-  if (!controller_->session().RequestSetDetectorOptions(options)) ShowDocument();
+  if (!controller_->session().plane().RequestSetDetectorOptions(options)) ShowDocument();
 }
 
 void LineDetectorPanel::ShowProgress(const QString& stage, qint64 done, qint64 total) {

@@ -166,7 +166,7 @@ void MainWindow::ConnectSignals() {
   connect(residual_list_, &ResidualListWidget::frameSelected, frame_browser_,
           &FrameBrowserWidget::SetCurrentFrame);
   connect(controller_, &SessionController::annotationResultsChanged, this, [this] {
-    residual_list_->SetRunningCalibration(controller_->session().running_calibration());
+    residual_list_->SetRunningCalibration(controller_->session().points().running_calibration());
   });
   connect(review_, &FrameReviewWidget::frameSelected, frame_browser_,
           &FrameBrowserWidget::SetCurrentFrame);
@@ -193,7 +193,7 @@ void MainWindow::OnStateChanged(SessionState state) {
     tabs_->setCurrentWidget(review_);
   }
   if (state == SessionState::kCalibrated) {
-    scene_view_->SetScene(controller_->session().Scene());
+    scene_view_->SetScene(controller_->session().calibration().Scene());
     tabs_->setCurrentWidget(results_);
   }
   // A new step clears a message about the previous one, except the failure that caused it.
@@ -237,7 +237,7 @@ void MainWindow::ShowFrame(int frame) {
   image_view_->SetRoi(session.document().roi);
   // The live overlay: the detector with the current settings on this frame.
   std::string why;
-  const std::optional<LineDetection> detection = session.PreviewDetection(frame, &why);
+  const std::optional<LineDetection> detection = session.plane().PreviewDetection(frame, &why);
   const double p = session.document().line_detector.fraction;
   image_view_->SetDetection(detection, p);
   detector_panel_->SetPreviewVerdict(

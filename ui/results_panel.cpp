@@ -88,7 +88,7 @@ ResultsPanel::ResultsPanel(SessionController* controller, QWidget* parent)
 }
 
 void ResultsPanel::Refresh() {
-  const auto& report = controller_->session().report();
+  const auto& report = controller_->session().calibration().report();
   if (report) {
     failure_->hide();
     summary_->setText(ReportHtml(*report));

@@ -24,7 +24,7 @@ SessionController::SessionController(QObject* parent) : QObject(parent), session
 SessionController::~SessionController() { session_.SetEvents({}); }
 
 QString SessionController::StateName() const {
-  return QString::fromStdString(session_.machine().StateName(session_.state()));
+  return QString::fromStdString(SessionStateName(session_.state()));
 }
 
 }  // namespace uscal::ui

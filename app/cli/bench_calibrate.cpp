@@ -20,7 +20,7 @@ namespace {
 
 struct BenchMethod {
   std::string key;  // key prefix
-  SimulatedPhantom phantom;
+  Phantom phantom;
   CalibrationMethod method;
 };
 
@@ -70,10 +70,10 @@ double MicrosecondsPerSolve(const CalibrationData& data, const CalibrationOption
 
 int RunBenchCalibrate(int max_frames) {
   const std::vector<BenchMethod> methods = {
-      {"crosswire", SimulatedPhantom::kCrossWire, CalibrationMethod::kPointTarget},
-      {"pointer", SimulatedPhantom::kPointer, CalibrationMethod::kPointer},
-      {"threewire", SimulatedPhantom::kThreeWire, CalibrationMethod::kWirePhantom},
-      {"plane", SimulatedPhantom::kCambridge, CalibrationMethod::kPlane}};
+      {"crosswire", Phantom::kCrossWire, CalibrationMethod::kPointTarget},
+      {"pointer", Phantom::kPointer, CalibrationMethod::kPointer},
+      {"threewire", Phantom::kThreeWire, CalibrationMethod::kWirePhantom},
+      {"plane", Phantom::kCambridge, CalibrationMethod::kPlane}};
   for (const BenchMethod& m : methods) {
     CalibrationOptions options;
     options.method = m.method;

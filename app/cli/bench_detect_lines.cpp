@@ -43,7 +43,7 @@ std::vector<GrayImage> LoadFrames(const std::string& path, std::string* source) 
     *source = path;
   } else {
     SimulationOptions options;
-    options.phantom = SimulatedPhantom::kCambridge;
+    options.phantom = Phantom::kCambridge;
     options.frames = 201;
     options.width = 820;
     options.height = 616;

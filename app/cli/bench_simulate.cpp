@@ -43,7 +43,7 @@ void AddBenchSimulate(CLI::App& bench, int* exit_code) {
   cmd->add_option("--height", options->height, "image height")->capture_default_str();
   cmd->callback([options, phantom, exit_code] {
     *exit_code = RunReportingErrors([&] {
-      const auto parsed = ParseSimulatedPhantom(*phantom);
+      const auto parsed = ParsePhantom(*phantom);
       if (!parsed) throw InputError("--phantom: '" + *phantom + "' is not one of " + AllPhantomNames());
       options->phantom = *parsed;
       std::string why;

@@ -12,6 +12,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/exit_codes.h"
 #include "core/calibration/calibrate.h"
+#include "core/calibration/calibration_data.h"
 #include "core/evaluation/calibration_residual_map.h"
 #include "core/evaluation/html_report.h"
 #include "core/io/igstk_xml.h"
@@ -42,17 +43,10 @@ struct CalibrateArguments {
   std::string html;
 };
 
-std::optional<CalibrationMethod> MethodOfPhantom(const std::string& phantom) {
-  if (phantom == "cross-wire") return CalibrationMethod::kPointTarget;
-  if (phantom == "pointer") return CalibrationMethod::kPointer;
-  if (phantom == "three-wire" || phantom == "wire") return CalibrationMethod::kWirePhantom;
-  if (phantom == "single-wall" || phantom == "cambridge") return CalibrationMethod::kPlane;
-  return std::nullopt;
-}
-
 int RunCalibrate(const CalibrateArguments& args) {
-  const std::optional<CalibrationMethod> method = MethodOfPhantom(args.phantom);
-  if (!method) {
+  // The pivot is a phantom of `uscal pivot`, not of a probe calibration.
+  const std::optional<Phantom> phantom = ParsePhantom(args.phantom);
+  if (!phantom || *phantom == Phantom::kPivot) {
     throw InputError("--phantom: '" + args.phantom +
                      "' is not one of cross-wire, pointer, three-wire, wire, single-wall, cambridge");
   }
@@ -64,42 +58,48 @@ int RunCalibrate(const CalibrateArguments& args) {
   if (from_lines && (args.sequence.empty() || args.lines.empty())) {
     throw InputError("--sequence and --lines go together");
   }
-  if (from_lines && *method != CalibrationMethod::kPlane) {
+  const CalibrationMethod method = MethodOf(*phantom);
+  if (from_lines && method != CalibrationMethod::kPlane) {
     throw InputError("--phantom " + args.phantom + " calibrates from clicked points: give --points PTS.csv");
   }
 
   CalibrationOptions options;
-  options.method = *method;
+  options.method = method;
   options.phantom_name = args.phantom;
   options.solver = *solver;
   options.use_ransac = args.ransac;
-  options.ransac.max_error = args.threshold > 0 ? args.threshold : DefaultRansacThreshold(*method);
+  options.ransac.max_error = args.threshold > 0 ? args.threshold : DefaultRansacThreshold(method);
   options.ransac.seed = args.seed;
   options.image_width = args.width;
   options.image_height = args.height;
   if (args.threshold < 0) throw InputError("--threshold: must be > 0 mm");
 
-  CalibrationData data;
+  CalibrationFeatures features;
+  features.phantom = *phantom;
+  TrackedPoints points;
+  TrackedSequence sequence;
+  LineRecords lines;
   if (from_points) {
     options.source = args.points;
-    data.points = ReadPointsCsv(args.points);
-    if (*method == CalibrationMethod::kPlane) data.planes = PlaneObservationsFromPoints(data.points, args.points);
+    points = ReadPointsCsv(args.points);
+    features.points = &points;
   } else {
     options.source = args.lines;
-    const TrackedSequence sequence = ReadSequenceMetafile(args.sequence);
-    data.planes = PlaneObservationsFromLines(sequence, ReadLinesCsv(args.lines), args.lines);
+    sequence = ReadSequenceMetafile(args.sequence);
+    lines = ReadLinesCsv(args.lines);
+    features.sequence = &sequence;
+    features.lines = &lines;
     if (options.image_width == 0) options.image_width = sequence.width;
     if (options.image_height == 0) options.image_height = sequence.height;
   }
-  if (*method == CalibrationMethod::kWirePhantom) {
-    if (!args.phantom_def.empty()) {
-      data.phantom = ReadPhantomDefinition(args.phantom_def);
-    } else if (args.phantom == "three-wire") {
-      data.phantom = BuiltInThreeWirePhantom();
-    } else {
-      throw InputError("--phantom wire needs --phantom-def DEF.json (formats.md 2.3)");
-    }
+  features.source = options.source;
+  if (!args.phantom_def.empty()) {
+    features.definition = ReadPhantomDefinition(args.phantom_def);
+  } else if (!DefinitionFor(*phantom, std::nullopt) && NeedsDefinition(*phantom)) {
+    throw InputError("--phantom " + args.phantom + " needs --phantom-def DEF.json "
+                     "(docs/formats-conventions.md, \"Phantom definition\")");
   }
+  const CalibrationData data = AssembleCalibrationData(features);
   std::string why;
   if (!options.IsValid(&why)) throw InputError(why);
 

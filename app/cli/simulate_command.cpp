@@ -51,7 +51,7 @@ void WritePng(const cv::Mat& image, const std::string& path) {
 
 int RunSimulate(SimulateArguments args) {
   SimulationOptions& o = args.options;
-  o.phantom = ParseFlag(ParseSimulatedPhantom(args.phantom), "--phantom", args.phantom,
+  o.phantom = ParseFlag(ParsePhantom(args.phantom), "--phantom", args.phantom,
                         AllPhantomNames());
   o.protocol = ParseFlag(ParseScanProtocol(args.protocol), "--protocol", args.protocol,
                          AllProtocolNames());
@@ -63,7 +63,7 @@ int RunSimulate(SimulateArguments args) {
   if (!args.out.empty() && !EndsWith(args.out, ".mha") && !EndsWith(args.out, ".mhd")) {
     throw InputError("--out " + args.out + ": expected a .igs.mha or .igs.mhd file name");
   }
-  if (!args.contact_sheet.empty() && o.phantom == SimulatedPhantom::kPivot) {
+  if (!args.contact_sheet.empty() && o.phantom == Phantom::kPivot) {
     throw InputError("--contact-sheet: --phantom pivot records tracker data only, no images");
   }
   std::string why;
@@ -82,7 +82,7 @@ int RunSimulate(SimulateArguments args) {
     std::printf("outlier frames: %zu, dropout frames: %zu\n", scan.truth.outlier_frames.size(),
                 scan.truth.dropout_frames.size());
   }
-  if (o.phantom == SimulatedPhantom::kPivot) {
+  if (o.phantom == Phantom::kPivot) {
     const Eigen::Vector3d& tip = scan.truth.tip_in_stylus;
     const Eigen::Vector3d& pivot = scan.truth.pivot_in_tracker;
     std::printf("true tip_in_stylus: %.3f %.3f %.3f mm, pivot_in_tracker: %.3f %.3f %.3f mm\n",

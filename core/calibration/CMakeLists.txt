@@ -1,6 +1,7 @@
 # Sources of core/calibration are added here with target_sources(uscal_core PRIVATE ...).
 target_sources(uscal_core PRIVATE
   calibrate.cpp
+  calibration_data.cpp
   calibration_model.cpp
   calibration_options.cpp
   calibration_report.cpp

@@ -251,7 +251,7 @@ std::vector<double> ObservationResiduals(const Problem& problem, const Parameter
 // With RANSAC, the consensus set was chosen by the closed form's residuals, and a closed
 // form on noisy data can be millimetres off: it misses inliers and keeps outliers. The
 // refined solution classifies every observation again with the same threshold, and LM
-// runs again on the new set, until the set stops changing (seed 001's RANSAC recipe with
+// runs again on the new set, until the set stops changing (Yaniv 2011's RANSAC recipe with
 // the least-squares estimate of its last step being the LM solution).
 // The agreement test of those rounds is also never looser than three standard deviations of
 // the refined residuals: a gross error that happens to fall within the user's threshold

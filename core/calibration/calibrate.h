@@ -2,7 +2,7 @@
 // Front doors of the calibration engine: one function per method, each taking the
 // observations and the options and returning one CalibrationReport (architecture.md).
 //
-// Every method runs the same pipeline: a closed form (seed 001's analytic solutions), inside
+// Every method runs the same pipeline: a closed form (Yaniv 2011's analytic solutions), inside
 // RANSAC when asked, gives the start and the consensus set; Levenberg-Marquardt refines it
 // (or Detmer's constrained least squares, or nothing for --solver closed-form); at the
 // solution the Jacobian's SVD gives Table 7's condition numbers, decides identifiability and,

@@ -1,6 +1,6 @@
 #pragma once
-// The calibration equations of every method, written one way (seed 000, eq. 3, 7, 8;
-// seed 001, eq. 1-3), and their parameters (seed 000, Table 1). For an image point (u, v):
+// The calibration equations of every method, written one way (Prager 1998, eq. 3, 7, 8;
+// Yaniv 2011, eq. 1-3), and their parameters (Prager 1998, Table 1). For an image point (u, v):
 //
 //   q = phantom_from_reference * reference_from_probe * probe_from_image * (u, v, 0, 1)
 //   residual = P (q - c)   [mm]
@@ -15,7 +15,7 @@
 // phantom_from_reference (his C_T_T). Rotations are x-y-z fixed angles (eq. 2) applied to a
 // base rotation, R = R(alpha, beta, gamma) * R_base, the base being the closed-form start
 // and the angles starting at zero: the angles then stay far from beta = +-90 degrees, where
-// the representation is singular (seed 000, Appendix: a singularity that "has no bearing on
+// the representation is singular (Prager 1998, Appendix: a singularity that "has no bearing on
 // the calibration matrix"), and Table 1's unidentifiable parameters stay exactly those.
 #include <Eigen/Core>
 #include <array>
@@ -102,7 +102,7 @@ class CalibrationModel {
   Eigen::Matrix4d phantom_base_ = Eigen::Matrix4d::Identity();
 };
 
-// R(alpha, beta, gamma) = Rz(alpha) Ry(beta) Rx(gamma) (seed 000, eq. 2) and its three
+// R(alpha, beta, gamma) = Rz(alpha) Ry(beta) Rx(gamma) (Prager 1998, eq. 2) and its three
 // partial derivatives (d/d alpha, d/d beta, d/d gamma).
 void FixedAnglesRotationAndDerivatives(double alpha, double beta, double gamma,
                                        Eigen::Matrix3d* rotation,

@@ -4,14 +4,12 @@
 #include <optional>
 #include <string>
 
+#include "core/data/phantom.h"
 #include "core/robust/ransac.h"
 
 namespace uscal {
 
-// The equation families (calibration_model.h). Phantoms map onto them: cross-wire -> point
-// target; pointer -> pointer; three-wire and wire -> wire phantom; single-wall and
-// cambridge -> plane.
-enum class CalibrationMethod { kPointTarget, kPointer, kWirePhantom, kPlane };
+// The equation families, CalibrationMethod, are core/data/phantom.h's: a phantom names its own.
 enum class CalibrationSolver { kLevenbergMarquardt, kClosedForm, kDetmer };
 
 const char* MethodName(CalibrationMethod method);  // "point-target", "pointer", "wire", "plane"
@@ -19,7 +17,7 @@ const char* SolverName(CalibrationSolver solver);  // "lm", "closed-form", "detm
 std::optional<CalibrationSolver> ParseSolver(const std::string& text);
 
 // RANSAC defaults for calibration: the inlier threshold is in mm of residual. 4 mm is about
-// five times the residual of tracked, hand-clicked points (seed 000, Table 3: RMS 0.34 to
+// five times the residual of tracked, hand-clicked points (Prager 1998, Table 3: RMS 0.34 to
 // 1.04 mm) and below the gross errors RANSAC is meant to reject (a wrong click, a tracker
 // glitch: 10 mm and more).
 RansacOptions DefaultCalibrationRansacOptions();
@@ -41,10 +39,10 @@ struct CalibrationOptions {
   // max_error: the inlier threshold in mm; see DefaultRansacThreshold() for each method's.
   RansacOptions ransac = DefaultCalibrationRansacOptions();
   // Image size in pixels, for the corner (u_max, v_max) = (width - 1, height - 1) whose
-  // predicted precision is reported (seed 000, Table 4). 0: the largest u, v observed.
+  // predicted precision is reported (Prager 1998, Table 4). 0: the largest u, v observed.
   int image_width = 0;
   int image_height = 0;
-  // Levenberg-Marquardt iterations at most (seed 000: "converged ... in around 15").
+  // Levenberg-Marquardt iterations at most (Prager 1998: "converged ... in around 15").
   int max_iterations = 100;
   // Detmer's alternation (eq. 20 then P-bar) at most.
   int detmer_max_iterations = 2000;
@@ -54,7 +52,7 @@ struct CalibrationOptions {
   // ones); a motion that misses a degree of freedom leaves only tracker noise to determine
   // it: 1.4e3 at the simulator's 0.15 degrees RMS and more for a quieter tracker.
   double max_scaled_condition = 1e3;
-  // Above this (Schroeer's rule of thumb quoted in seed 000) a warning is given.
+  // Above this (Schroeer's rule of thumb quoted in Prager 1998) a warning is given.
   double warn_scaled_condition = 100;
 
   bool IsValid(std::string* why) const;

@@ -23,10 +23,10 @@ std::string Format(const char* format, ...) {
 
 const char* EquationText(CalibrationMethod method) {
   switch (method) {
-    case CalibrationMethod::kPointTarget: return "point target, seed 000 eq. 3";
-    case CalibrationMethod::kPointer: return "calibrated pointer, seed 001 B.1";
-    case CalibrationMethod::kWirePhantom: return "wire phantom, seed 000 eq. 7";
-    case CalibrationMethod::kPlane: return "plane, seed 000 eq. 8";
+    case CalibrationMethod::kPointTarget: return "point target, Prager et al. 1998 eq. 3";
+    case CalibrationMethod::kPointer: return "calibrated pointer, Yaniv et al. 2011 B.1";
+    case CalibrationMethod::kWirePhantom: return "wire phantom, Prager et al. 1998 eq. 7";
+    case CalibrationMethod::kPlane: return "plane, Prager et al. 1998 eq. 8";
   }
   return "?";
 }
@@ -81,7 +81,8 @@ std::string CalibrationReport::BriefReport() const {
 std::string CalibrationReport::FullReport() const {
   std::string text = Format("Calibration: %s (%s), solver %s\n", method.c_str(), EquationText(equations),
                             SolverName(solver));
-  text += "Canonical parameters (seed 000 eq. 1-2, canonical form), +- one standard deviation:\n";
+  text += "Canonical parameters (Prager et al. 1998 eq. 1-2, canonical form), +- one standard "
+          "deviation:\n";
   text += Format("  sx    = %12.6f +- %.6f mm/pixel\n", canonical.sx, parameter_std.sx);
   text += Format("  sy    = %12.6f +- %.6f mm/pixel\n", canonical.sy, parameter_std.sy);
   text += Format("  x     = %12.4f +- %.4f mm\n", canonical.x, parameter_std.x);
@@ -98,7 +99,8 @@ std::string CalibrationReport::FullReport() const {
     text += Format("Consensus set reclassified at the refined solution: %d time(s), %d further iterations\n",
                    reclassification_rounds, reclassification_iterations);
   }
-  text += Format("Condition numbers (seed 000, Table 7): all parameters %.3g, identifiable %.3g, "
+  text += Format("Condition numbers (Prager et al. 1998, Table 7): all parameters %.3g, "
+                 "identifiable %.3g, "
                  "identifiable and scaled %.3g\n",
                  condition_numbers.all, condition_numbers.identifiable, condition_numbers.scaled);
   text += Format("Predicted precision of the image corner (%.0f, %.0f) in Probe: %.3f mm\n", corner.x(),

@@ -24,7 +24,7 @@ struct CalibrationReport {
   CalibrationSolver solver = CalibrationSolver::kLevenbergMarquardt;
 
   ProbeFromImage probe_from_image;
-  CalibrationParameters canonical;       // seed 000's canonical form; angles in radians
+  CalibrationParameters canonical;       // Prager 1998's canonical form; angles in radians
   CalibrationParameters parameter_std;   // standard deviations, same units
 
   // The phantom's pose in the reference frame (Tracker, or the phantom's sensor), and which
@@ -35,7 +35,7 @@ struct CalibrationReport {
   std::vector<std::string> identifiable_phantom_parameters;
   double phantom_parameter_std[6] = {0, 0, 0, 0, 0, 0};  // x, y, z mm; alpha, beta, gamma rad
 
-  double rms_mm = 0;    // RMS of the equations' residuals at the solution (seed 000, Table 3)
+  double rms_mm = 0;    // RMS of the equations' residuals at the solution (Prager 1998, Table 3)
   int num_equations = 0;  // residual rows
   std::vector<ObservationResidual> residuals;  // one per observation, outliers included
   std::vector<char> inlier_mask;               // one per observation
@@ -56,7 +56,7 @@ struct CalibrationReport {
   int num_inliers() const;
   std::string BriefReport() const;
   std::string FullReport() const;
-  std::string ToJson() const;  // formats.md 2.5, plus a few extra keys
+  std::string ToJson() const;  // docs/formats.md 2.5, plus a few extra keys
 };
 
 }  // namespace uscal

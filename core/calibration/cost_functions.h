@@ -2,7 +2,7 @@
 // Ceres cost functions of the calibration equations (calibration_model.h).
 //
 // CalibrationCostFunction: all equations as one residual block over the 14 parameters with
-// the analytic Jacobian, seen through Prager's column scaling (seed 000, eq. 14-15): the
+// the analytic Jacobian, seen through Prager's column scaling (Prager 1998, eq. 14-15): the
 // solver moves psi = H^-1 phi and the function evaluates at phi = H psi, so the Jacobian it
 // returns is J H. One block keeps the rotations' trigonometry to once per evaluation.
 //

@@ -1,7 +1,7 @@
 #pragma once
-// Rank, condition numbers and uncertainty at the solution (seed 000, Appendix, "Numerical
+// Rank, condition numbers and uncertainty at the solution (Prager 1998, Appendix, "Numerical
 // issues", eq. 13 and Table 7), and the advice given when the probe motion did not exercise
-// every degree of freedom (seed 000, Fig. 4 and 6).
+// every degree of freedom (Prager 1998, Fig. 4 and 6).
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -64,7 +64,7 @@ void CheckIdentifiable(const CalibrationModel& model, const JacobianMatrix& jaco
 
 // Covariance = residual variance * (J^T J)^-1 over the identifiable parameters, and from it
 // standard deviations and the predicted precision of an image point in the Probe frame (the
-// quantity of seed 000, Table 4, for the bottom-right corner).
+// quantity of Prager 1998, Table 4, for the bottom-right corner).
 struct CalibrationUncertainty {
   Eigen::MatrixXd covariance;             // free parameters, in the order of the mask
   std::vector<int> free_parameters;

@@ -1,5 +1,5 @@
 #pragma once
-// The two linear solves behind every closed form (seed 001, Appendices A.1, B.1.1, B.3.1),
+// The two linear solves behind every closed form (Yaniv 2011, Appendices A.1, B.1.1, B.3.1),
 // each with its columns scaled to unit norm first: the unknowns mix pixels, millimetres and
 // direction cosines, and unscaled columns would make the solve lose digits for no reason.
 #include <Eigen/Core>
@@ -24,7 +24,7 @@ bool SolveHomogeneousLeastSquares(const Eigen::MatrixXd& a, Eigen::VectorXd* x);
 bool SolveHomogeneousLeastSquaresFromGram(const Eigen::MatrixXd& gram, Eigen::Index rows, Eigen::VectorXd* x);
 
 // The closed forms' common first nine unknowns, x = (sx r1, sy r2, t), as a calibration:
-// seed 001's projection of (r1, r2) to the nearest rotation (ProbeFromImage::FromAffine).
+// Yaniv 2011's projection of (r1, r2) to the nearest rotation (ProbeFromImage::FromAffine).
 // Empty when a scaled column is zero (no direction to project).
 std::optional<ProbeFromImage> ProbeFromImageUnknowns(const Eigen::VectorXd& x);
 

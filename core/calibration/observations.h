@@ -1,7 +1,7 @@
 #pragma once
 // What the calibration equations are written for. Point target, pointer and wire
-// observations are TrackedPoint rows (formats.md 2.1); a plane observation is one frame's
-// detected line (seed 000, eq. 8: two points on the line give two equations per B-scan).
+// observations are TrackedPoint rows (docs/formats.md 2.1); a plane observation is one frame's
+// detected line (Prager 1998, eq. 8: two points on the line give two equations per B-scan).
 #include <Eigen/Core>
 #include <optional>
 #include <string>
@@ -15,7 +15,7 @@ namespace uscal {
 
 struct PlaneObservation {
   int frame = -1;
-  // Points of the line in pixels: its two ends (formats.md 2.2), or several inlier points.
+  // Points of the line in pixels: its two ends (docs/formats.md 2.2), or several inlier points.
   std::vector<Eigen::Vector2d> points;
   Eigen::Matrix4d tracker_from_probe = Eigen::Matrix4d::Identity();
   std::optional<Eigen::Matrix4d> tracker_from_phantom;  // a phantom with its own sensor
@@ -24,7 +24,7 @@ struct PlaneObservation {
 using PlaneObservations = std::vector<PlaneObservation>;
 
 // The frame the equations are written in: the tracker for a stationary phantom, the
-// phantom's sensor when the point carries tracker_from_phantom (seed 001, App. A and B.3:
+// phantom's sensor when the point carries tracker_from_phantom (Yaniv 2011, App. A and B.3:
 // T2 = P-DRF_from_T * T_from_US-DRF).
 Eigen::Matrix4d ReferenceFromProbe(const Eigen::Matrix4d& tracker_from_probe,
                                    const std::optional<Eigen::Matrix4d>& tracker_from_phantom);

@@ -49,7 +49,7 @@ PivotReport CalibratePivot(const std::vector<Eigen::Matrix4d>& all_poses, const 
   for (size_t i = 0; i < all_poses.size(); ++i) CheckRigid(all_poses[i], source, static_cast<int>(i) + 1, "ToolToTracker");
   if (all_poses.size() < 3) {
     throw UnidentifiableError(std::to_string(all_poses.size()) +
-                              " poses cannot determine a pivot: record 3 or more (seed 002 used 33 to 41)");
+                              " poses cannot determine a pivot: record 3 or more (Detmer et al. 1994 used 33 to 41)");
   }
   PivotReport report;
   report.solver = options.solver;
@@ -122,7 +122,7 @@ std::string PivotReport::BriefReport() const {
 }
 
 std::string PivotReport::FullReport() const {
-  std::string text = std::string("Pivot calibration (seed 002, App. eq. 1-6), solver ") + PivotSolverName(solver) + "\n";
+  std::string text = std::string("Pivot calibration (Detmer et al. 1994, App. eq. 1-6), solver ") + PivotSolverName(solver) + "\n";
   text += "tip_in_tool:      " + Vector(tip_in_tool, 4) + " mm\n";
   text += "pivot_in_tracker: " + Vector(pivot_in_tracker, 4) + " mm\n";
   char buffer[256];

@@ -1,6 +1,6 @@
 #pragma once
 // `uscal pivot`: where a tracked tool's tip is (tip_in_tool) from poses rotated about a
-// fixed point (pivot_in_tracker), with seed 002's statistics of the scatter of the tip
+// fixed point (pivot_in_tracker), with Detmer 1994's statistics of the scatter of the tip
 // estimates around their mean: per-axis standard deviations and ranges, their vector sum
 // (the "RMS location uncertainty"), and the correlations between the axes.
 #include <Eigen/Core>
@@ -18,13 +18,13 @@ const char* PivotSolverName(PivotSolver solver);  // "algebraic", "iterative"
 struct PivotOptions {
   PivotSolver solver = PivotSolver::kAlgebraic;
   bool use_ransac = false;
-  // Inlier threshold in mm of tip scatter; seed 002's tool scattered by 1.4 mm RMS.
+  // Inlier threshold in mm of tip scatter; Detmer 1994's tool scattered by 1.4 mm RMS.
   RansacOptions ransac = [] {
     RansacOptions r;
     r.max_error = 3.0;
     return r;
   }();
-  int max_iterations = 10000;   // seed 002's iteration (eq. 5-6)
+  int max_iterations = 10000;   // Detmer 1994's iteration (eq. 5-6)
   double tolerance_mm = 1e-9;   // stop when the tip moves less than this
   // Above this condition number of [R_i -I] (unit-free) the poses did not turn about two
   // different axes: the tip is undetermined along the axis of rotation.

@@ -1,8 +1,8 @@
 #pragma once
-// Pivot calibration: a tool rotated about a fixed point (seed 002's bead experiment, App.
+// Pivot calibration: a tool rotated about a fixed point (Detmer 1994's bead experiment, App.
 // eq. 1-6: P = R_p + R_o A). Every pose satisfies R_i tip_in_tool + t_i = pivot_in_tracker.
 // Algebraic one-step: [R_i  -I] (tip, pivot) = -t_i, least squares (>= 3 poses).
-// Iterative (seed 002, eq. 5-6): alternately pivot = mean of the estimates R_i tip + t_i, and
+// Iterative (Detmer 1994, eq. 5-6): alternately pivot = mean of the estimates R_i tip + t_i, and
 // tip = (R_o^T R_o)^-1 R_o^T (pivot - R_p), until the total squared error stops falling.
 #include <Eigen/Core>
 #include <vector>

@@ -1,11 +1,11 @@
 #pragma once
 // Point target (cross-wire, bead, pinhead): every point maps to the same fixed target
-// (seed 000, eq. 3; seed 001, B.3). The closed form is seed 001's B.3.1: with the redundant
+// (Prager 1998, eq. 3; Yaniv 2011, B.3). The closed form is Yaniv 2011's B.3.1: with the redundant
 // unknowns x = (sx r1, sy r2, t, target), each point gives three linear equations
 //   [u R_i  v R_i  R_i  -I] x = -t_i
 // solved by least squares (>= 4 points), then the rotation is projected to the nearest one.
 // R_i, t_i is reference_from_probe: tracker_from_probe, or phantom_from_probe when the
-// phantom carries its own sensor (seed 001, B.3: T2 = P-DRF_from_T * T_from_US-DRF).
+// phantom carries its own sensor (Yaniv 2011, B.3: T2 = P-DRF_from_T * T_from_US-DRF).
 #include <Eigen/Core>
 #include <vector>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Calibrated pointer (seed 001, B.1): the tip's position in the tracker is known for every
+// Calibrated pointer (Yaniv 2011, B.1): the tip's position in the tracker is known for every
 // image, so each point gives three linear equations in the redundant unknowns
 // x = (sx r1, sy r2, t) (B.1.1):  [u R_i  v R_i  R_i] x = tip_i - t_i  (>= 3 points),
 // then the nearest rotation. 8 parameters; no phantom pose.

@@ -1,5 +1,5 @@
 #pragma once
-// Levenberg-Marquardt refinement of the calibration equations on Ceres (seed 000, eq. 5-6),
+// Levenberg-Marquardt refinement of the calibration equations on Ceres (Prager 1998, eq. 5-6),
 // with Table 1's unidentifiable parameters held fixed and Prager's column scaling (eq. 14-15:
 // H = diag(1 / |j_i|) from the Jacobian at the start, the solver moving H^-1 phi).
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Wire phantoms of known geometry (seed 000, eq. 7, generalised to any PhantomDefinition):
+// Wire phantoms of known geometry (Prager 1998, eq. 7, generalised to any PhantomDefinition):
 // a point labelled with a wire's name lies on that wire, which gives two equations per
 // point (the components of its offset from the wire along the wire's two normals).
 //

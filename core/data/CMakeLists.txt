@@ -1,1 +1,2 @@
-target_sources(uscal_core PRIVATE gray_image.cpp tracked_frame.cpp phantom_definition.cpp)
+target_sources(uscal_core PRIVATE gray_image.cpp tracked_frame.cpp phantom.cpp
+  phantom_definition.cpp)

@@ -1,5 +1,5 @@
 #pragma once
-// A phantom of known wires (formats.md 2.3): straight wires in the Phantom frame, in mm.
+// A phantom of known wires (docs/formats.md 2.3): straight wires in the Phantom frame, in mm.
 // Labels in the tracked points CSV name these wires.
 #include <Eigen/Core>
 #include <string>
@@ -22,7 +22,7 @@ struct PhantomDefinition {
   const Wire* FindWire(const std::string& wire_name) const;
 };
 
-// Prager's three-wire phantom (seed 000, Fig. 3b, eq. 7): wires x, y and z along the axes of
+// Prager's three-wire phantom (Prager 1998, Fig. 3b, eq. 7): wires x, y and z along the axes of
 // the Phantom frame, through its origin, 200 mm long each, centred on the origin.
 PhantomDefinition BuiltInThreeWirePhantom();
 

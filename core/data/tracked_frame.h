@@ -1,6 +1,6 @@
 #pragma once
 // A B-scan tagged with the tracker's poses, and a sequence of them: the data model of
-// PLUS's tracked sequence metafile (formats.md 1.1), used by io, simulation, devices,
+// PLUS's tracked sequence metafile (docs/formats.md 1.1), used by io, simulation, devices,
 // segmentation and calibration alike.
 #include <Eigen/Core>
 #include <map>
@@ -40,7 +40,7 @@ struct TrackedFrame {
                     TransformStatus status = TransformStatus::kOk);
 };
 
-// Image orientation as PLUS writes it (formats.md 1.1): "MF", "MFA", "UF", "MN", "UN", or
+// Image orientation as PLUS writes it (docs/formats.md 1.1): "MF", "MFA", "UF", "MN", "UN", or
 // "XX" for tracker-only files.
 struct TrackedSequence {
   int width = 0;   // 0 x 0 for a tracker-only sequence

@@ -1,6 +1,6 @@
 #pragma once
 // One image point with the poses it was seen with: a row of the tracked points CSV
-// (formats.md 2.1). A clicked cross centre, a wire dot, a line end or a pointer tip.
+// (docs/formats.md 2.1). A clicked cross centre, a wire dot, a line end or a pointer tip.
 #include <Eigen/Core>
 #include <optional>
 #include <string>

@@ -1,5 +1,5 @@
-# Precision and accuracy measures of the seeds, the validation on independent sets, and the
-# printable report.
+# Precision and accuracy measures of the papers (docs/references.md), the validation on
+# independent sets, and the printable report.
 target_sources(uscal_core PRIVATE
   sample_statistics.cpp
   normality_test.cpp
@@ -17,11 +17,11 @@ target_sources(uscal_core PRIVATE
   svg_plot.cpp
   evaluation_sections.cpp
   html_report.cpp
+  references.cpp
   localised_features.cpp
   point_views.cpp
   prager_reproduction.cpp
   prager_reproduction_text.cpp
   evaluated_calibration.cpp
   evaluation_run.cpp
-  evaluation_histograms.cpp
-  studio_demo_files.cpp)
+  evaluation_histograms.cpp)

@@ -183,7 +183,7 @@ std::string CalibrationDifferenceReport::BriefReport() const {
 std::string CalibrationDifferenceReport::FullReport() const {
   std::string text = BriefReport();
   char buffer[160];
-  std::snprintf(buffer, sizeof(buffer), "  (seed 001, operator variability) min %.2f mm, RMS %.2f mm\n",
+  std::snprintf(buffer, sizeof(buffer), "  (Yaniv et al. 2011, operator variability) min %.2f mm, RMS %.2f mm\n",
                 summary.min, summary.rms);
   text += buffer;
   text += "  histogram (mm: image points; empty bins left out):\n";

@@ -1,9 +1,9 @@
 #pragma once
-// Operator variability, seed 001 section 3: "the distance between corresponding image points
+// Operator variability, Yaniv 2011 section 3: "the distance between corresponding image points
 // transformed to the DRF coordinate system attached to the US. We use all image points."
 // Every pixel (u, v) of a width x height image is mapped into the Probe frame by two
 // calibrations and the distance taken; with more than two calibrations every pair is pooled
-// (seed 001 pools its three operators). Reported as seed 001 does: median, standard
+// (Yaniv 2011 pools its three operators). Reported as Yaniv 2011 does: median, standard
 // deviation, histogram; plus a coarse map of where in the image the calibrations disagree.
 #include <cstdint>
 #include <string>

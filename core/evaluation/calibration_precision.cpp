@@ -51,7 +51,8 @@ std::string CalibrationPrecisionReport::FullReport() const {
   std::string text = BriefReport();
   char buffer[200];
   std::snprintf(buffer, sizeof(buffer),
-                "  (seed 000 eq. 9, Table 4) calibrations: %zu; std %.2f mm, min %.2f mm, "
+                "  (Prager et al. 1998 eq. 9, Table 4) calibrations: %zu; std %.2f mm, "
+                "min %.2f mm, "
                 "median %.2f mm\n",
                 corner_in_probe.size(), summary.std_dev, summary.min, summary.median);
   text += buffer;

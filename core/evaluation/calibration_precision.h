@@ -1,5 +1,5 @@
 #pragma once
-// Calibration precision, seed 000 eq. 9 and Table 4: how far a fixed point of the B-scan (the
+// Calibration precision, Prager 1998 eq. 9 and Table 4: how far a fixed point of the B-scan (the
 // bottom-right corner (u_max, v_max)) moves relative to the position sensor between two
 // calibrations, |Delta R x| = |probe_from_image_1 (u_max, v_max) - probe_from_image_2 (u_max,
 // v_max)|, over all pairs of repeated calibrations (20 trials give 190 values).
@@ -39,7 +39,7 @@ CalibrationPrecisionReport EvaluateCalibrationPrecision(
     const std::vector<ProbeFromImage>& calibrations, const CalibrationPrecisionOptions& options);
 
 // The values of all pairs i < j of `items`, in the order (0,1), (0,2), ..., (1,2), ...: the
-// "all possible pairs" of seed 000 eq. 9-10.
+// "all possible pairs" of Prager 1998 eq. 9-10.
 template <typename T, typename Distance>
 std::vector<double> AllPairDistances(const std::vector<T>& items, Distance distance) {
   std::vector<double> values;

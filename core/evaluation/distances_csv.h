@@ -1,6 +1,6 @@
 #pragma once
 // The distances CSV of `uscal evaluate accuracy --distances DIST.csv` (docs/evaluation.md,
-// an extension of formats.md part 2): the known separations of labelled points.
+// an extension of docs/formats.md part 2): the known separations of labelled points.
 //   label_a,label_b,distance_mm
 //   pin1,pin2,100.02
 // Comma separated, the first non-comment line is the header, lines starting with '#' and

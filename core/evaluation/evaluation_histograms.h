@@ -15,7 +15,7 @@ struct EvaluationHistogram {
   std::string caption;  // what the bars count, in a sentence
   PlotLabels labels;
   Histogram histogram;
-  double marker = std::numeric_limits<double>::quiet_NaN();  // the mean (median for seed 001)
+  double marker = std::numeric_limits<double>::quiet_NaN();  // the mean (median for Yaniv 2011)
   std::string marker_label;
 };
 

@@ -1,5 +1,7 @@
 #include "core/evaluation/evaluation_run.h"
 
+#include <optional>
+
 #include <nlohmann/json.hpp>
 
 #include "core/evaluation/distances_csv.h"
@@ -50,16 +52,49 @@ void RunPrecision(const EvaluationOptions& options, EvaluationReport* report) {
   report->tables.calibration_difference = EvaluateCalibrationDifference(calibrations, difference);
 }
 
-void RunValidation(const EvaluationOptions& options, const TrackedPoints& points,
-                   EvaluationReport* report) {
-  ValidationTarget target = options.target;
-  if (!options.phantom_definition_file.empty()) {
-    target.wires = ReadPhantomDefinition(options.phantom_definition_file);
+// Everything an evaluation reads, read before anything is computed: a bad file is found
+// before any work, and the measures below are pure functions of these.
+struct EvaluationInputs {
+  TrackedPoints points;                          // all but kPrecision
+  std::vector<KnownDistance> distances;          // kAccuracy
+  std::optional<PhantomDefinition> wires;        // kValidation with a definition file
+};
+
+EvaluationInputs LoadInputs(const EvaluationOptions& options, EvaluationReport* report,
+                            const JobControl* control) {
+  for (const CalibrationFileSummary& c : options.calibrations) {
+    report->tables.sources.push_back(c.source);
+  }
+  const int64_t files = static_cast<int64_t>(options.calibration_files.size());
+  for (int64_t i = 0; i < files; ++i) {
+    ReportProgress(control, "reading the calibrations", i, files);
+    const std::string& path = options.calibration_files[static_cast<size_t>(i)];
+    report->calibrations.push_back(ReadCalibrationForEvaluation(path));
+    report->tables.sources.push_back(path);
+  }
+  EvaluationInputs inputs;
+  if (options.measure == EvaluationMeasure::kPrecision) return inputs;
+  inputs.points = ReadPointsCsv(options.points_file);
+  report->tables.sources.push_back(options.points_file);
+  if (options.measure == EvaluationMeasure::kAccuracy) {
+    inputs.distances = ReadDistancesCsv(options.distances_file);
+    report->tables.sources.push_back(options.distances_file);
+  }
+  if (options.measure == EvaluationMeasure::kValidation &&
+      !options.phantom_definition_file.empty()) {
+    inputs.wires = ReadPhantomDefinition(options.phantom_definition_file);
     report->tables.sources.push_back(options.phantom_definition_file);
   }
+  return inputs;
+}
+
+void RunValidation(const EvaluationOptions& options, const EvaluationInputs& inputs,
+                   EvaluationReport* report) {
+  ValidationTarget target = options.target;
+  if (inputs.wires) target.wires = *inputs.wires;
   try {
     report->tables.validation = ValidateCalibration(
-        points, report->calibrations.front().probe_from_image, target, options.validation);
+        inputs.points, report->calibrations.front().probe_from_image, target, options.validation);
   } catch (const InputError& e) {
     throw InputError(options.points_file + ": " + e.what());  // the rows are the points file's
   }
@@ -109,7 +144,7 @@ bool EvaluationOptions::IsValid(std::string* why) const {
   if (measure == EvaluationMeasure::kValidation &&
       target.kind == ValidationTarget::Kind::kWire && target.wires.wires.empty() &&
       phantom_definition_file.empty()) {
-    *why = "validate: a wire phantom needs its definition (DEF.json, formats.md 2.3)";
+    *why = "validate: a wire phantom needs its definition (DEF.json, docs/formats.md 2.3)";
     return false;
   }
   const bool no_size = image_width == 0 && image_height == 0;
@@ -132,34 +167,22 @@ EvaluationReport RunEvaluation(const EvaluationOptions& options, const JobContro
   report.image_width = options.image_width;
   report.image_height = options.image_height;
   report.calibrations = options.calibrations;
-  const int64_t files = static_cast<int64_t>(options.calibration_files.size());
-  for (const CalibrationFileSummary& c : options.calibrations) {
-    report.tables.sources.push_back(c.source);
-  }
-  for (int64_t i = 0; i < files; ++i) {
-    ReportProgress(control, "reading the calibrations", i, files);
-    const std::string& path = options.calibration_files[static_cast<size_t>(i)];
-    report.calibrations.push_back(ReadCalibrationForEvaluation(path));
-    report.tables.sources.push_back(path);
-  }
+  const EvaluationInputs inputs = LoadInputs(options, &report, control);
   ReportProgress(control, "evaluating", 0, 1);
   if (options.measure == EvaluationMeasure::kPrecision) {
     RunPrecision(options, &report);
   } else {
-    const TrackedPoints points = ReadPointsCsv(options.points_file);
-    report.tables.sources.push_back(options.points_file);
     const ProbeFromImage& calibration = report.calibrations.front().probe_from_image;
     switch (options.measure) {
       case EvaluationMeasure::kReconstruction:
         report.tables.reconstruction_precision =
-            EvaluateReconstructionPrecision(points, calibration);
+            EvaluateReconstructionPrecision(inputs.points, calibration);
         break;
       case EvaluationMeasure::kAccuracy:
-        report.tables.sources.push_back(options.distances_file);
-        report.tables.reconstruction_accuracy = EvaluateReconstructionAccuracy(
-            points, ReadDistancesCsv(options.distances_file), calibration);
+        report.tables.reconstruction_accuracy =
+            EvaluateReconstructionAccuracy(inputs.points, inputs.distances, calibration);
         break;
-      case EvaluationMeasure::kValidation: RunValidation(options, points, &report); break;
+      case EvaluationMeasure::kValidation: RunValidation(options, inputs, &report); break;
       case EvaluationMeasure::kPrecision: break;
     }
   }

@@ -1,7 +1,8 @@
 #pragma once
 // One evaluation as `uscal evaluate precision|reconstruction|accuracy|validate` runs it and
 // as the studio's Evaluation tab runs it (the same function, so the same numbers): read the
-// calibrations and the points, run the measure of the seeds, and give the tables, the text
+// calibrations and the points, run the measures of the papers (docs/references.md), and give
+// the tables, the text
 // the CLI prints, the JSON and the printable HTML report (html_report.h).
 #include <string>
 #include <vector>
@@ -13,8 +14,8 @@
 namespace uscal {
 
 enum class EvaluationMeasure {
-  kPrecision,       // >= 2 calibrations: seed 000 eq. 9, Table 4, and seed 001's variability
-  kReconstruction,  // 1 calibration + views of point targets: seed 000 eq. 10, Table 5
+  kPrecision,       // >= 2 calibrations: Prager 1998 eq. 9, Table 4, and Yaniv 2011's variability
+  kReconstruction,  // 1 calibration + views of point targets: Prager 1998 eq. 10, Table 5
   kAccuracy,        // 1 calibration + views of pins + known distances: Table 6
   kValidation,      // 1 calibration + an independent set against known geometry
 };
@@ -30,15 +31,15 @@ struct EvaluationOptions {
   // Calibration files (IGSTK XML, PLUS XML, ITK .tfm), evaluated after `calibrations`.
   // kPrecision needs at least two calibrations in all, the other measures exactly one.
   std::vector<std::string> calibration_files;
-  std::string points_file;     // tracked points CSV (formats.md 2.1); all but kPrecision
+  std::string points_file;     // tracked points CSV (docs/formats.md 2.1); all but kPrecision
   std::string distances_file;  // kAccuracy: label_a,label_b,distance_mm (docs/evaluation.md)
   // kValidation: the known geometry. A kWire target takes its wires from
-  // phantom_definition_file (formats.md 2.3) when that is given.
+  // phantom_definition_file (docs/formats.md 2.3) when that is given.
   ValidationTarget target;
   std::string phantom_definition_file;
   ValidationOptions validation;
   CalibrationPrecisionOptions precision;  // kPrecision: the corner followed
-  // Image size in pixels for the image-plane maps and the pixels of seed 001's variability.
+  // Image size in pixels for the image-plane maps and the pixels of Yaniv 2011's variability.
   // 0 x 0: kPrecision takes the corner + 1, the others let the report choose.
   int image_width = 0;
   int image_height = 0;

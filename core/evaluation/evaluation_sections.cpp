@@ -51,7 +51,7 @@ std::string CalibrationPrecisionSection(const CalibrationPrecisionReport& r) {
   std::string html = Paragraph(FormatText(
       "How far the image point (u, v) = (%.0f, %.0f), the bottom-right corner, moves relative "
       "to the position sensor between two calibrations, over all %lld pairs of the %zu "
-      "calibrations (seed 000, eq. 9).",
+      "calibrations (Prager et al. 1998, eq. 9).",
       r.corner.x(), r.corner.y(), static_cast<long long>(r.summary.count),
       r.corner_in_probe.size()));
   html += HtmlTable({"|&Delta;<sup>R</sup>x|", "No. observations", "Mean (mm)", "Max (mm)",
@@ -60,14 +60,15 @@ std::string CalibrationPrecisionSection(const CalibrationPrecisionReport& r) {
                        Mm(r.summary.max), Mm(r.summary.std_dev), Mm(r.summary.median)})
               .Render();
   html += HistogramFigure(PrecisionHistogram(r));
-  return HtmlSection("Calibration precision (seed 000, Table 4)", html);
+  return HtmlSection("Calibration precision (Prager et al. 1998, Table 4)", html);
 }
 
 std::string ReconstructionPrecisionSection(const ReconstructionPrecisionReport& r) {
   std::string html = Paragraph(
       "A point target seen from many views, each mapped to 3-D with the calibration and its "
-      "own tracker pose: the distance between every pair of reconstructions (seed 000, eq. "
-      "10), and the cloud described as seed 002 does (Table 2).");
+      "own tracker pose: the distance between every pair of reconstructions (Prager et al. "
+      "1998, eq. "
+      "10), and the cloud described as Detmer et al. 1994 does (Table 2).");
   html += HtmlTable({"|&Delta;<sup>T</sup>x|", "No. observations", "Mean (mm)", "Max (mm)",
                      "Std. dev. (mm)", "Median (mm)"})
               .AddRow({"reconstruction precision", Count(r.summary.count), Mm(r.summary.mean),
@@ -91,13 +92,15 @@ std::string ReconstructionPrecisionSection(const ReconstructionPrecisionReport& 
         c.rms_location_uncertainty, c.correlation_xy, c.correlation_xz, c.correlation_yz));
   }
   html += HistogramFigure(ReconstructionPrecisionHistogram(r));
-  return HtmlSection("Reconstruction precision (seed 000, Table 5; seed 002, Table 2)", html);
+  return HtmlSection(
+      "Reconstruction precision (Prager et al. 1998, Table 5; Detmer et al. 1994, Table 2)", html);
 }
 
 std::string ReconstructionAccuracySection(const ReconstructionAccuracyReport& r) {
   std::string html = Paragraph(
       "Known distances between points, each estimated with every combination of the views of "
-      "its two points; the error is the estimate minus the true distance (seed 000, Table 6).");
+      "its two points; the error is the estimate minus the true distance (Prager et al. 1998, "
+      "Table 6).");
   html += HtmlTable({"Distance error", "No. observations", "Mean (mm)",
                      "Std. dev. (&sigma;<sub>n-1</sub>) (mm)", "Min (mm)", "Max (mm)"})
               .AddRow({"reconstruction accuracy", Count(r.summary.count), Mm(r.summary.mean),
@@ -112,7 +115,7 @@ std::string ReconstructionAccuracySection(const ReconstructionAccuracyReport& r)
   }
   html += pairs.Render();
   html += HistogramFigure(AccuracyHistogram(r));
-  return HtmlSection("Reconstruction accuracy (seed 000, Table 6)", html);
+  return HtmlSection("Reconstruction accuracy (Prager et al. 1998, Table 6)", html);
 }
 
 std::string ValidationSection(const ValidationReport& r, const std::string& title,
@@ -162,7 +165,7 @@ std::string CalibrationDifferenceSection(const CalibrationDifferenceReport& r) {
   html += HistogramFigure(DifferenceHistogram(r));
   html += Figure(SvgImageGridMap(r.mean_map, "mm"),
                  "Where in the image the calibrations disagree (mean over the pairs).");
-  return HtmlSection("Calibration difference (seed 001)", html);
+  return HtmlSection("Calibration difference (Yaniv et al. 2011)", html);
 }
 
 std::string EvaluationSections(const EvaluationTables& tables, int image_width, int image_height) {

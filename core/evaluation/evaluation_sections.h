@@ -18,7 +18,7 @@ std::string CalibrationDifferenceSection(const CalibrationDifferenceReport& repo
 // All present measures of `tables` except calibration_residuals, in the order above.
 std::string EvaluationSections(const EvaluationTables& tables, int image_width, int image_height);
 
-// "12.34" with two decimals, the precision of seed 000's tables.
+// "12.34" with two decimals, the precision of Prager 1998's tables.
 std::string Mm(double value);
 
 }  // namespace uscal

@@ -17,11 +17,11 @@
 namespace uscal {
 
 struct EvaluationTables {
-  std::optional<CalibrationPrecisionReport> calibration_precision;        // seed 000 Table 4
-  std::optional<ReconstructionPrecisionReport> reconstruction_precision;  // Table 5, seed 002
+  std::optional<CalibrationPrecisionReport> calibration_precision;        // Prager 1998 Table 4
+  std::optional<ReconstructionPrecisionReport> reconstruction_precision;  // Table 5, Detmer 1994
   std::optional<ReconstructionAccuracyReport> reconstruction_accuracy;    // Table 6
   std::optional<ValidationReport> validation;                             // independent set
-  std::optional<CalibrationDifferenceReport> calibration_difference;      // seed 001
+  std::optional<CalibrationDifferenceReport> calibration_difference;      // Yaniv 2011
   // The calibration's own observations against the geometry it estimated, per image point
   // (calibration_residual_map.h): the image-plane error map of a calibration report. Not an
   // independent validation, and shown as such.

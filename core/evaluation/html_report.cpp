@@ -2,6 +2,7 @@
 
 #include "core/evaluation/evaluation_sections.h"
 #include "core/evaluation/html_text.h"
+#include "core/evaluation/references.h"
 #include "core/evaluation/svg_plot.h"
 #include "core/geometry/fixed_angles.h"
 
@@ -41,8 +42,8 @@ std::string ParametersTable(const CalibrationParameters& p, const CalibrationPar
   angle_row("&beta; (about y)", p.angles.beta, &FixedAngles::beta);
   angle_row("&gamma; (about x)", p.angles.gamma, &FixedAngles::gamma);
   return table.Render() +
-         "<p class=\"note\">Seed 000's parameters in canonical form: point_in_probe = R(&alpha;, "
-         "&beta;, &gamma;) (s<sub>x</sub> u, s<sub>y</sub> v, 0) + (x, y, z), R = "
+         "<p class=\"note\">Prager et al. 1998's parameters in canonical form: point_in_probe = "
+         "R(&alpha;, &beta;, &gamma;) (s<sub>x</sub> u, s<sub>y</sub> v, 0) + (x, y, z), R = "
          "R<sub>z</sub>(&alpha;) R<sub>y</sub>(&beta;) R<sub>x</sub>(&gamma;) (x-y-z fixed "
          "angles, eq. 2).</p>\n";
 }
@@ -146,11 +147,12 @@ std::string RenderCalibrationReportHtml(const CalibrationReport& report,
                           MatrixHtml(report.probe_from_image));
   body += HtmlSection(
       "Quality",
-      MetaTable({{"RMS residual (seed 000, Table 3)",
+      MetaTable({{"RMS residual (Prager et al. 1998, Table 3)",
                   FormatText("%.3f mm over %d equations", report.rms_mm, report.num_equations)},
                  {"Iterations", FormatText("%d%s", report.iterations,
                                            report.converged ? " (converged)" : " (NOT converged)")},
-                 {"Condition numbers (seed 000, Table 7)", ConditionText(report.condition_numbers)},
+                 {"Condition numbers (Prager et al. 1998, Table 7)",
+                  ConditionText(report.condition_numbers)},
                  {"Corner precision (predicted)",
                   FormatText("%.3f mm (from the covariance of the parameters)",
                              report.corner_precision_mm)}}));
@@ -166,6 +168,7 @@ std::string RenderCalibrationReportHtml(const CalibrationReport& report,
                               width, height);
   }
   if (tables != nullptr) body += EvaluationSections(*tables, width, height);
+  body += ReferencesHtml();
   body += SignOff();
   return HtmlPage(options.title, body);
 }
@@ -191,6 +194,7 @@ std::string RenderEvaluationReportHtml(const std::vector<CalibrationFileSummary>
     body += HtmlSection("Calibration " + c.source, html);
   }
   body += EvaluationSections(tables, options.image_width, options.image_height);
+  body += ReferencesHtml();
   body += SignOff();
   return HtmlPage(options.title, body);
 }

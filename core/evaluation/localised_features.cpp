@@ -28,7 +28,7 @@ TrackedPoints ClickedPoints(const SimulatedScan& scan, const LocalisationNoise& 
                             std::mt19937_64& rng) {
   std::normal_distribution<double> click(0, noise.point_sigma_px);
   std::normal_distribution<double> elevation(0, noise.elevation_sigma_mm);
-  const bool point_target = scan.truth.phantom == SimulatedPhantom::kCrossWire;
+  const bool point_target = scan.truth.phantom == Phantom::kCrossWire;
   TrackedPoints points;
   for (const FeatureTruth& feature : scan.truth.features) {
     const TrackedFrame& frame = scan.sequence.frames[static_cast<size_t>(feature.frame)];
@@ -72,7 +72,7 @@ double BeamThicknessBiasPx(const SimulationTruth& truth, int frame, double half_
 PlaneObservations DetectedLines(const SimulatedScan& scan, const LocalisationNoise& noise,
                                 std::mt19937_64& rng) {
   std::normal_distribution<double> error(0, noise.line_sigma_px);
-  const bool physical_wall = scan.truth.phantom == SimulatedPhantom::kSingleWall;
+  const bool physical_wall = scan.truth.phantom == Phantom::kSingleWall;
   PlaneObservations observations;
   for (const FeatureTruth& feature : scan.truth.features) {
     if (feature.points.size() != 2) continue;

@@ -2,19 +2,19 @@
 // What an operator clicking the B-scans, or the line detector, would report for a simulated
 // scan: the simulator's true image features plus localisation errors, paired with the poses
 // the tracker recorded (noise, gross errors and dropouts as simulated). Used by the simulated
-// reproduction of seed 000 (prager_reproduction.h).
+// reproduction of Prager 1998 (prager_reproduction.h).
 //
 // Error model (docs/reproduction-prager1998.md):
 //  - a clicked point (cross centre, wire dot, pin head) is off by a Gaussian of
 //    point_sigma_px per image axis;
 //  - a point target is centred in the beam's elevational thickness only so well: the cross
 //    the operator clicks lies a Gaussian elevation_sigma_mm off the beam's centre plane
-//    (Detmer, seed 002: the strings "still visible ... for two to three millimeters");
+//    (Detmer, Detmer 1994: the strings "still visible ... for two to three millimeters");
 //  - a detected line has each of its two ends off by a Gaussian of line_sigma_px along v (the
-//    detector finds the edge on vertical scan lines, seed 000 Appendix, so its error is in
+//    detector finds the edge on vertical scan lines, Prager 1998 Appendix, so its error is in
 //    depth);
 //  - a physical wall seen obliquely echoes first from the edge of the beam nearest to it
-//    (seed 000, Fig. 5): the line comes out nearer the probe by wall_beam_half_width_mm
+//    (Prager 1998, Fig. 5): the line comes out nearer the probe by wall_beam_half_width_mm
 //    times |tan| of the wall's tilt out of the scan plane. The Cambridge phantom's virtual
 //    plane exists only in the beam's centre slice and has no such bias.
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// Kolmogorov-Smirnov test of normality (seed 002: "whether the data variability around the
+// Kolmogorov-Smirnov test of normality (Detmer 1994: "whether the data variability around the
 // mean location is consistent with a normal distribution, indicating that the standard
 // deviation could be used as a reasonable measure of the data scatter").
 //

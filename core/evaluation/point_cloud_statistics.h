@@ -19,13 +19,13 @@ struct PointCloudReport {
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   Eigen::Vector3d std_dev = Eigen::Vector3d::Zero();  // sigma_{n-1} per axis
   // "The range was calculated as the difference between the maximum and minimum deviations
-  // from the mean" (seed 002, Table 2).
+  // from the mean" (Detmer 1994, Table 2).
   Eigen::Vector3d range = Eigen::Vector3d::Zero();
   double rms_location_uncertainty = 0;  // sqrt(std_x^2 + std_y^2 + std_z^2)
   double correlation_xy = 0, correlation_xz = 0, correlation_yz = 0;
   std::array<NormalityTestReport, 3> normality;  // x, y, z deviations from the mean
 
-  // Lines in the layout of seed 002 Table 2 (mm).
+  // Lines in the layout of Detmer 1994 Table 2 (mm).
   std::string FullReport() const;
   nlohmann::json ToJson() const;
 };

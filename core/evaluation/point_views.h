@@ -1,6 +1,6 @@
 #pragma once
 // Tracked views of fixed points, for the reproduction's evaluation scans: the cross of the
-// reconstruction-precision experiment (seed 000, Fig. 9: 49 views) and the pins of the
+// reconstruction-precision experiment (Prager 1998, Fig. 9: 49 views) and the pins of the
 // accuracy phantom (Fig. 10-11: 8 views of each of 8 pins). Each view puts one point at a
 // random pixel of the B-scan (anywhere in the full depth range, as the paper says of both
 // figures), with the beam inclined to the vertical by up to max_inclination_deg and twisted

@@ -72,17 +72,17 @@ PlaneObservations LinesFromImages(const SimulatedScan& scan, const std::string& 
 }
 
 struct PhantomSetup {
-  SimulatedPhantom phantom;
+  Phantom phantom;
   const char* name;
   CalibrationMethod method;
   const PaperFigures* paper;
 };
 
 const PhantomSetup kPhantoms[] = {
-    {SimulatedPhantom::kCrossWire, "Cross-wire", CalibrationMethod::kPointTarget, &kCrossWirePaper},
-    {SimulatedPhantom::kThreeWire, "Three-wire", CalibrationMethod::kWirePhantom, &kThreeWirePaper},
-    {SimulatedPhantom::kSingleWall, "Single-wall", CalibrationMethod::kPlane, &kSingleWallPaper},
-    {SimulatedPhantom::kCambridge, "Cambridge", CalibrationMethod::kPlane, &kCambridgePaper},
+    {Phantom::kCrossWire, "Cross-wire", CalibrationMethod::kPointTarget, &kCrossWirePaper},
+    {Phantom::kThreeWire, "Three-wire", CalibrationMethod::kWirePhantom, &kThreeWirePaper},
+    {Phantom::kSingleWall, "Single-wall", CalibrationMethod::kPlane, &kSingleWallPaper},
+    {Phantom::kCambridge, "Cambridge", CalibrationMethod::kPlane, &kCambridgePaper},
 };
 
 // Where the evaluation targets sit (the cross; the pin plate's centre), mm. Any place serves:
@@ -162,7 +162,7 @@ PragerReproductionReport ReproducePrager1998(const PragerReproductionOptions& op
     result.phantom = setup.phantom;
     result.name = setup.name;
     result.paper = *setup.paper;
-    result.trials = setup.phantom == SimulatedPhantom::kThreeWire ? std::max(2, options.trials / 2)
+    result.trials = setup.phantom == Phantom::kThreeWire ? std::max(2, options.trials / 2)
                                                                   : options.trials;
     std::vector<ProbeFromImage> calibrations;
     std::vector<double> precision, accuracy;
@@ -225,7 +225,7 @@ PragerReproductionReport ReproducePrager1998(const PragerReproductionOptions& op
       const ReconstructionAccuracyReport lengths = EvaluateReconstructionAccuracy(
           it->second.accuracy_views, pin_distances, calibrated.probe_from_image);
       accuracy.insert(accuracy.end(), lengths.errors_mm.begin(), lengths.errors_mm.end());
-      if (setup.phantom == SimulatedPhantom::kCambridge && !report.sample_report) {
+      if (setup.phantom == Phantom::kCambridge && !report.sample_report) {
         report.sample_report = calibrated;
         EvaluationTables& tables = report.sample_tables;
         tables.sources = {calibration.source + ": simulated Cambridge scan, " +
@@ -256,7 +256,7 @@ PragerReproductionReport ReproducePrager1998(const PragerReproductionOptions& op
       corner.corner = {SimulationOptions{}.width - 1, SimulationOptions{}.height - 1};
       const CalibrationPrecisionReport table4 = EvaluateCalibrationPrecision(calibrations, corner);
       result.calibration_precision = table4.summary;
-      if (setup.phantom == SimulatedPhantom::kCambridge && report.sample_report) {
+      if (setup.phantom == Phantom::kCambridge && report.sample_report) {
         report.sample_tables.calibration_precision = table4;
         report.sample_tables.calibration_difference =
             EvaluateCalibrationDifference(calibrations, CalibrationDifferenceOptions{});

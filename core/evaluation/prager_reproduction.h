@@ -1,5 +1,5 @@
 #pragma once
-// The simulated reproduction of seed 000's comparison (Prager et al. 1998, "Comparison of
+// The simulated reproduction of Prager 1998's comparison (Prager et al. 1998, "Comparison of
 // calibration techniques"): repeated calibrations with the cross-wire, three-wire,
 // single-wall and Cambridge phantoms under Table 2's protocols (the simulator's `paper`
 // protocol), each followed by the reconstruction-precision scan of Fig. 9 (49 views of a
@@ -53,7 +53,7 @@ struct PaperFigures {
 };
 
 struct PhantomReproduction {
-  SimulatedPhantom phantom = SimulatedPhantom::kCrossWire;
+  Phantom phantom = Phantom::kCrossWire;
   std::string name;  // "Cross-wire", ...
   PaperFigures paper{};
   int trials = 0;              // attempted
@@ -68,7 +68,7 @@ struct PhantomReproduction {
   SampleSummary reconstruction_precision;  // Table 5: |Delta T x| pooled over trials
   SampleSummary reconstruction_accuracy;   // Table 6: distance errors pooled over trials
   double corner_error_mean_mm = 0;         // the corner's distance from the truth (we know it)
-  double rms_location_uncertainty_mm = 0;  // seed 002's figure of the Fig. 9 clouds, mean
+  double rms_location_uncertainty_mm = 0;  // Detmer 1994's figure of the Fig. 9 clouds, mean
 };
 
 struct PragerReproductionReport {
@@ -76,7 +76,7 @@ struct PragerReproductionReport {
   std::vector<PhantomReproduction> phantoms;  // cross-wire, three-wire, single-wall, Cambridge
   double seconds = 0;                         // wall time of the run
   // The first calibrated Cambridge trial and its evaluation (the Fig. 9 and Fig. 10-11
-  // scans, the residual map, and Table 4 and seed 001's difference over all Cambridge
+  // scans, the residual map, and Table 4 and Yaniv 2011's difference over all Cambridge
   // trials): what a clinic's printed report of one calibration looks like.
   std::optional<CalibrationReport> sample_report;
   EvaluationTables sample_tables;

@@ -75,7 +75,7 @@ std::string PragerReproductionReport::TablesText() const {
   for (const PhantomReproduction& p : phantoms) {
     text += FormatText(
         "  %-12s scaled condition number mean %.1f (max %.1f); corner error from the truth "
-        "%.2f mm; RMS location uncertainty of the Fig. 9 cloud (seed 002) %.2f mm\n",
+        "%.2f mm; RMS location uncertainty of the Fig. 9 cloud (Detmer et al. 1994) %.2f mm\n",
         p.name.c_str(), p.scaled_condition_mean, p.scaled_condition_max, p.corner_error_mean_mm,
         p.rms_location_uncertainty_mm);
     for (const std::string& f : p.failures) text += "    failed: " + f + "\n";
@@ -104,7 +104,8 @@ std::string PragerReproductionReport::Markdown() const {
   }
   md += "**Figures the paper could not measure** (we know the true calibration):\n\n"
         "| | Scaled condition number, mean (max) | Corner error from the truth, mean (mm) | "
-        "RMS location uncertainty of the Fig. 9 cloud, seed 002 (mm) |\n|---|---|---|---|\n";
+        "RMS location uncertainty of the Fig. 9 cloud, Detmer et al. 1994 (mm) |\n"
+        "|---|---|---|---|\n";
   for (const PhantomReproduction& p : phantoms) {
     md += FormatText("| %s | %.1f (%.1f) | %.2f | %.2f |\n", p.name.c_str(),
                      p.scaled_condition_mean, p.scaled_condition_max, p.corner_error_mean_mm,

@@ -1,5 +1,5 @@
 #pragma once
-// Mapping an image point to 3-D with a calibration: seed 000 eq. 1 with C_T_T left out (the
+// Mapping an image point to 3-D with a calibration: Prager 1998 eq. 1 with C_T_T left out (the
 // measures of eq. 9-10 and Tables 5-6 are taken relative to the transmitter).
 #include <Eigen/Core>
 

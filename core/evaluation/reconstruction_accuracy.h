@@ -1,5 +1,5 @@
 #pragma once
-// Reconstruction accuracy, seed 000 Table 6 (Fig. 10-11): points whose separations are known
+// Reconstruction accuracy, Prager 1998 Table 6 (Fig. 10-11): points whose separations are known
 // (pins measured with metrology equipment), each seen from several views. Every known
 // distance is estimated with all combinations of the views of its two points (8 views each
 // give 64 estimates), and the error is the estimate minus the true distance (signed: a

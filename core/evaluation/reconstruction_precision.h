@@ -1,8 +1,8 @@
 #pragma once
-// Reconstruction precision, seed 000 eq. 10 and Table 5: a point target seen from many
+// Reconstruction precision, Prager 1998 eq. 10 and Table 5: a point target seen from many
 // views, each view mapped to 3-D with one calibration and its own tracker pose; the spread
 // of that cloud is |Delta T x| = |tracker_from_image_1 x_1 - tracker_from_image_2 x_2| over
-// all pairs of views (49 views give 1176 values). The cloud is also described as seed 002
+// all pairs of views (49 views give 1176 values). The cloud is also described as Detmer 1994
 // does (point_cloud_statistics.h).
 #include <Eigen/Core>
 #include <string>

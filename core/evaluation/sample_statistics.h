@@ -1,6 +1,6 @@
 #pragma once
-// Summary figures of a sample of errors or distances, in the layout of seed 000 Tables 4-6
-// (count, mean, std (n-1), min, max) plus the median (seed 001) and the RMS (Table 3).
+// Summary figures of a sample of errors or distances, in the layout of Prager 1998 Tables 4-6
+// (count, mean, std (n-1), min, max) plus the median (Yaniv 2011) and the RMS (Table 3).
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -12,7 +12,7 @@ namespace uscal {
 struct SampleSummary {
   int64_t count = 0;
   double mean = 0;
-  double std_dev = 0;  // sigma_{n-1}, as seed 000 Table 6; 0 when count < 2
+  double std_dev = 0;  // sigma_{n-1}, as Prager 1998 Table 6; 0 when count < 2
   double min = 0;
   double max = 0;
   double median = 0;   // mean of the two middle values when count is even

@@ -1,5 +1,5 @@
 #pragma once
-// Validation on an independent set (seed 002: one set calibrates, a second set is used only
+// Validation on an independent set (Detmer 1994: one set calibrates, a second set is used only
 // to measure; PLUS's "3D reprojection error"): given a calibration and validation points of
 // a phantom whose geometry is known, the 3-D error of each point, its mean and standard
 // deviation over all points and over the best 95% (PLUS's ErrorConfidenceLevel), and the

@@ -1,5 +1,5 @@
 #pragma once
-// Prager's x-y-z fixed angles (seed 000, eq. 2; Craig 1989): rotate by gamma about x, then
+// Prager's x-y-z fixed angles (Prager 1998, eq. 2; Craig 1989): rotate by gamma about x, then
 // by beta about y, then by alpha about z, all about the axes of the first frame:
 //   R = Rz(alpha) * Ry(beta) * Rx(gamma).
 // Angles are in radians everywhere in core/; reports convert to degrees.

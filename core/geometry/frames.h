@@ -1,5 +1,5 @@
 #pragma once
-// Coordinate frames, named as PLUS names them (architecture.md). Prager's names (seed 000,
+// Coordinate frames, named as PLUS names them (architecture.md). Prager's names (Prager 1998,
 // Fig. 2) in brackets: Image [P], Probe = the position sensor on the probe [R], Tracker =
 // the transmitter [T], Phantom [C].
 // Transforms are named target_from_source: tracker_from_image = tracker_from_probe *

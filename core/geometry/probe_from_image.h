@@ -1,6 +1,6 @@
 #pragma once
 // The calibration itself: where the B-scan plane sits relative to the position sensor.
-// probe_from_image maps a pixel (u, v) to millimetres in the Probe frame (seed 000, eq. 1):
+// probe_from_image maps a pixel (u, v) to millimetres in the Probe frame (Prager 1998, eq. 1):
 //   point_in_probe = R * (sx * u, sy * v, 0) + t,
 // i.e. the affine 3x4 [R diag(sx, sy, 1) | t]. u goes right, v goes down, origin at the
 // centre of the top-left pixel; sx, sy in mm/pixel; t in mm.
@@ -13,7 +13,7 @@ namespace uscal {
 
 using Matrix34 = Eigen::Matrix<double, 3, 4>;
 
-// The eight numbers of seed 000: two scales and the six of probe_from_image in x-y-z fixed
+// The eight numbers of Prager 1998: two scales and the six of probe_from_image in x-y-z fixed
 // angles (eq. 2). Angles in radians.
 struct CalibrationParameters {
   double sx = 1, sy = 1;       // mm/pixel
@@ -21,7 +21,7 @@ struct CalibrationParameters {
   FixedAngles angles;
 };
 
-// Prager's canonical form for mirror solutions (seed 000, Appendix, "Numerical issues"):
+// Prager's canonical form for mirror solutions (Prager 1998, Appendix, "Numerical issues"):
 // sx, sy > 0, alpha and gamma in (-pi, pi], beta in [-pi/2, pi/2], by the five steps in the
 // paper's order. Every image point maps to the same place before and after (the third
 // column of the rotation, the plane normal, may flip: it never multiplies an image point).

@@ -1,4 +1,4 @@
-# File formats (formats.md): PLUS sequence metafiles, IGSTK and PLUS calibration XML, ITK .tfm,
+# File formats (docs/formats.md): PLUS sequence metafiles, IGSTK and PLUS calibration XML, ITK .tfm,
 # and uscal's own CSV/JSON interchange files.
 target_sources(uscal_core PRIVATE
   text_fields.cpp

@@ -1,5 +1,5 @@
 #pragma once
-// A calibration in any of the files that carry one (formats.md 1.2-1.4), for `uscal convert`
+// A calibration in any of the files that carry one (docs/formats.md 1.2-1.4), for `uscal convert`
 // and `uscal info`: IGSTK precomputed_transform XML, PLUS <Transform From="Image" To="Probe">,
 // ITK .tfm.
 #include <ctime>

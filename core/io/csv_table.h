@@ -1,5 +1,5 @@
 #pragma once
-// The CSV dialect of uscal's own files (formats.md 2.1, 2.2): comma separated, the first line
+// The CSV dialect of uscal's own files (docs/formats.md 2.1, 2.2): comma separated, the first line
 // that is not a comment is the header, lines starting with '#' are comments, blank lines are
 // skipped, columns are found by name. A cell may be double-quoted ("a,b", "say ""hi""") but not
 // span lines. Every accessor throws InputError naming the file, the line and the column.

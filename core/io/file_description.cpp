@@ -31,7 +31,7 @@ std::string Number(double value, const char* format = "%.6g") {
   return buffer;
 }
 
-// The canonical parameters (seed 000, eq. 1-2) and the matrix with its frames named.
+// The canonical parameters (Prager 1998, eq. 1-2) and the matrix with its frames named.
 std::string CalibrationText(const Matrix34& affine) {
   const ProbeFromImage probe_from_image = ProbeFromImage::FromAffine(affine);
   const CalibrationParameters p = probe_from_image.Parameters();
@@ -53,7 +53,7 @@ std::string DescribePoints(const std::string& path, const std::string& text) {
     with_phantom += point.tracker_from_phantom ? 1 : 0;
     with_tip += point.tip_in_tracker ? 1 : 0;
   }
-  std::string out = "file: " + path + "\nformat: tracked points CSV (formats.md 2.1)\n";
+  std::string out = "file: " + path + "\nformat: tracked points CSV (docs/formats.md 2.1)\n";
   out += "points: " + std::to_string(points.size()) + "\n";
   out += "frames: " + std::to_string(frames.size()) + " distinct\n";
   out += "labels:";
@@ -74,7 +74,7 @@ std::string DescribeLines(const std::string& path, const std::string& text) {
       ++reasons[record.reason.empty() ? "(no reason)" : record.reason];
     }
   }
-  std::string out = "file: " + path + "\nformat: lines CSV (formats.md 2.2)\n";
+  std::string out = "file: " + path + "\nformat: lines CSV (docs/formats.md 2.2)\n";
   out += "frames: " + std::to_string(lines.size()) + "\n";
   out += "accepted: " + std::to_string(accepted) + "\n";
   out += "rejected: " + std::to_string(lines.size() - accepted);
@@ -102,7 +102,7 @@ std::string DescribeXml(const std::string& path, const std::string& text) {
 
 std::string DescribePhantom(const std::string& path, const std::string& text) {
   const PhantomDefinition phantom = ParsePhantomDefinition(text, path);
-  std::string out = "file: " + path + "\nformat: phantom definition JSON (formats.md 2.3)\n";
+  std::string out = "file: " + path + "\nformat: phantom definition JSON (docs/formats.md 2.3)\n";
   out += "name: " + phantom.name + "\nwires: " + std::to_string(phantom.wires.size()) + "\n";
   for (const Wire& wire : phantom.wires) {
     out += "  " + wire.name + ": (" + Number(wire.from.x()) + ", " + Number(wire.from.y()) + ", " +
@@ -129,7 +129,7 @@ std::string DescribeFile(const std::string& path) {
   const std::string text = ReadWholeFile(path);
   if (xml) return DescribeXml(path, text);
   if (json) return DescribePhantom(path, text);
-  // A lines CSV has the columns of formats.md 2.2; anything else must be a points CSV.
+  // A lines CSV has the columns of docs/formats.md 2.2; anything else must be a points CSV.
   const CsvTable table(text, path);
   return table.OptionalColumn("accepted") >= 0 && table.OptionalColumn("consensus") >= 0
              ? DescribeLines(path, text)

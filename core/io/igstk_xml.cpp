@@ -18,7 +18,7 @@ namespace {
 
 bool SameName(const char* a, const char* b) { return strcasecmp(a, b) == 0; }
 
-// "0.1538730166": fixed notation, 10 decimals (seed 001, Table 1).
+// "0.1538730166": fixed notation, 10 decimals (Yaniv 2011, Table 1).
 std::string Fixed10(double value, const std::string& path, const std::string& what) {
   if (!std::isfinite(value)) ThrowInputError(path, 0, what + " is not finite");
   char buffer[400];

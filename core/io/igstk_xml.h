@@ -1,5 +1,5 @@
 #pragma once
-// IGSTK's precomputed_transform XML (formats.md 1.2; seed 001, Table 1): how uscal saves a
+// IGSTK's precomputed_transform XML (docs/formats.md 1.2; Yaniv 2011, Table 1): how uscal saves a
 // calibration (`uscal calibrate --out CAL.xml`), estimation_error = RMS residual in mm.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -24,14 +24,14 @@ struct PrecomputedTransform {
   Eigen::Vector3d translation = Eigen::Vector3d::Zero();
 };
 
-// Strict, with IGSTK's checks (formats.md 1.2) and messages that say what is wrong: element
+// Strict, with IGSTK's checks (docs/formats.md 1.2) and messages that say what is wrong: element
 // names case-insensitive, order free, unknown elements ignored; fails on a second root, nested
 // elements, a missing element or attribute, non-numeric or extra tokens, too few numbers, a
 // rigid quaternion with |norm^2 - 1| > 0.1, a perspective (21-number) transform.
 PrecomputedTransform ReadPrecomputedTransformXml(const std::string& path);
 PrecomputedTransform ParsePrecomputedTransformXml(std::string_view text, const std::string& path);
 
-// Exactly the layout of seed 001 Table 1: affine as 3 rows of [A | t] (rigid: one row of 7),
+// Exactly the layout of Yaniv 2011 Table 1: affine as 3 rows of [A | t] (rigid: one row of 7),
 // fixed notation with 10 decimals; text escaped; atomic write.
 void WritePrecomputedTransformXml(const PrecomputedTransform& transform, const std::string& path);
 std::string PrecomputedTransformXmlText(const PrecomputedTransform& transform, const std::string& path);

@@ -1,5 +1,5 @@
 #pragma once
-// A calibration as an ITK transform text file (.tfm) for 3D Slicer (formats.md 1.4).
+// A calibration as an ITK transform text file (.tfm) for 3D Slicer (docs/formats.md 1.4).
 // Convention (docs/formats-conventions.md): ITK files hold the RESAMPLING transform in LPS.
 // uscal treats the pixel frame (u, v, 0) and the Probe frame as LPS spaces, as ITK treats the
 // grid of an .mha read with spacing 1, so the file holds inverse(probe_from_image): Slicer

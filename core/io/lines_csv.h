@@ -1,5 +1,5 @@
 #pragma once
-// The lines CSV of `uscal detect-lines --out` (formats.md 2.2):
+// The lines CSV of `uscal detect-lines --out` (docs/formats.md 2.2):
 // frame,accepted,x1,y1,x2,y2,consensus,m,reason, one row per frame. Columns by name.
 #include <string>
 #include <string_view>

@@ -1,5 +1,5 @@
 #pragma once
-// The text header of a MetaImage file (formats.md 1.1): one `Key = Value` a line, ending
+// The text header of a MetaImage file (docs/formats.md 1.1): one `Key = Value` a line, ending
 // with the ElementDataFile line, after which the pixel data of a LOCAL file starts.
 #include <cstdint>
 #include <cstdio>

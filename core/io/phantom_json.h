@@ -1,5 +1,5 @@
 #pragma once
-// The phantom definition JSON (formats.md 2.3): wires in the Phantom frame, in mm.
+// The phantom definition JSON (docs/formats.md 2.3): wires in the Phantom frame, in mm.
 #include <string>
 #include <string_view>
 

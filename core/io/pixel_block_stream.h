@@ -1,5 +1,5 @@
 #pragma once
-// Reads the pixel block of a metafile, raw or as ONE zlib stream (formats.md 1.1), straight
+// Reads the pixel block of a metafile, raw or as ONE zlib stream (docs/formats.md 1.1), straight
 // into the caller's memory: no intermediate copy of the decompressed pixels.
 #include <zlib.h>
 

@@ -1,6 +1,7 @@
 #pragma once
 // A calibration as PLUS keeps it in the <CoordinateDefinitions> of a device-set configuration
-// (formats.md 1.3): <Transform From="Image" To="Probe" Matrix="16 numbers" Error=".." Date=".."/>.
+// (docs/formats.md 1.3):
+// <Transform From="Image" To="Probe" Matrix="16 numbers" Error=".." Date=".."/>.
 #include <Eigen/Core>
 #include <ctime>
 #include <optional>

@@ -1,5 +1,5 @@
 #pragma once
-// The tracked points CSV (formats.md 2.1): one row per image point with the poses it was seen
+// The tracked points CSV (docs/formats.md 2.1): one row per image point with the poses it was seen
 // with. Columns by name, order free, unknown columns ignored.
 #include <string>
 #include <string_view>

@@ -1,5 +1,5 @@
 #pragma once
-// The 12 CSV columns of a 4x4 pose's top three rows, `<Name>_00 ... <Name>_23` (formats.md
+// The 12 CSV columns of a 4x4 pose's top three rows, `<Name>_00 ... <Name>_23` (docs/formats.md
 // 2.1), shared by the points CSV and other pose lists (uscal pivot --poses).
 #include <Eigen/Core>
 #include <string>

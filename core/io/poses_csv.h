@@ -1,7 +1,7 @@
 #pragma once
 // Tool poses for pivot calibration (`uscal pivot --poses POSES.csv`): one row per pose with
 // the columns ToolToTracker_00 ... _23 of a 3 x 4 tracker_from_tool in mm, in the layout of
-// the tracked points CSV's pose columns (formats.md 2.1). Other columns are ignored.
+// the tracked points CSV's pose columns (docs/formats.md 2.1). Other columns are ignored.
 #include <Eigen/Core>
 #include <string>
 #include <vector>

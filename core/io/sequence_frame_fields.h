@@ -1,5 +1,5 @@
 #pragma once
-// The per-frame fields of a PLUS tracked sequence metafile (formats.md 1.1):
+// The per-frame fields of a PLUS tracked sequence metafile (docs/formats.md 1.1):
 // `Seq_Frame%04d_<Name> = value`, shared by the reader, the writer and the recorder.
 #include <set>
 #include <string>

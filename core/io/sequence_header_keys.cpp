@@ -18,7 +18,7 @@ const std::array<const char*, 13> kInterpretedKeys = {
     "ElementType",    "UltrasoundImageOrientation", "ElementDataFile", "HeaderSize",
     "ReservedHeaderSpace"};
 
-// Written by PLUS, meaningless for a tracked sequence (formats.md 1.1): defaults unless the
+// Written by PLUS, meaningless for a tracked sequence (docs/formats.md 1.1): defaults unless the
 // sequence carries its own value.
 const std::array<std::pair<const char*, const char*>, 5> kGeometryDefaults = {{
     {"AnatomicalOrientation", "RAI"},

@@ -1,5 +1,5 @@
 #pragma once
-// PLUS tracked sequence metafiles (formats.md 1.1): .igs.mha (pixels after the header,
+// PLUS tracked sequence metafiles (docs/formats.md 1.1): .igs.mha (pixels after the header,
 // ElementDataFile = LOCAL) and .igs.mhd (+ .raw or .zraw beside it), compressed or not,
 // tracker-only (DimSize = 0 0 N). 8-bit grey (MET_UCHAR, one channel) only.
 #include <cstdint>

@@ -1,4 +1,4 @@
-// Reading of PLUS tracked sequence metafiles (formats.md 1.1). Every size the header claims is
+// Reading of PLUS tracked sequence metafiles (docs/formats.md 1.1). Every size the header claims is
 // checked against the bytes that are really there before anything is allocated, so a header
 // that lies costs an error message, not gigabytes.
 #include <algorithm>

@@ -1,4 +1,4 @@
-// Writing of PLUS tracked sequence metafiles (formats.md 1.1), in PLUS's key order, through
+// Writing of PLUS tracked sequence metafiles (docs/formats.md 1.1), in PLUS's key order, through
 // AtomicFileWriter so that a failed write never leaves a partial file.
 #include <zlib.h>
 

@@ -1,6 +1,6 @@
 #pragma once
 // The poses of one tracked tool (a stylus pivoting about a fixed point) from wherever they
-// were recorded: a tracked sequence's <Tool>ToTracker transforms (formats.md 1.1) or a poses
+// were recorded: a tracked sequence's <Tool>ToTracker transforms (docs/formats.md 1.1) or a poses
 // CSV (poses_csv.h). What `uscal pivot` and the studio's Pivot panel read.
 #include <Eigen/Core>
 #include <string>

@@ -1,5 +1,5 @@
 #pragma once
-// Generic RANSAC (Fischler and Bolles 1981; seed 001's "generic RANSAC over estimators";
+// Generic RANSAC (Fischler and Bolles 1981; Yaniv 2011's "generic RANSAC over estimators";
 // the COLMAP optim/ransac.h model). A template over an estimator type:
 //
 //   struct SomeEstimator {

@@ -1,5 +1,5 @@
 #pragma once
-// What the line detector found in one frame (seed 000, Appendix): the verdict with its
+// What the line detector found in one frame (Prager 1998, Appendix): the verdict with its
 // reason, the fitted line and its two ends where it leaves the ROI (the two calibration
 // points of eq. 8), and the per-scan-line evidence the GUI overlay draws.
 #include <Eigen/Core>
@@ -12,7 +12,7 @@
 
 namespace uscal {
 
-// Reason words of a rejected frame (the `reason` column of the lines CSV, formats.md 2.2).
+// Reason words of a rejected frame (the `reason` column of the lines CSV, docs/formats.md 2.2).
 inline constexpr const char* kReasonNoImage = "no_image";            // empty or INVALID frame
 inline constexpr const char* kReasonNoEdges = "no_edges";            // fewer than 2 edge points
 inline constexpr const char* kReasonLowConsensus = "low_consensus";  // consensus < p * m

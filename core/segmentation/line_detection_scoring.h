@@ -1,8 +1,8 @@
 #pragma once
 // How far detected lines are from the true ones (issue "line detection", Must show):
 // the two ends the detector reports where the line leaves the ROI (the calibration points
-// of seed 000, eq. 8) against the true line at the same u, and the mean signed offset in
-// bins of an angle (the beam-thickness bias of seed 000, Fig. 5, against the angle of
+// of Prager 1998, eq. 8) against the true line at the same u, and the mean signed offset in
+// bins of an angle (the beam-thickness bias of Prager 1998, Fig. 5, against the angle of
 // incidence). Sign: detected v minus true v, so negative is toward the probe face (v = 0).
 #include <Eigen/Core>
 #include <optional>

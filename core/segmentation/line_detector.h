@@ -1,5 +1,5 @@
 #pragma once
-// Prager's automatic line detector (seed 000, Appendix, "Automatic detection of lines in
+// Prager's automatic line detector (Prager 1998, Appendix, "Automatic detection of lines in
 // ultrasound images", Fig. 14):
 //  1. n vertical scan lines at regular intervals across the ROI; on each, the first strong
 //     dark-to-light edge inside the ROI (ScanLineEdgeFinder, eq. 11-12);

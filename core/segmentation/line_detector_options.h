@@ -1,5 +1,5 @@
 #pragma once
-// The settings of Prager's line detector (seed 000, Appendix): the ROI and the paper's five
+// The settings of Prager's line detector (Prager 1998, Appendix): the ROI and the paper's five
 // parameters n, sigma, T, d and p, plus one acceptance limit of ours, the steepest line. The
 // paper notes that "the algorithm is not particularly sensitive" to them; the defaults work
 // unchanged on the simulator's Cambridge and single-wall images and on the real water-tank
@@ -33,7 +33,7 @@ struct LineDetectorOptions {
   // horizontal, in pixels) is rejected as too steep. The beam's lateral width blurs a tilted
   // line along the scan lines by sigma_lateral * tan(tilt); log compression lifts the blur's
   // weak leading part, so the edge points move toward the probe by about 0.8 sigma_lateral
-  // tan(tilt), the in-plane twin of the beam-thickness bias of seed 000, Fig. 5. On a 7 MHz
+  // tan(tilt), the in-plane twin of the beam-thickness bias of Prager 1998, Fig. 5. On a 7 MHz
   // probe with 0.083 mm pixels that is a pixel at about 30 degrees (docs/line-detection.md).
   // The default keeps every line, as the paper does: on simulated Cambridge scans a 30 degree
   // limit removes half the frames and makes the calibration worse, not better (same page).

@@ -1,10 +1,10 @@
 #pragma once
 // A straight line in a B-scan and the estimator that fits it, for Ransac<LineEstimator>
-// (core/robust/ransac.h) in Prager's line detector (seed 000, Appendix).
+// (core/robust/ransac.h) in Prager's line detector (Prager 1998, Appendix).
 //
 // Each edge point comes from its own vertical scan line, so its u is exact (the column that
 // was sampled) and all the error is in v. Hence the residual is the vertical distance ("no
-// more than a distance d above or below the line", seed 000 Appendix) and the least-squares
+// more than a distance d above or below the line", Prager 1998 Appendix) and the least-squares
 // fit regresses v on u: with errors in v only, that is the maximum-likelihood line, whereas
 // an orthogonal (total least squares) fit would spread the v error into u and tilt steep
 // lines. A vertical line cannot come out of this detector (one point per column), so the

@@ -1,5 +1,5 @@
 #pragma once
-// The exhaustive RANSAC of Prager's line detector (seed 000, Appendix): the line through
+// The exhaustive RANSAC of Prager's line detector (Prager 1998, Appendix): the line through
 // every pair of edge points (nC2 lines: 780 for n = 40), each scored by its consensus set,
 // the points at most d above or below it. It gives what Ransac<LineEstimator> gives with
 // max_trials = nC2 (the same pairs in the same order, ties to the smaller sum of inlier

@@ -1,5 +1,5 @@
 #pragma once
-// Suggestions for point targets (beyond seed 000, which located crosses by hand, the slow
+// Suggestions for point targets (beyond Prager 1998, which located crosses by hand, the slow
 // part): the cross centre of a cross-wire phantom, the dot of a wire (three-wire, N-wire)
 // or the pointer tip. The GUI shows the candidates; the user accepts one with a key.
 //

@@ -1,7 +1,7 @@
 #pragma once
 // How well point-target proposals (PointTargetDetector) match the true targets of a scan
 // (issue "line detection", Must show): the hit rate and the pixel error, to compare with a
-// user's click (seed 000 located crosses by hand to about a pixel or two; Table 3's
+// user's click (Prager 1998 located crosses by hand to about a pixel or two; Table 3's
 // residuals of 1-2 mm include that).
 #include <Eigen/Core>
 #include <string>

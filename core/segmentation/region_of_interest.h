@@ -1,5 +1,5 @@
 #pragma once
-// The region of a B-scan that holds ultrasound data (seed 000, Appendix: "the graphical
+// The region of a B-scan that holds ultrasound data (Prager 1998, Appendix: "the graphical
 // interface also allows the user to draw the ROI over that portion of the image that
 // contains ultrasound data"). A rectangle for linear probes, a sector (annulus segment) for
 // curvilinear probes (Fig. 14), or any simple polygon.

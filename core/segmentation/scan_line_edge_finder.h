@@ -1,5 +1,5 @@
 #pragma once
-// The first strong dark-to-light edge down one vertical scan line (seed 000, Appendix,
+// The first strong dark-to-light edge down one vertical scan line (Prager 1998, Appendix,
 // eq. 11-12). The intensities I(y) are convolved once with the derivative of a Gaussian,
 // s'(y) = g'_sigma(y) * I(y); the edge is the first local maximum of s' from the top that
 // exceeds T, or, when none does, the largest local maximum.

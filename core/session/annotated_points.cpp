@@ -42,7 +42,7 @@ AnnotatedTrackedPoints TrackedPointsFromAnnotations(
 FrameAnnotations AnnotationsFromTrackedPoints(const TrackedPoints& points,
                                               const TrackedSequence& sequence,
                                               const std::string& path) {
-  // Poses are printed shortest-exact (formats.md 2.1); 1e-6 mm allows for any other writer
+  // Poses are printed shortest-exact (docs/formats.md 2.1); 1e-6 mm allows for any other writer
   // of the same data, and is far below any real difference between two recordings.
   constexpr double kPoseTolerance = 1e-6;
   const int frame_count = static_cast<int>(sequence.frames.size());

@@ -1,5 +1,5 @@
 #pragma once
-// Annotations as tracked points (formats.md 2.1): each clicked point with its frame's poses,
+// Annotations as tracked points (docs/formats.md 2.1): each clicked point with its frame's poses,
 // which is what the calibration engine takes and what the points CSV holds, so the GUI's
 // calibration and `uscal calibrate --points` on its exported CSV are the same computation.
 #include <Eigen/Core>

@@ -42,7 +42,7 @@ namespace uscal {
 // The scene of a plane-phantom calibration: the image rectangle of up to `max_scan_planes`
 // accepted frames (evenly spread over them), both ends of every accepted line, and, when
 // the calibration estimated the plane (phantom_from_tracker: the plane is z = 0 of the
-// Phantom frame, seed 000 Fig. 3), the part of the plane under the reconstructed points.
+// Phantom frame, Prager 1998 Fig. 3), the part of the plane under the reconstructed points.
 // Frames without an OK tracker_from_probe are left out.
 CalibrationScene BuildPlaneScene(const TrackedSequence& sequence, const LineRecords& lines,
                                  const ProbeFromImage& probe_from_image,

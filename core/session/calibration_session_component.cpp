@@ -1,254 +1,178 @@
-// The calibration session's core: its state machine (transition table and names), the
-// rejection advice, autosave and failure reporting. The requests live by job in
-// calibration_session_{loading,detection,calibration,annotation}.cpp.
+// The calibration session's shell: its machine, the settings of the document that both
+// workflows share (phantom, ROI, preview frame, stylus tip, phantom definition) and the
+// autosave. Loading is in calibration_session_loading.cpp.
 #include "core/session/calibration_session_component.h"
 
 #include <string>
+#include <utility>
 
+#include "core/io/phantom_json.h"
 #include "core/session/session_file.h"
 #include "core/util/errors.h"
-#include "core/util/log.h"
 
 namespace uscal {
 
 namespace {
-
-using S = SessionState;
+using D = DataState;
 using I = SessionInput;
-
-// States in which a new data source may be loaded (or a session opened): all but the busy ones.
-constexpr S kIdleStates[] = {S::kNoData, S::kFramesLoaded, S::kFeaturesReady, S::kCalibrated,
-                             S::kExported};
-// States with frames and no job running.
-constexpr S kDataStates[] = {S::kFramesLoaded, S::kFeaturesReady, S::kCalibrated, S::kExported};
-// States with features (a settings change invalidates them).
-constexpr S kFeatureStates[] = {S::kFeaturesReady, S::kCalibrated, S::kExported};
-// States with a calibration.
-constexpr S kResultStates[] = {S::kCalibrated, S::kExported};
-
-// What a request is, in the words of the buttons.
-const char* RequestWords(I input) {
-  switch (input) {
-    case I::kRequestLoadSimulated: return "Loading the simulated scan";
-    case I::kRequestLoadSequence: return "Opening a sequence";
-    case I::kRequestOpenSession: return "Opening a session";
-    case I::kRequestSetPhantom: return "Changing the phantom";
-    case I::kRequestSetRoi: return "Changing the ROI";
-    case I::kRequestSetDetectorOptions: return "Changing the line detector settings";
-    case I::kRequestSetSampleFrame: return "Choosing the preview frame";
-    case I::kRequestDetectLines: return "Detecting lines";
-    case I::kRequestToggleFrame: return "Accepting or rejecting a frame";
-    case I::kRequestCancel: return "Cancelling";
-    case I::kRequestSetCalibrationOptions: return "Changing the calibration settings";
-    case I::kRequestCalibrate: return "Calibrating";
-    case I::kRequestExport: return "Exporting the calibration";
-    case I::kRequestImportCalibration: return "Importing a calibration";
-    case I::kRequestAnnotate: return "Annotating";
-    case I::kRequestExportPoints: return "Exporting the points";
-    case I::kRequestImportPoints: return "Importing points";
-    case I::kRequestSetStylusTip: return "Setting the stylus tip";
-    case I::kRequestSetPhantomDefinition: return "Setting the phantom definition";
-    case I::kRequestSetSuggestionOptions: return "Changing the suggestions' detector";
-    default: return nullptr;  // outcomes of jobs, not requests
-  }
-}
-
-// Why a state refuses requests, and what to do.
-const char* StateAdvice(S state, I input, bool point_targets) {
-  switch (state) {
-    case S::kLoading: return "wait until the data has loaded";
-    case S::kDetecting: return "wait for the line detection to finish, or cancel it";
-    case S::kCalibrating: return "wait for the calibration to finish, or cancel it";
-    case S::kExporting: return "wait until the export has finished";
-    case S::kImporting: return "wait until the calibration has been read";
-    default: break;
-  }
-  if (input == I::kRequestCancel) return "nothing is running";
-  if (state == S::kNoData) return "load a sequence or the simulated scan first";
-  if (state == S::kFramesLoaded && point_targets) {
-    return "annotate frames first (click the target, or Enter to accept the suggestion)";
-  }
-  if (state == S::kFramesLoaded) return "detect the lines first (Detect all)";
-  if (state == S::kFeaturesReady && input == I::kRequestExport) return "calibrate first";
-  return "this step is not available at this point of the workflow";
-}
-
 }  // namespace
 
-std::vector<CalibrationSessionComponent::Machine::Transition>
-CalibrationSessionComponent::Table() {
-  const auto clear_features = [this] { ClearFeatures(); };
-  std::vector<Machine::Transition> table;
-  for (S s : kIdleStates) {
-    table.push_back({s, I::kRequestLoadSimulated, S::kLoading, nullptr});
-    table.push_back({s, I::kRequestLoadSequence, S::kLoading, nullptr});
-    table.push_back({s, I::kRequestOpenSession, S::kLoading, nullptr});
+std::vector<ShellMachine::Transition> CalibrationSessionComponent::Table() {
+  std::vector<ShellMachine::Transition> table;
+  for (I load : {I::kRequestLoadSimulated, I::kRequestLoadSequence, I::kRequestOpenSession}) {
+    table.push_back({D::kNoData, load, D::kLoading, nullptr});
+    table.push_back({D::kDataLoaded, load, D::kLoading, nullptr});
   }
-  table.push_back({S::kLoading, I::kLoadSucceeded, S::kFramesLoaded, nullptr});
-  table.push_back({S::kLoading, I::kLoadFailed, S::kNoData, nullptr});
-  for (I setting : {I::kRequestSetPhantom, I::kRequestSetRoi, I::kRequestSetDetectorOptions}) {
-    table.push_back({S::kFramesLoaded, setting, S::kFramesLoaded, nullptr});
-    // New settings make the detected features stale.
-    for (S s : kFeatureStates) table.push_back({s, setting, S::kFramesLoaded, clear_features});
-  }
-  for (S s : kDataStates) {
-    table.push_back({s, I::kRequestSetSampleFrame, s, nullptr});
-    table.push_back({s, I::kRequestDetectLines, S::kDetecting, clear_features});
-  }
-  table.push_back({S::kDetecting, I::kDetectionSucceeded, S::kFeaturesReady, nullptr});
-  table.push_back({S::kDetecting, I::kDetectionFailed, S::kFramesLoaded, nullptr});
-  table.push_back({S::kDetecting, I::kDetectionCancelled, S::kFramesLoaded, nullptr});
-  table.push_back({S::kDetecting, I::kRequestCancel, S::kDetecting,
-                   [this] { detection_job_.RequestCancel(); }});
-  table.push_back({S::kFramesLoaded, I::kFeaturesRestored, S::kFeaturesReady, nullptr});
-  table.push_back({S::kFeaturesReady, I::kRequestToggleFrame, S::kFeaturesReady, nullptr});
-  const auto clear_result = [this] { ClearResult(); };
-  for (S s : kResultStates) {
-    // A new verdict on a frame or new solver settings make the calibration stale.
-    table.push_back({s, I::kRequestToggleFrame, S::kFeaturesReady, clear_result});
-    table.push_back({s, I::kRequestSetCalibrationOptions, S::kFeaturesReady, clear_result});
-  }
-  table.push_back({S::kFramesLoaded, I::kRequestSetCalibrationOptions, S::kFramesLoaded, nullptr});
-  table.push_back(
-      {S::kFeaturesReady, I::kRequestSetCalibrationOptions, S::kFeaturesReady, nullptr});
-  for (S s : kFeatureStates) {
-    table.push_back({s, I::kRequestCalibrate, S::kCalibrating, clear_result});
-  }
-  table.push_back({S::kCalibrating, I::kCalibrationSucceeded, S::kCalibrated, nullptr});
-  table.push_back({S::kCalibrating, I::kCalibrationFailed, S::kFeaturesReady, nullptr});
-  table.push_back({S::kCalibrating, I::kCalibrationCancelled, S::kFeaturesReady, nullptr});
-  table.push_back({S::kCalibrating, I::kRequestCancel, S::kCalibrating,
-                   [this] { calibration_job_.RequestCancel(); }});
-  for (S s : kResultStates) table.push_back({s, I::kRequestExport, S::kExporting, nullptr});
-  table.push_back({S::kExporting, I::kExportSucceeded, S::kExported, nullptr});
-  table.push_back({S::kExporting, I::kExportFailed, S::kCalibrated, nullptr});
-  for (S s : kFeatureStates) {
-    table.push_back({s, I::kRequestImportCalibration, S::kImporting, clear_result});
-  }
-  table.push_back({S::kImporting, I::kImportSucceeded, S::kCalibrated, nullptr});
-  table.push_back({S::kImporting, I::kImportFailed, S::kFeaturesReady, nullptr});
-  // Clicked points are the features of point targets: the first edit makes them ready, and
-  // any edit makes a calibration stale. Exporting them changes nothing.
-  for (I edit : {I::kRequestAnnotate, I::kRequestImportPoints}) {
-    table.push_back({S::kFramesLoaded, edit, S::kFeaturesReady, nullptr});
-    table.push_back({S::kFeaturesReady, edit, S::kFeaturesReady, nullptr});
-    for (S s : kResultStates) table.push_back({s, edit, S::kFeaturesReady, clear_result});
-  }
-  for (S s : kDataStates) table.push_back({s, I::kRequestExportPoints, s, nullptr});
-  // The stylus tip (a pivot calibration) and the phantom's definition may come before the
-  // data; a new one makes a calibration that used the old one stale.
-  // The suggestions' detector, any time: suggestions are not features.
-  table.push_back({S::kNoData, I::kRequestSetSuggestionOptions, S::kNoData, nullptr});
-  for (S s : kDataStates) table.push_back({s, I::kRequestSetSuggestionOptions, s, nullptr});
-  for (I setting : {I::kRequestSetStylusTip, I::kRequestSetPhantomDefinition}) {
-    for (S s : {S::kNoData, S::kFramesLoaded, S::kFeaturesReady}) {
-      table.push_back({s, setting, s, nullptr});
-    }
-    for (S s : kResultStates) table.push_back({s, setting, S::kFeaturesReady, clear_result});
+  table.push_back({D::kLoading, I::kLoadSucceeded, D::kDataLoaded, nullptr});
+  table.push_back({D::kLoading, I::kLoadFailed, D::kNoData, nullptr});
+  // Settings that may come before the data, never while it loads.
+  for (I setting : {I::kRequestSetStylusTip, I::kRequestSetPhantomDefinition,
+                    I::kRequestSetSuggestionOptions}) {
+    table.push_back({D::kNoData, setting, D::kNoData, nullptr});
+    table.push_back({D::kDataLoaded, setting, D::kDataLoaded, nullptr});
   }
   return table;
 }
 
 CalibrationSessionComponent::CalibrationSessionComponent(JobRunner* runner, uint64_t sample_seed)
-    : runner_(runner),
-      machine_("CalibrationSession", S::kNoData,
-               {{S::kNoData, "NoData"},
-                {S::kLoading, "Loading"},
-                {S::kFramesLoaded, "FramesLoaded"},
-                {S::kDetecting, "Detecting"},
-                {S::kFeaturesReady, "FeaturesReady"},
-                {S::kCalibrating, "Calibrating"},
-                {S::kCalibrated, "Calibrated"},
-                {S::kExporting, "Exporting"},
-                {S::kExported, "Exported"},
-                {S::kImporting, "Importing"}},
-               {{I::kRequestLoadSimulated, "RequestLoadSimulated"},
-                {I::kRequestLoadSequence, "RequestLoadSequence"},
-                {I::kRequestOpenSession, "RequestOpenSession"},
-                {I::kLoadSucceeded, "LoadSucceeded"},
-                {I::kLoadFailed, "LoadFailed"},
-                {I::kRequestSetPhantom, "RequestSetPhantom"},
-                {I::kRequestSetRoi, "RequestSetRoi"},
-                {I::kRequestSetDetectorOptions, "RequestSetDetectorOptions"},
-                {I::kRequestSetSampleFrame, "RequestSetSampleFrame"},
-                {I::kRequestDetectLines, "RequestDetectLines"},
-                {I::kDetectionSucceeded, "DetectionSucceeded"},
-                {I::kDetectionFailed, "DetectionFailed"},
-                {I::kDetectionCancelled, "DetectionCancelled"},
-                {I::kFeaturesRestored, "FeaturesRestored"},
-                {I::kRequestToggleFrame, "RequestToggleFrame"},
-                {I::kRequestCancel, "RequestCancel"},
-                {I::kRequestSetCalibrationOptions, "RequestSetCalibrationOptions"},
-                {I::kRequestCalibrate, "RequestCalibrate"},
-                {I::kCalibrationSucceeded, "CalibrationSucceeded"},
-                {I::kCalibrationFailed, "CalibrationFailed"},
-                {I::kCalibrationCancelled, "CalibrationCancelled"},
-                {I::kRequestExport, "RequestExport"},
-                {I::kExportSucceeded, "ExportSucceeded"},
-                {I::kExportFailed, "ExportFailed"},
-                {I::kRequestImportCalibration, "RequestImportCalibration"},
-                {I::kImportSucceeded, "ImportSucceeded"},
-                {I::kImportFailed, "ImportFailed"},
-                {I::kRequestAnnotate, "RequestAnnotate"},
-                {I::kRequestExportPoints, "RequestExportPoints"},
-                {I::kRequestImportPoints, "RequestImportPoints"},
-                {I::kRequestSetStylusTip, "RequestSetStylusTip"},
-                {I::kRequestSetPhantomDefinition, "RequestSetPhantomDefinition"},
-                {I::kRequestSetSuggestionOptions, "RequestSetSuggestionOptions"}},
-               Table()),
+    : context_(runner),
+      calibration_(&context_),
+      plane_(&context_, [this] { calibration_.CancelCalibration(); }),
+      points_(&context_, &calibration_),
+      machine_("CalibrationSession", D::kNoData,
+               {{D::kNoData, "NoData"}, {D::kLoading, "Loading"}, {D::kDataLoaded, "DataLoaded"}},
+               SessionInputNames(), Table()),
       load_job_("LoadJob", runner),
-      detection_job_("DetectionJob", runner),
-      calibration_job_("CalibrationJob", runner),
-      suggestion_job_("SuggestionJob", runner, /*cancel_running=*/true),
-      running_job_("RunningCalibrationJob", runner, /*cancel_running=*/false),
+      autosave_job_("AutosaveJob", runner, /*cancel_running=*/false),
       sample_random_(sample_seed) {
-  machine_.SetTransitionObserver([this](S from, I input, S to) {
-    if (events_.state_changed) events_.state_changed(from, input, to);
+  context_.SetMachines(&machine_, &plane_.machine(), &points_.machine());
+  context_.autosave = [this] { Autosave(); };
+  context_.calibration_inputs_changed = [this] { points_.AnnotationsChanged(); };
+  load_job_.SetProgressObserver([this](const JobProgress& progress) {
+    if (context_.events.progress) context_.events.progress(progress);
   });
-  machine_.SetRejectionObserver([this](S state, I input) {
-    if (events_.request_rejected) {
-      events_.request_rejected({state, input, RejectionAdvice(state, input, annotating())});
-    }
-  });
-  const auto forward_progress = [this](const JobProgress& progress) {
-    if (events_.progress) events_.progress(progress);
-  };
-  load_job_.SetProgressObserver(forward_progress);
-  detection_job_.SetProgressObserver(forward_progress);
-  calibration_job_.SetProgressObserver(forward_progress);
-  suggestion_job_.SetProgressObserver(forward_progress);
-}
-
-std::string CalibrationSessionComponent::RejectionAdvice(SessionState state, SessionInput input,
-                                                         bool point_targets) {
-  const char* words = RequestWords(input);
-  const std::string what = words != nullptr ? words : "This step";
-  return what + " is not possible now: " + StateAdvice(state, input, point_targets) + ".";
 }
 
 void CalibrationSessionComponent::SetAutosavePath(const std::string& path) {
   autosave_path_ = path;
-  if (sequence_) Changed();
+  if (context_.sequence) context_.Changed();
 }
 
-bool CalibrationSessionComponent::Fail(const std::string& message) {
-  last_error_ = message;
-  LogWarning("CalibrationSession: " + message);
-  if (events_.error) events_.error(message);
-  return false;
+// Off the owner's thread, at most one write going on and one waiting: the newest document
+// is copied when its write starts, so a burst of clicks costs two writes. Each write is
+// atomic (a complete file, renamed over the old one), so a crash loses at most the edits
+// not yet written.
+void CalibrationSessionComponent::Autosave() {
+  if (autosave_path_.empty()) return;
+  autosave_job_.Request([this] {
+    auto document = std::make_shared<const SessionDocument>(context_.document);
+    const std::string path = autosave_path_;
+    BatchJobComponent::Work work = [document, path](JobControl*) {
+      try {
+        WriteSessionFile(*document, path);
+      } catch (const InputError& e) {
+        return JobOutcome::Failed(e.what());
+      }
+      return JobOutcome::Succeeded();
+    };
+    BatchJobComponent::Finish finish = [this](const JobOutcome& outcome) {
+      if (outcome.kind != JobOutcome::Kind::kFailed) return;
+      context_.Fail("the session could not be saved: " + outcome.message +
+                    " (choose another session file with Save As)");
+    };
+    return std::make_pair(std::move(work), std::move(finish));
+  });
 }
 
-void CalibrationSessionComponent::Changed() {
-  document_.state = machine_.StateName(machine_.state());
-  if (!autosave_path_.empty()) {
-    try {
-      WriteSessionFile(document_, autosave_path_);
-    } catch (const InputError& e) {
-      Fail(std::string("the session could not be saved: ") + e.what() +
-           " (choose another session file with Save As)");
-    }
+bool CalibrationSessionComponent::RequestSetPhantom(Phantom phantom) {
+  SessionDocument& document = context_.document;
+  const bool other_workflow = IsPlanePhantom(phantom) != IsPlanePhantom(document.phantom);
+  const SessionState from = state();
+  if (!other_workflow) {
+    if (!context_.Request(I::kRequestSetPhantom)) return false;
+    document.phantom = phantom;
+  } else {
+    // Leaving the active workflow is its transition, entering the other one the other's.
+    if (!context_.Accepts(I::kRequestSetPhantom)) return context_.Request(I::kRequestSetPhantom);
+    context_.Request(I::kRequestSetPhantomOfOtherWorkflow);
+    document.phantom = phantom;
+    EnterWorkflow();
+    context_.ReportState(from, I::kRequestSetPhantom);
   }
-  if (events_.document_changed) events_.document_changed();
+  // The RANSAC threshold follows the residual's dimension (calibration_options.h).
+  document.calibration.ransac.max_error = DefaultRansacThreshold(MethodOf(phantom));
+  if (points_.suggested_frame_count() == 0) points_.StartSuggestions();
+  points_.AnnotationsChanged();
+  return true;
+}
+
+void CalibrationSessionComponent::EnterWorkflow() {
+  const bool has_features = annotating() ? points_.HasFeatures() : plane_.HasFeatures();
+  context_.Process(has_features ? I::kFeaturesLoaded : I::kDataLoaded);
+}
+
+bool CalibrationSessionComponent::RequestSetRoi(RoiShape roi) {
+  const bool done = context_.Request(I::kRequestSetRoi, [&] {
+    std::string why;
+    if (!roi.IsValid(&why)) return context_.Fail(why);
+    const TrackedSequence& sequence = *context_.sequence;
+    if (!roi.ToRegion().FitsInImage(sequence.width, sequence.height)) {
+      return context_.Fail("the ROI must lie inside the " + std::to_string(sequence.width) +
+                           " x " + std::to_string(sequence.height) + " image");
+    }
+    return true;
+  });
+  if (!done) return false;
+  context_.document.roi = std::move(roi);
+  points_.StartSuggestions();  // the suggestions are searched inside the ROI
+  context_.Changed();
+  return true;
+}
+
+bool CalibrationSessionComponent::RequestSetSampleFrame(int frame) {
+  const bool done = context_.Request(I::kRequestSetSampleFrame, [&] {
+    return (frame >= 0 && frame < frame_count()) ||
+           context_.Fail("there is no frame " + std::to_string(frame) + " (the data has " +
+                         std::to_string(frame_count()) + " frames)");
+  });
+  if (!done) return false;
+  context_.document.sample_frame = frame;
+  context_.Changed();
+  return true;
+}
+
+bool CalibrationSessionComponent::RequestRandomSampleFrame() {
+  if (!Accepts(I::kRequestSetSampleFrame)) return context_.Request(I::kRequestSetSampleFrame);
+  std::uniform_int_distribution<int> pick(0, frame_count() - 1);
+  return RequestSetSampleFrame(pick(sample_random_));
+}
+
+bool CalibrationSessionComponent::RequestSetStylusTip(const Eigen::Vector3d& tip_in_stylus) {
+  const bool done = context_.Request(I::kRequestSetStylusTip, [&] {
+    return tip_in_stylus.allFinite() ||
+           context_.Fail("the stylus tip must be three finite numbers (mm)");
+  });
+  if (!done) return false;
+  context_.document.tip_in_stylus = tip_in_stylus;
+  points_.AnnotationsChanged();
+  return true;
+}
+
+bool CalibrationSessionComponent::RequestSetPhantomDefinition(const std::string& path) {
+  std::optional<PhantomDefinition> definition;
+  const bool done = context_.Request(I::kRequestSetPhantomDefinition, [&] {
+    try {
+      definition = ReadPhantomDefinition(path);
+      return true;
+    } catch (const InputError& e) {
+      return context_.Fail(e.what());
+    }
+  });
+  if (!done) return false;
+  context_.document.phantom_definition = std::move(definition);
+  context_.document.phantom_definition_path = path;
+  points_.AnnotationsChanged();  // the wire names, and the running calibration's phantom
+  return true;
 }
 
 }  // namespace uscal

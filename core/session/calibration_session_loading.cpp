@@ -1,16 +1,19 @@
 // The calibration session's data sources: simulating or reading a sequence, opening a saved
-// session and putting its settings and results back.
+// session and putting its settings and results back, then entering the phantom's workflow.
 #include <memory>
 #include <string>
 #include <utility>
 
 #include "core/io/sequence_metafile.h"
 #include "core/session/calibration_session_component.h"
-#include "core/session/calibration_session_internal.h"
 #include "core/session/session_file.h"
 #include "core/util/errors.h"
 
 namespace uscal {
+
+namespace {
+using I = SessionInput;
+}  // namespace
 
 struct CalibrationSessionComponent::Loaded {
   DataSource source;
@@ -18,14 +21,13 @@ struct CalibrationSessionComponent::Loaded {
   std::optional<SimulationTruth> truth;
 };
 
-// --- Loading ---------------------------------------------------------------------------
-
 bool CalibrationSessionComponent::RequestLoadSimulated(const SimulationOptions& options) {
-  std::string why;
-  if (machine_.Accepts(I::kRequestLoadSimulated) && !options.IsValid(&why)) {
-    return Fail("the simulation settings are not valid: " + why);
-  }
-  if (!machine_.Process(I::kRequestLoadSimulated)) return false;
+  const bool done = context_.Request(I::kRequestLoadSimulated, [&] {
+    std::string why;
+    return options.IsValid(&why) ||
+           context_.Fail("the simulation settings are not valid: " + why);
+  });
+  if (!done) return false;
   DataSource source;
   source.kind = DataSourceKind::kSimulated;
   source.simulation = options;
@@ -34,9 +36,8 @@ bool CalibrationSessionComponent::RequestLoadSimulated(const SimulationOptions& 
   return true;
 }
 
-bool CalibrationSessionComponent::RequestLoadSequence(const std::string& path,
-                                                      SimulatedPhantom phantom) {
-  if (!machine_.Process(I::kRequestLoadSequence)) return false;
+bool CalibrationSessionComponent::RequestLoadSequence(const std::string& path, Phantom phantom) {
+  if (!context_.Request(I::kRequestLoadSequence)) return false;
   DataSource source;
   source.kind = DataSourceKind::kSequenceFile;
   source.sequence_path = path;
@@ -47,14 +48,16 @@ bool CalibrationSessionComponent::RequestLoadSequence(const std::string& path,
 }
 
 bool CalibrationSessionComponent::RequestOpenSession(const std::string& path) {
-  if (!machine_.Accepts(I::kRequestOpenSession)) return machine_.Process(I::kRequestOpenSession);
   SessionDocument restored;
-  try {
-    restored = ReadSessionFile(path);
-  } catch (const InputError& e) {
-    return Fail(std::string("the session could not be opened: ") + e.what());
-  }
-  machine_.Process(I::kRequestOpenSession);
+  const bool done = context_.Request(I::kRequestOpenSession, [&] {
+    try {
+      restored = ReadSessionFile(path);
+      return true;
+    } catch (const InputError& e) {
+      return context_.Fail(std::string("the session could not be opened: ") + e.what());
+    }
+  });
+  if (!done) return false;
   const DataSource source = restored.source;
   load_phantom_ = restored.phantom;
   pending_restore_ = std::move(restored);
@@ -94,74 +97,71 @@ void CalibrationSessionComponent::StartLoad(const DataSource& source) {
 
 void CalibrationSessionComponent::FinishLoad(const JobOutcome& outcome) {
   std::shared_ptr<Loaded> loaded = std::move(loaded_);
+  plane_.ClearDetections();
   if (outcome.kind != JobOutcome::Kind::kSucceeded) {
-    sequence_.reset();
-    truth_.reset();
-    detections_.clear();
+    context_.sequence.reset();
+    context_.truth.reset();
     pending_restore_.reset();
-    machine_.Process(I::kLoadFailed);
-    Fail("loading failed: " + outcome.message);
+    context_.Process(I::kLoadFailed);
+    context_.Fail("loading failed: " + outcome.message);
     return;
   }
-  sequence_ = std::make_shared<const TrackedSequence>(std::move(loaded->sequence));
-  truth_ = std::move(loaded->truth);
-  detections_.clear();
-  ++data_generation_;
-  last_edited_frame_ = -1;
-  running_ = RunningCalibration();
-  // A new data source starts a new document; the detector's parameters carry over.
+  context_.sequence = std::make_shared<const TrackedSequence>(std::move(loaded->sequence));
+  context_.truth = std::move(loaded->truth);
+  ++context_.data_generation;
+  points_.ResetForNewData();
+  // A new data source starts a new document; the detectors' parameters carry over.
+  const SessionDocument& old = context_.document;
   SessionDocument document;
   document.source = loaded->source;
   document.phantom = load_phantom_;
-  document.line_detector = document_.line_detector;
-  document.point_detector = document_.point_detector;
-  document.calibration.ransac.max_error = DefaultRansacThreshold(MethodFor(load_phantom_));
-  document.tip_in_stylus = document_.tip_in_stylus;
+  document.line_detector = old.line_detector;
+  document.point_detector = old.point_detector;
+  document.calibration.ransac.max_error = DefaultRansacThreshold(MethodOf(load_phantom_));
+  document.tip_in_stylus = old.tip_in_stylus;
   // The same phantom is scanned again: its definition carries over to recorded sequences (a
   // simulated scan brings its own).
   if (loaded->source.kind == DataSourceKind::kSequenceFile) {
-    document.phantom_definition = document_.phantom_definition;
-    document.phantom_definition_path = document_.phantom_definition_path;
+    document.phantom_definition = old.phantom_definition;
+    document.phantom_definition_path = old.phantom_definition_path;
   }
   if (pending_restore_) document = std::move(*pending_restore_);
   pending_restore_.reset();
-  if (!document.roi || !document.roi->ToRegion().FitsInImage(sequence_->width, sequence_->height)) {
-    document.roi = RoiShape::DefaultFor(sequence_->width, sequence_->height);
+  const TrackedSequence& sequence = *context_.sequence;
+  if (!document.roi || !document.roi->ToRegion().FitsInImage(sequence.width, sequence.height)) {
+    document.roi = RoiShape::DefaultFor(sequence.width, sequence.height);
   }
   if (document.sample_frame >= frame_count()) document.sample_frame = 0;
-  const bool has_lines = RestoredLinesFit(document);
-  if (!document.annotations.empty() && document.annotations.rbegin()->first >= frame_count()) {
-    Fail("the session's annotations refer to frame " +
-         std::to_string(document.annotations.rbegin()->first) + " but the data has " +
-         std::to_string(frame_count()) + " frames; annotate again");
-    document.annotations.clear();
-    document.annotation_history.Clear();
-  }
-  const bool has_features = has_lines || ProgressOf(document.annotations, frame_count()).points > 0;
+  DropWhatDoesNotFit(document);
   // A restored session that had a calibration gets it again by calibrating the same
   // features with the same options (and seed): the same result, with its full report.
   const bool had_result = document.result.has_value();
-  document_ = std::move(document);
-  machine_.Process(I::kLoadSucceeded);
-  if (has_features) machine_.Process(I::kFeaturesRestored);
-  StartSuggestions();
-  AnnotationsChanged();
-  if (has_features && had_result) RequestCalibrate();
+  context_.document = std::move(document);
+  EnterWorkflow();
+  context_.Process(I::kLoadSucceeded);
+  points_.StartSuggestions();
+  points_.AnnotationsChanged();
+  if (state() == SessionState::kFeaturesReady && had_result) calibration_.RequestCalibrate();
 }
 
-bool CalibrationSessionComponent::RestoredLinesFit(SessionDocument& document) {
-  if (document.lines.empty()) return false;
+void CalibrationSessionComponent::DropWhatDoesNotFit(SessionDocument& document) {
   for (const LineRecord& record : document.lines) {
     if (record.frame >= frame_count()) {
       document.lines.clear();
       document.accepted_by_hand.clear();
-      Fail("the session's lines refer to frame " + std::to_string(record.frame) +
-           " but the data has " + std::to_string(frame_count()) +
-           " frames; detect the lines again");
-      return false;
+      context_.Fail("the session's lines refer to frame " + std::to_string(record.frame) +
+                    " but the data has " + std::to_string(frame_count()) +
+                    " frames; detect the lines again");
+      break;
     }
   }
-  return true;
+  if (!document.annotations.empty() && document.annotations.rbegin()->first >= frame_count()) {
+    context_.Fail("the session's annotations refer to frame " +
+                  std::to_string(document.annotations.rbegin()->first) + " but the data has " +
+                  std::to_string(frame_count()) + " frames; annotate again");
+    document.annotations.clear();
+    document.annotation_history.Clear();
+  }
 }
 
 }  // namespace uscal

@@ -52,7 +52,7 @@ AnnotationProgress ProgressOf(const FrameAnnotations& annotations, int frame_cou
 std::optional<int> NextUnannotatedFrame(const FrameAnnotations& annotations, int frame_count,
                                         int frame);
 
-// The three-wire phantom is scanned one wire at a time (seed 000, Section 3.3), so the wire
+// The three-wire phantom is scanned one wire at a time (Prager 1998, Section 3.3), so the wire
 // a dot lies on is a property of a range of frames: each entry starts a range that runs to
 // the next entry. Other wire phantoms use the same map with one entry per change of wire.
 using WireRanges = std::map<int, std::string>;

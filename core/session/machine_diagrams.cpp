@@ -10,7 +10,11 @@ std::vector<MachineDiagram> SessionMachineDiagrams() {
   InlineJobRunner runner;
   const CalibrationSessionComponent session(&runner);
   const BatchJobComponent job("BatchJob", &runner);
+  const auto& plane = session.plane().machine();
+  const auto& points = session.points().machine();
   return {{"CalibrationSession", session.machine().ToDot(), session.machine().ToScxml()},
+          {"PlaneWorkflow", plane.ToDot(), plane.ToScxml()},
+          {"PointTargetWorkflow", points.ToDot(), points.ToScxml()},
           {"BatchJob", job.machine().ToDot(), job.machine().ToScxml()}};
 }
 

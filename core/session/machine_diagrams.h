@@ -8,13 +8,13 @@
 namespace uscal {
 
 struct MachineDiagram {
-  std::string name;   // file stem: "CalibrationSession", "BatchJob"
+  std::string name;   // file stem: "CalibrationSession", "PlaneWorkflow", ...
   std::string dot;    // Graphviz DOT
   std::string scxml;  // W3C SCXML
 };
 
-// The calibration session's machine and the batch job machine (every job of the session
-// has that machine).
+// The calibration session's machines (its shell's and one per workflow) and the batch job
+// machine (every job of the session has that machine).
 std::vector<MachineDiagram> SessionMachineDiagrams();
 
 }  // namespace uscal

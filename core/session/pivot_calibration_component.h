@@ -2,8 +2,8 @@
 // Pivot calibration of a stylus in the studio (issue 8, "Pointer and pivot"): the poses of a
 // tool turned about a fixed point, from a recorded sequence (its <Tool>ToTracker transforms),
 // a poses CSV, or poses already in memory (live acquisition), calibrated off the owner's
-// thread by CalibratePivot (core/calibration/pivot_calibration.h, seed 002 App. eq. 1-6):
-// the tip in the tool frame, the pivot in the tracker frame, the RMS and seed 002's per-axis
+// thread by CalibratePivot (core/calibration/pivot_calibration.h, Detmer 1994 App. eq. 1-6):
+// the tip in the tool frame, the pivot in the tracker frame, the RMS and Detmer 1994's per-axis
 // statistics. The tip feeds the pointer method (CalibrationSessionComponent).
 #include <Eigen/Core>
 #include <string>

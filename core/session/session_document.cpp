@@ -28,4 +28,21 @@ LineRecords SessionDocument::EffectiveLines() const {
   return effective;
 }
 
+std::optional<PhantomDefinition> SessionWirePhantom(const SessionDocument& document,
+                                                    Phantom phantom) {
+  if (!NeedsDefinition(phantom)) return std::nullopt;
+  if (document.source.kind == DataSourceKind::kSimulated) {
+    return document.source.simulation.phantom_definition;
+  }
+  return DefinitionFor(phantom, document.phantom_definition);
+}
+
+WireSource WireSourceOf(const SessionDocument& document, Phantom phantom, bool simulated_data) {
+  if (!NeedsDefinition(phantom)) return WireSource::kNoWires;
+  if (simulated_data) return WireSource::kSimulation;
+  if (document.phantom_definition) return WireSource::kFile;
+  if (DefaultDefinition(phantom)) return WireSource::kDefault;
+  return WireSource::kMissing;
+}
+
 }  // namespace uscal

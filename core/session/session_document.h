@@ -41,7 +41,7 @@ struct SessionCalibration {
 struct SessionDocument {
   DataSource source;
   // The phantom the frames show; chooses the calibration equations.
-  SimulatedPhantom phantom = SimulatedPhantom::kCambridge;
+  Phantom phantom = Phantom::kCambridge;
   std::optional<RoiShape> roi;  // unset until frames are loaded
   // n, sigma, T, d, p; its roi is made from `roi` whenever the detector runs.
   LineDetectorOptions line_detector;
@@ -49,7 +49,7 @@ struct SessionDocument {
   int sample_frame = 0;
   // The point-target detector behind the suggestions; its shape is set from the phantom.
   PointTargetDetectorOptions point_detector;
-  // One record per frame once lines were detected (formats.md 2.2), empty before.
+  // One record per frame once lines were detected (docs/formats.md 2.2), empty before.
   LineRecords lines;
   // Frames the user accepted or rejected by hand, overriding the detector's verdict.
   std::map<int, bool> accepted_by_hand;
@@ -62,7 +62,7 @@ struct SessionDocument {
   // The pointer method's tip in the Stylus frame (mm), from a pivot calibration: with each
   // frame's StylusToTracker it gives TipInTracker. Carried over to new data.
   std::optional<Eigen::Vector3d> tip_in_stylus;
-  // A wire phantom's definition read from a file (formats.md 2.3) and that file: the
+  // A wire phantom's definition read from a file (docs/formats.md 2.3) and that file: the
   // phantom's geometry for recorded sequences (a simulated scan has its own, and the
   // three-wire phantom a built-in one). Carried over to new sequences.
   std::optional<PhantomDefinition> phantom_definition;
@@ -82,5 +82,16 @@ struct SessionDocument {
   // The lines with the user's verdicts applied: what the calibration uses.
   LineRecords EffectiveLines() const;
 };
+
+// The wires of `phantom` for this document: a simulated scan's own; for a recorded
+// sequence the definition given, else the phantom's default (DefinitionFor); nullopt for a
+// phantom without wires or a recorded wire phantom without a definition.
+std::optional<PhantomDefinition> SessionWirePhantom(const SessionDocument& document,
+                                                    Phantom phantom);
+
+// Where those wires come from (the studio's step 1 says it), with `simulated_data`: the
+// loaded data is a simulated scan.
+enum class WireSource { kNoWires, kSimulation, kFile, kDefault, kMissing };
+WireSource WireSourceOf(const SessionDocument& document, Phantom phantom, bool simulated_data);
 
 }  // namespace uscal

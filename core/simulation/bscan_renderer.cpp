@@ -26,7 +26,7 @@ constexpr double kWireTail[3] = {0.25, 1.2, 0.5};
 constexpr double kBarTail[3] = {0.35, 2.0, 0.7};
 constexpr double kNoTail[3] = {0, 0, 1};
 // Multiple reflection between the probe face and a reflector: seen at twice its depth
-// (seed 000, Fig. 7c).
+// (Prager 1998, Fig. 7c).
 constexpr double kWallReverberation = 0.4;
 constexpr double kBarReverberation = 0.05;
 // Background: water is nearly anechoic; behind a strong reflector it is darker still.

@@ -7,10 +7,10 @@
 // reflector, then the envelope rises over the pulse's rise length and trails away from the
 // probe. It is sampled at the pixel centres, as a scanner samples its envelope-detected
 // signal, so no pre-echo is made before the reflector and a level reflector's leading edge
-// (what the line detector of seed 000's Appendix finds) is its true position. Only finite
+// (what the line detector of Prager 1998's Appendix finds) is its true position. Only finite
 // beam widths move the leading edge toward the probe, as they do in a real scan: the
 // lateral width on a line tilted in the image, the elevational thickness on a wall seen
-// obliquely (seed 000, Fig. 5: the beam's edge nearest the wall echoes first).
+// obliquely (Prager 1998, Fig. 5: the beam's edge nearest the wall echoes first).
 #include <Eigen/Core>
 #include <cstdint>
 #include <optional>
@@ -29,7 +29,7 @@ struct FrameScene {
   std::optional<Wire> stylus_shaft;
 };
 
-// Acoustic settings (defaults for a 7 MHz linear array in water, as in seed 000: wavelength
+// Acoustic settings (defaults for a 7 MHz linear array in water, as in Prager 1998: wavelength
 // 0.21 mm; docs/simulation.md compares them with the pixel size).
 struct EchoModelOptions {
   double beam_thickness_mm = 2.0;    // elevational FWHM of the pulse-echo beam profile

@@ -7,7 +7,7 @@
 namespace uscal {
 
 // Paper protocol, default noise, 640 x 480 at 40 mm, seed 1; 40-120 frames per phantom.
-SimulationOptions DemoOptions(SimulatedPhantom phantom);
-SimulatedScan DemoScan(SimulatedPhantom phantom, const JobControl* control = nullptr);
+SimulationOptions DemoOptions(Phantom phantom);
+SimulatedScan DemoScan(Phantom phantom, const JobControl* control = nullptr);
 
 }  // namespace uscal

@@ -10,7 +10,7 @@ namespace {
 
 // Two cotton wires crossing at the origin, 60 degrees apart seen from above, each 30 degrees
 // from the y axis (the plane's normal at rest, so a plane through the crossing cuts both),
-// slightly out of one plane (Detmer's "nonplanar X-formation", seed 002), 120 mm long.
+// slightly out of one plane (Detmer's "nonplanar X-formation", Detmer 1994), 120 mm long.
 std::vector<Wire> CrossWires() {
   const double half = 60;
   const Eigen::Vector3d a = Eigen::Vector3d(0.5, 0.866, 0.08).normalized() * half;
@@ -32,24 +32,24 @@ void AddIfVisible(const ProbeModel& probe, const Eigen::Vector3d& in_plane,
 PhantomModel MakePhantomModel(const SimulationOptions& options) {
   PhantomModel model;
   switch (options.phantom) {
-    case SimulatedPhantom::kCrossWire:
+    case Phantom::kCrossWire:
       model.wires = CrossWires();
       model.point_target = Eigen::Vector3d::Zero();
       break;
-    case SimulatedPhantom::kThreeWire:
-    case SimulatedPhantom::kWire:
+    case Phantom::kThreeWire:
+    case Phantom::kWire:
       model.wires = options.phantom_definition.wires;
       model.wires_are_features = true;
       break;
-    case SimulatedPhantom::kSingleWall:
+    case Phantom::kSingleWall:
       model.plane_target = true;
       model.physical_wall = true;
       break;
-    case SimulatedPhantom::kCambridge:
+    case Phantom::kCambridge:
       model.plane_target = true;
       break;
-    case SimulatedPhantom::kPointer:
-    case SimulatedPhantom::kPivot:
+    case Phantom::kPointer:
+    case Phantom::kPivot:
       break;  // the stylus moves: its tip and shaft are given per frame
   }
   return model;

@@ -1,8 +1,8 @@
 #pragma once
 // What the simulated phantom is made of, in the Phantom frame (mm), and what each frame
-// shows of it (the ground-truth image features, formats.md 2.4).
+// shows of it (the ground-truth image features, docs/formats.md 2.4).
 //
-// Phantom frames (seed 000, Fig. 3): cross-wire: origin at the crossing point; wire
+// Phantom frames (Prager 1998, Fig. 3): cross-wire: origin at the crossing point; wire
 // phantoms: the definition's own frame (three-wire: axes along the wires); single-wall: the
 // floor is z = 0, z up (into the water); Cambridge: the virtual plane traced by the top of
 // the bar is z = 0, z up; pointer and pivot: a bath-fixed frame, z up, origin at the pivot.

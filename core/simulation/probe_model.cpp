@@ -12,7 +12,7 @@ namespace {
 // the beam, z elevational): up the handle, to the side, off the plane. Seed 000 mounted its
 // receiver ~25 cm away on an extension bar; nearer is the common practice today.
 const Eigen::Vector3d kSensorInFace(10, -90, 15);
-// Orientation of the face frame in the sensor frame (seed 000, eq. 2 angles).
+// Orientation of the face frame in the sensor frame (Prager 1998, eq. 2 angles).
 const FixedAngles kProbeFromFaceAngles{Radians(20), Radians(-35), Radians(110)};
 
 // A microconvex probe: apex half a depth behind the face, fan at most +-35 degrees.

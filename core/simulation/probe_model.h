@@ -41,7 +41,7 @@ class ProbeModel {
 
   // The true calibration: the sensor 90 mm up the handle from the face, 10 mm to the
   // side and 15 mm off the plane, at a skew angle (fixed angles 20, -35, 110 degrees for
-  // the rotation of the face frame) so beta stays far from +-90 degrees (seed 000,
+  // the rotation of the face frame) so beta stays far from +-90 degrees (Prager 1998,
   // "Numerical issues").
   const ProbeFromImage& probe_from_image() const { return probe_from_image_; }
   // Rigid probe_from_plane: point_in_probe = R * plane_point + t (no scales).

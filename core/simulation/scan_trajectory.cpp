@@ -11,7 +11,7 @@
 namespace uscal {
 namespace {
 
-// Cross-wire: about one frame in 25 misses the crossing by 1.5-3 mm (seed 000, Table 3:
+// Cross-wire: about one frame in 25 misses the crossing by 1.5-3 mm (Prager 1998, Table 3:
 // 51 of 53 B-scans used); it shows two dots and has no feature.
 constexpr double kOffCentreProbability = 0.04;
 constexpr double kOffCentreMin_mm = 1.5, kOffCentreMax_mm = 3.0;
@@ -22,7 +22,7 @@ constexpr double kFaceClearance_mm = 2.0;
 constexpr double kPointerFaceHeight_mm = 40.0;
 
 // The phantom (water bath) in the tracker: the transmitter hangs above it, upside down
-// (seed 000, Fig. 2: "placed on a cantilevered support above the examination table").
+// (Prager 1998, Fig. 2: "placed on a cantilevered support above the examination table").
 Eigen::Matrix4d TrackerFromBath() {
   return RigidTransform(RotationFromFixedAngles({Radians(30), Radians(10), Radians(175)}),
                         Eigen::Vector3d(80, -120, 350));
@@ -81,7 +81,7 @@ double SmoothSignal::At(double tau) const {
   return std::tanh(sum / rms_);
 }
 
-MotionRanges MotionRangesFor(SimulatedPhantom phantom, const ProbeModel& probe) {
+MotionRanges MotionRangesFor(Phantom phantom, const ProbeModel& probe) {
   MotionRanges r;
   const auto set_angles = [&r](double inclination, double in_plane, double out_of_plane,
                                double twist) {
@@ -91,37 +91,37 @@ MotionRanges MotionRangesFor(SimulatedPhantom phantom, const ProbeModel& probe) 
     r.max_twist = Radians(twist);
   };
   switch (phantom) {
-    case SimulatedPhantom::kCrossWire:
+    case Phantom::kCrossWire:
       // Twist within +-50 degrees (Table 2: +-87): beyond 60 one of the two wires, 60
       // degrees apart, would lie in the plane and no cross would form.
       set_angles(65, 65, 65, 50);
       break;
-    case SimulatedPhantom::kThreeWire:
-    case SimulatedPhantom::kWire:
+    case Phantom::kThreeWire:
+    case Phantom::kWire:
       // Twist and out-of-plane tilt relative to the wire are kept within 40 degrees so the
       // wire crosses the plane as a dot; across the wires the twist covers +-90 degrees.
       set_angles(50, 50, 40, 40);
       break;
-    case SimulatedPhantom::kSingleWall:
+    case Phantom::kSingleWall:
       set_angles(19, 19, 19, 90);
       // Shallow enough that the reverberation at twice the depth is often in the image.
       r.depth_low = 0.2, r.depth_high = 0.55;
       r.x_mm = 67, r.y_mm = 67;
       break;
-    case SimulatedPhantom::kCambridge:
+    case Phantom::kCambridge:
       set_angles(69, 69, 69, 90);
       r.depth_low = 0.25, r.depth_high = 0.85;
       r.x_mm = 108, r.y_mm = 71;
       break;
-    case SimulatedPhantom::kPointer:
+    case Phantom::kPointer:
       set_angles(40, 40, 40, 90);
       r.x_mm = 30, r.y_mm = 30;
       break;
-    case SimulatedPhantom::kPivot:
+    case Phantom::kPivot:
       set_angles(60, 60, 60, 180);  // the stylus's cone about the vertical and its roll
       break;
   }
-  if (phantom == SimulatedPhantom::kSingleWall || phantom == SimulatedPhantom::kCambridge) {
+  if (phantom == Phantom::kSingleWall || phantom == Phantom::kCambridge) {
     // A line tilted by a in the image drops xc tan(a) across the half-width: keep it below
     // the face at the shallowest depth the protocol allows.
     const double half_width = probe.FaceCentre().x();
@@ -144,26 +144,26 @@ ScanTrajectory::ScanTrajectory(const SimulationOptions& options, const ProbeMode
       ranges_(MotionRangesFor(options.phantom, probe)),
       groups_(phantom.wires_are_features ? static_cast<int>(phantom.wires.size()) : 1) {
   switch (phantom_) {
-    case SimulatedPhantom::kCrossWire:
+    case Phantom::kCrossWire:
       minimal_sequence_.assign(std::begin(kPointChannels), std::end(kPointChannels));
       break;
-    case SimulatedPhantom::kPointer:
+    case Phantom::kPointer:
       minimal_sequence_ = {kX, kY};
       minimal_sequence_.insert(minimal_sequence_.end(), std::begin(kPointChannels),
                                std::end(kPointChannels));
       break;
-    case SimulatedPhantom::kThreeWire:
-    case SimulatedPhantom::kWire:
+    case Phantom::kThreeWire:
+    case Phantom::kWire:
       minimal_sequence_ = {kAlong};
       minimal_sequence_.insert(minimal_sequence_.end(), std::begin(kPointChannels),
                                std::end(kPointChannels));
       break;
-    case SimulatedPhantom::kSingleWall:
-    case SimulatedPhantom::kCambridge:
+    case Phantom::kSingleWall:
+    case Phantom::kCambridge:
       // Seed 000, Fig. 4 and 6: all six degrees of freedom, one after the other.
       minimal_sequence_ = {kX, kY, kDepth, kInPlaneTilt, kOutOfPlaneTilt, kTwist};
       break;
-    case SimulatedPhantom::kPivot:
+    case Phantom::kPivot:
       minimal_sequence_ = {kOutOfPlaneTilt, kInPlaneTilt, kTwist};
       break;
   }
@@ -267,14 +267,14 @@ Eigen::Matrix4d ScanTrajectory::PhantomFromPlane(int frame, double t) const {
   const Eigen::Vector3d horizontal(ranges.x_mm * Value(group, kX, t),
                                    ranges.y_mm * Value(group, kY, t), 0);
   switch (phantom_) {
-    case SimulatedPhantom::kCrossWire: {
+    case Phantom::kCrossWire: {
       // The crossing at the target's image position (off the plane in off-centre frames).
       const Eigen::Vector3d in_plane(target_in_image.x(), target_in_image.y(),
                                      elevation_offset_mm_[frame]);
       return RigidTransform(rotation, *phantom_model_.point_target - rotation * in_plane);
     }
-    case SimulatedPhantom::kThreeWire:
-    case SimulatedPhantom::kWire: {
+    case Phantom::kThreeWire:
+    case Phantom::kWire: {
       const Wire& wire = phantom_model_.wires[group];
       const double along = 0.5 * (ranges.along_low + ranges.along_high) +
                            0.5 * (ranges.along_high - ranges.along_low) * Value(group, kAlong, t);
@@ -282,8 +282,8 @@ Eigen::Matrix4d ScanTrajectory::PhantomFromPlane(int frame, double t) const {
       return RigidTransform(rotation,
                    on_wire - rotation * Eigen::Vector3d(target_in_image.x(), target_in_image.y(), 0));
     }
-    case SimulatedPhantom::kSingleWall:
-    case SimulatedPhantom::kCambridge: {
+    case Phantom::kSingleWall:
+    case Phantom::kCambridge: {
       // The centre beam meets z = 0 at target depth; deeper when the line is tilted so it
       // stays below the face at both sides of the image.
       const double tilt = std::abs(std::atan2(rotation.col(0).z(), -rotation.col(1).z()));
@@ -293,8 +293,8 @@ Eigen::Matrix4d ScanTrajectory::PhantomFromPlane(int frame, double t) const {
       const Eigen::Vector3d face_point = horizontal - depth * beam;
       return RigidTransform(rotation, face_point - rotation * face);
     }
-    case SimulatedPhantom::kPointer:
-    case SimulatedPhantom::kPivot:
+    case Phantom::kPointer:
+    case Phantom::kPivot:
       break;
   }
   const Eigen::Vector3d face_point = horizontal + Eigen::Vector3d(0, 0, kPointerFaceHeight_mm);
@@ -304,7 +304,7 @@ Eigen::Matrix4d ScanTrajectory::PhantomFromPlane(int frame, double t) const {
 Eigen::Matrix4d ScanTrajectory::PhantomFromStylus(int frame, double t) const {
   const int group = GroupOf(frame);
   const MotionRanges& ranges = ranges_;
-  if (phantom_ == SimulatedPhantom::kPivot) {
+  if (phantom_ == Phantom::kPivot) {
     // Seed 002, Fig. 5: the sensor rotated about a fixed point (the origin), the shaft in a
     // cone about the vertical, rolled about itself.
     Eigen::Vector2d lean(Value(group, kOutOfPlaneTilt, t), Value(group, kInPlaneTilt, t));

@@ -3,7 +3,7 @@
 // the stylus's, for the pointer and pivot) as smooth functions of time, so that a tracker
 // reading taken `latency` earlier than the image is a reading of the same motion.
 //
-// Protocols (seed 000, Table 2, Fig. 4, 6, 8): `paper` moves every degree of freedom at once
+// Protocols (Prager 1998, Table 2, Fig. 4, 6, 8): `paper` moves every degree of freedom at once
 // within the ranges of Table 2 for the phantom (inclination of the beam to the vertical,
 // twist about the beam's centre line, translations); `minimal` exercises one degree of
 // freedom at a time, back and forth, as in Fig. 4 and 6; `translation-only` keeps the
@@ -36,7 +36,7 @@ class SmoothSignal {
   double rms_ = 1;
 };
 
-// Ranges of motion per phantom (seed 000, Table 2; angles in radians).
+// Ranges of motion per phantom (Prager 1998, Table 2; angles in radians).
 struct MotionRanges {
   double max_inclination = 0;   // beam to the vertical (the cone of insonation directions)
   double max_in_plane = 0;      // rotation about the elevational axis
@@ -48,7 +48,7 @@ struct MotionRanges {
   double along_low = 0.08, along_high = 0.92;  // wire phantoms: position along the wire
 };
 
-MotionRanges MotionRangesFor(SimulatedPhantom phantom, const ProbeModel& probe);
+MotionRanges MotionRangesFor(Phantom phantom, const ProbeModel& probe);
 
 class ScanTrajectory {
  public:
@@ -80,7 +80,7 @@ class ScanTrajectory {
   double DepthFraction(int group, double t) const;
   Eigen::Vector2d TargetInImage(int group, double t) const;
 
-  SimulatedPhantom phantom_;
+  Phantom phantom_;
   ScanProtocol protocol_;
   int frame_count_;
   double frame_rate_hz_;

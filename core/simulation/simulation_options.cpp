@@ -7,15 +7,6 @@
 namespace uscal {
 namespace {
 
-constexpr std::array<std::pair<SimulatedPhantom, const char*>, 7> kPhantomNames = {{
-    {SimulatedPhantom::kCrossWire, "cross-wire"},
-    {SimulatedPhantom::kThreeWire, "three-wire"},
-    {SimulatedPhantom::kWire, "wire"},
-    {SimulatedPhantom::kSingleWall, "single-wall"},
-    {SimulatedPhantom::kCambridge, "cambridge"},
-    {SimulatedPhantom::kPointer, "pointer"},
-    {SimulatedPhantom::kPivot, "pivot"},
-}};
 constexpr std::array<std::pair<ScanProtocol, const char*>, 4> kProtocolNames = {{
     {ScanProtocol::kPaper, "paper"},
     {ScanProtocol::kMinimal, "minimal"},
@@ -69,31 +60,26 @@ constexpr int kMaxFrames = 1000000;
 
 }  // namespace
 
-const char* PhantomName(SimulatedPhantom phantom) { return NameOf(kPhantomNames, phantom); }
 const char* ProtocolName(ScanProtocol protocol) { return NameOf(kProtocolNames, protocol); }
 const char* ProbeGeometryName(ProbeGeometry probe) { return NameOf(kProbeNames, probe); }
 
-std::optional<SimulatedPhantom> ParseSimulatedPhantom(const std::string& text) {
-  return Parse(kPhantomNames, text);
-}
 std::optional<ScanProtocol> ParseScanProtocol(const std::string& text) {
   return Parse(kProtocolNames, text);
 }
 std::optional<ProbeGeometry> ParseProbeGeometry(const std::string& text) {
   return Parse(kProbeNames, text);
 }
-std::string AllPhantomNames() { return JoinNames(kPhantomNames); }
 std::string AllProtocolNames() { return JoinNames(kProtocolNames); }
 
-int DefaultFrameCount(SimulatedPhantom phantom) {
+int DefaultFrameCount(Phantom phantom) {
   switch (phantom) {
-    case SimulatedPhantom::kCrossWire: return 53;
-    case SimulatedPhantom::kThreeWire: return 193;
-    case SimulatedPhantom::kWire: return 193;
-    case SimulatedPhantom::kSingleWall: return 578;
-    case SimulatedPhantom::kCambridge: return 530;
-    case SimulatedPhantom::kPointer: return 60;
-    case SimulatedPhantom::kPivot: return 40;
+    case Phantom::kCrossWire: return 53;
+    case Phantom::kThreeWire: return 193;
+    case Phantom::kWire: return 193;
+    case Phantom::kSingleWall: return 578;
+    case Phantom::kCambridge: return 530;
+    case Phantom::kPointer: return 60;
+    case Phantom::kPivot: return 40;
   }
   return 0;
 }
@@ -112,16 +98,16 @@ bool SimulationOptions::IsValid(std::string* why) const {
     return Fail(why, "width and height must be 32 to 8192 pixels");
   }
   if (!InRange(depth_mm, 10, 300)) return Fail(why, "depth must be 10 to 300 mm");
-  if (render_images && phantom != SimulatedPhantom::kPivot &&
+  if (render_images && phantom != Phantom::kPivot &&
       static_cast<double>(width) * height * FrameCount() > kMaxImageBytes) {
     return Fail(why, "width x height x frames exceeds 4 GB of images; use fewer frames");
   }
   if (moving_phantom &&
-      (phantom == SimulatedPhantom::kPointer || phantom == SimulatedPhantom::kPivot)) {
+      (phantom == Phantom::kPointer || phantom == Phantom::kPivot)) {
     return Fail(why, std::string("--moving-phantom does not apply to --phantom ") +
                          PhantomName(phantom));
   }
-  if (phantom == SimulatedPhantom::kWire || phantom == SimulatedPhantom::kThreeWire) {
+  if (phantom == Phantom::kWire || phantom == Phantom::kThreeWire) {
     if (phantom_definition.wires.empty()) return Fail(why, "the phantom definition has no wires");
     for (const Wire& wire : phantom_definition.wires) {
       if (!wire.from.allFinite() || !wire.to.allFinite() || (wire.to - wire.from).norm() < 1) {

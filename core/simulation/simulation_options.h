@@ -1,39 +1,34 @@
 #pragma once
 // Settings of one simulated tracked freehand examination (docs/simulation.md): which phantom,
-// which scanning protocol (seed 000, Table 2 and Fig. 4, 6, 8), tracker noise, latency,
+// which scanning protocol (Prager 1998, Table 2 and Fig. 4, 6, 8), tracker noise, latency,
 // dropouts, the image and the probe. The CLI (`uscal simulate`) and the GUI fill this struct.
 #include <cstdint>
 #include <optional>
 #include <string>
 
-#include "core/data/phantom_definition.h"
+#include "core/data/phantom.h"
 
 namespace uscal {
 
-enum class SimulatedPhantom { kCrossWire, kThreeWire, kWire, kSingleWall, kCambridge, kPointer, kPivot };
 enum class ScanProtocol { kPaper, kMinimal, kTranslationOnly, kNoTilt };
 enum class ProbeGeometry { kLinear, kCurvilinear };
 
-// CLI names (cli.md): "cross-wire", "three-wire", "wire", "single-wall", "cambridge",
-// "pointer", "pivot"; "paper", "minimal", "translation-only", "no-tilt"; "linear",
-// "curvilinear". Parse* return nullopt for any other text.
-const char* PhantomName(SimulatedPhantom phantom);
+// CLI names (cli.md): "paper", "minimal", "translation-only", "no-tilt"; "linear",
+// "curvilinear". Parse* return nullopt for any other text. The phantom's are core/data's.
 const char* ProtocolName(ScanProtocol protocol);
 const char* ProbeGeometryName(ProbeGeometry probe);
-std::optional<SimulatedPhantom> ParseSimulatedPhantom(const std::string& text);
 std::optional<ScanProtocol> ParseScanProtocol(const std::string& text);
 std::optional<ProbeGeometry> ParseProbeGeometry(const std::string& text);
-// "cross-wire|three-wire|..." for help texts and error messages.
-std::string AllPhantomNames();
+// "paper|minimal|..." for help texts and error messages.
 std::string AllProtocolNames();
 
 // Seed 000, Table 2: ~53 (cross-wire), ~193 (three-wire), ~578 (single-wall), ~530
 // (Cambridge) B-scans; a wire phantom from a definition as the three-wire one; 60 for the
-// pointer; 40 poses for the pivot (seed 002 used 33 to 41).
-int DefaultFrameCount(SimulatedPhantom phantom);
+// pointer; 40 poses for the pivot (Detmer 1994 used 33 to 41).
+int DefaultFrameCount(Phantom phantom);
 
 struct SimulationOptions {
-  SimulatedPhantom phantom = SimulatedPhantom::kCambridge;
+  Phantom phantom = Phantom::kCambridge;
   int frames = 0;  // 0: DefaultFrameCount(phantom)
   uint64_t seed = 1;
   ScanProtocol protocol = ScanProtocol::kPaper;
@@ -41,7 +36,7 @@ struct SimulationOptions {
   // Position: RMS length of the 3-D error vector of the sensor's origin (each axis gets
   // noise_position_mm / sqrt(3)). Rotation: RMS angle of the error rotation, about a random
   // axis through the sensor's origin. Defaults: the Polhemus FASTRAK specification used in
-  // seed 000 (0.03 in = 0.76 mm RMS, rounded to 0.8; 0.15 degrees RMS).
+  // Prager 1998 (0.03 in = 0.76 mm RMS, rounded to 0.8; 0.15 degrees RMS).
   double noise_position_mm = 0.8;
   double noise_rotation_deg = 0.15;
   // Fraction of frames whose probe pose carries a gross error (10-30 mm and 2-8 degrees).
@@ -51,11 +46,11 @@ struct SimulationOptions {
   double latency_s = 0;
   // Fraction of frames whose ProbeToTracker (StylusToTracker for the pivot) is INVALID.
   double dropout_fraction = 0;
-  double frame_rate_hz = 10;  // seed 000 recorded below its 25 frames/s for larger motions
-  // Wires of kWire and kThreeWire (formats.md 2.3).
+  double frame_rate_hz = 10;  // Prager 1998 recorded below its 25 frames/s for larger motions
+  // Wires of kWire and kThreeWire (docs/formats.md 2.3).
   PhantomDefinition phantom_definition = BuiltInThreeWirePhantom();
   int width = 640, height = 480;  // pixels; sx = sy = depth_mm / height
-  double depth_mm = 40;           // seed 000: a depth setting of 40 mm throughout
+  double depth_mm = 40;           // Prager 1998: a depth setting of 40 mm throughout
   ProbeGeometry probe = ProbeGeometry::kLinear;
   bool moving_phantom = false;  // the phantom carries a sensor: PhantomToTracker per frame
   bool render_images = true;    // false: poses and truth only (fast; for calibration tests)

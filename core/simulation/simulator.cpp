@@ -69,8 +69,8 @@ SimulatedScan Simulate(const SimulationOptions& options, const JobControl* contr
   const PhantomModel phantom = MakePhantomModel(options);
   const ScanTrajectory trajectory(options, probe, phantom);
   const int n = trajectory.frame_count();
-  const bool pivot = options.phantom == SimulatedPhantom::kPivot;
-  const bool pointer = options.phantom == SimulatedPhantom::kPointer;
+  const bool pivot = options.phantom == Phantom::kPivot;
+  const bool pointer = options.phantom == Phantom::kPointer;
   const bool images = options.render_images && !pivot;
   const Eigen::Matrix4d plane_from_probe = RigidInverse(probe.ProbeFromPlane());
 

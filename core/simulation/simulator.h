@@ -16,7 +16,7 @@
 namespace uscal {
 
 struct SimulationTruth {
-  SimulatedPhantom phantom = SimulatedPhantom::kCambridge;
+  Phantom phantom = Phantom::kCambridge;
   uint64_t seed = 1;
   ProbeFromImage probe_from_image;       // the true calibration (sx, sy inside)
   Eigen::Matrix4d tracker_from_phantom = Eigen::Matrix4d::Identity();  // first frame's

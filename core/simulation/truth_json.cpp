@@ -122,10 +122,10 @@ std::string SimulationTruthJson(const SimulationTruth& truth) {
   root["features"] = features;
   root["outlier_frames"] = truth.outlier_frames;
   root["dropout_frames"] = truth.dropout_frames;
-  if (truth.phantom == SimulatedPhantom::kPointer || truth.phantom == SimulatedPhantom::kPivot) {
+  if (truth.phantom == Phantom::kPointer || truth.phantom == Phantom::kPivot) {
     root["tip_in_stylus"] = VectorJson(truth.tip_in_stylus);
   }
-  if (truth.phantom == SimulatedPhantom::kPivot) {
+  if (truth.phantom == Phantom::kPivot) {
     root["pivot_in_tracker"] = VectorJson(truth.pivot_in_tracker);
   }
   root["true_tracker_from_probe"] = MatricesJson(truth.true_tracker_from_probe);
@@ -152,7 +152,7 @@ SimulationTruth ReadSimulationTruth(const std::string& path) {
   if (!root.is_object()) in.Fail("(root)", "expected a JSON object");
   SimulationTruth truth;
   const json& phantom = in.Required(root, "phantom");
-  const auto parsed = phantom.is_string() ? ParseSimulatedPhantom(phantom.get<std::string>())
+  const auto parsed = phantom.is_string() ? ParsePhantom(phantom.get<std::string>())
                                           : std::nullopt;
   if (!parsed) in.Fail("phantom", "expected one of " + AllPhantomNames());
   truth.phantom = *parsed;

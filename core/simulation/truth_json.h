@@ -1,5 +1,5 @@
 #pragma once
-// The simulation's ground truth as JSON (formats.md 2.4): `uscal simulate --out S.igs.mha`
+// The simulation's ground truth as JSON (docs/formats.md 2.4): `uscal simulate --out S.igs.mha`
 // writes it beside the sequence as S.truth.json, so segmentation and calibration can be
 // scored by scripts outside uscal.
 //

@@ -11,6 +11,7 @@
 #include <deque>
 #include <functional>
 #include <map>
+#include <set>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -57,6 +58,7 @@ class StateMachine {
       StateName(t.from);
       StateName(t.to);
       InputName(t.input);
+      declared_.insert(static_cast<int>(t.input));
       if (!index_.emplace(Key(t.from, t.input), &t - table_.data()).second) {
         throw std::logic_error(name_ + ": two transitions for (" + StateName(t.from) + ", " +
                                InputName(t.input) + ")");
@@ -90,6 +92,9 @@ class StateMachine {
 
   // True when `input` would be accepted now (for enabling buttons from the state).
   bool Accepts(Input input) const { return index_.count(Key(state_, input)) > 0; }
+  // True when some state of the table accepts `input` (machines that share inputs: a
+  // machine that does not declare an input has no say on it).
+  bool Declares(Input input) const { return declared_.count(static_cast<int>(input)) > 0; }
 
   State state() const { return state_; }
   const std::string& name() const { return name_; }
@@ -169,6 +174,7 @@ class StateMachine {
   std::vector<std::pair<Input, std::string>> inputs_;
   std::vector<Transition> table_;
   std::map<KeyType, size_t> index_;
+  std::set<int> declared_;
   std::vector<LogEntry> history_;
   std::deque<Input> queue_;
   bool processing_ = false;

@@ -16,7 +16,7 @@ namespace {
 
 SimulationOptions SmallScan(double latency_s) {
   SimulationOptions options;
-  options.phantom = SimulatedPhantom::kCambridge;
+  options.phantom = Phantom::kCambridge;
   options.frames = 16;
   options.width = 160;
   options.height = 120;

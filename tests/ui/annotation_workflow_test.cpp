@@ -32,7 +32,7 @@ void LoadCrossWire(MainWindow& window) {
   QTest::mouseClick(Find<QPushButton>(window, "simulateButton"), Qt::LeftButton);
   ASSERT_TRUE(WaitForState(window, SessionState::kFramesLoaded));
   const CalibrationSessionComponent& session = window.controller()->session();
-  ASSERT_TRUE(QTest::qWaitFor([&] { return session.suggested_frame_count() == session.frame_count(); }, 60000));
+  ASSERT_TRUE(QTest::qWaitFor([&] { return session.points().suggested_frame_count() == session.frame_count(); }, 60000));
 }
 
 TEST(AnnotationWorkflowTest, ClicksUndoSkipSuggestionsCalibrateAndMatchTheCli) {
@@ -61,11 +61,11 @@ TEST(AnnotationWorkflowTest, ClicksUndoSkipSuggestionsCalibrateAndMatchTheCli) {
       ++skipped;
       continue;
     }
-    if (frame % 5 == 2 && session.Suggestion(frame)) {
+    if (frame % 5 == 2 && session.points().Suggestion(frame)) {
       QTest::keyClick(view, Qt::Key_Return);  // accept the suggestion and go on
       const AnnotatedPoint& point = session.document().annotations.at(frame).points.at(0);
       EXPECT_TRUE(point.from_suggestion);
-      EXPECT_EQ(point.u, session.Suggestion(frame)->u);
+      EXPECT_EQ(point.u, session.points().Suggestion(frame)->u);
       EXPECT_EQ(workspace->current_frame(), std::min(frame + 1, session.frame_count() - 1));
       ++accepted;
       continue;
@@ -93,17 +93,17 @@ TEST(AnnotationWorkflowTest, ClicksUndoSkipSuggestionsCalibrateAndMatchTheCli) {
   EXPECT_GE(clicks, 20);
   EXPECT_GE(accepted, 3);
   EXPECT_GE(skipped, 3);
-  EXPECT_EQ(session.Progress().annotated, clicks + accepted);
-  EXPECT_EQ(session.Progress().skipped, skipped);
-  EXPECT_EQ(Find<QLabel>(window, "annotationProgress")->text().toStdString(), session.Progress().Text());
+  EXPECT_EQ(session.points().Progress().annotated, clicks + accepted);
+  EXPECT_EQ(session.points().Progress().skipped, skipped);
+  EXPECT_EQ(Find<QLabel>(window, "annotationProgress")->text().toStdString(), session.points().Progress().Text());
 
   // The running calibration (in the background) lists every point's residual.
   ASSERT_TRUE(QTest::qWaitFor([&] {
-    return !session.running_calibration_busy() && session.running_calibration().report.has_value() &&
-           static_cast<int>(session.running_calibration().residuals.size()) == session.Progress().points;
-  }, 60000)) << session.running_calibration().status;
+    return !session.points().running_calibration_busy() && session.points().running_calibration().report.has_value() &&
+           static_cast<int>(session.points().running_calibration().residuals.size()) == session.points().Progress().points;
+  }, 60000)) << session.points().running_calibration().status;
   ResidualListWidget* residuals = window.residual_list();
-  EXPECT_EQ(residuals->table()->rowCount(), session.Progress().points);
+  EXPECT_EQ(residuals->table()->rowCount(), session.points().Progress().points);
   // "Worst" goes to the frame with the largest residual.
   window.ShowTab("Residuals");
   QTest::mouseClick(Find<QPushButton>(window, "worstResidualButton"), Qt::LeftButton);
@@ -121,8 +121,8 @@ TEST(AnnotationWorkflowTest, ClicksUndoSkipSuggestionsCalibrateAndMatchTheCli) {
   const QString cli_xml = QString::fromStdString(dir + "/cli_probe_from_image.xml");
   RunUscal({"calibrate", "--phantom", "cross-wire", "--points", csv, "--out", cli_xml});
   const PrecomputedTransform cli = ReadPrecomputedTransformXml(cli_xml.toStdString());
-  EXPECT_MATRIX_NEAR(session.report()->probe_from_image.Affine(), cli.affine, 1e-9);
-  EXPECT_NEAR(session.report()->rms_mm, cli.estimation_error, 1e-9);
+  EXPECT_MATRIX_NEAR(session.calibration().report()->probe_from_image.Affine(), cli.affine, 1e-9);
+  EXPECT_NEAR(session.calibration().report()->rms_mm, cli.estimation_error, 1e-9);
   // Every click is in the autosaved session.
   EXPECT_EQ(ReadSessionFile(dir + "/session.json").annotations, session.document().annotations);
 }

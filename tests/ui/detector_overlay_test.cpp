@@ -89,7 +89,7 @@ TEST_F(DetectorOverlayTest, AnotherRandomFrameShowsThatFramesDetection) {
   EXPECT_EQ(window_.frame_browser()->current_frame(), frame);
   if (frame == before) GTEST_SKIP() << "the seeded choice picked the same frame";
   std::string why;
-  const auto expected = window_.controller()->session().PreviewDetection(frame, &why);
+  const auto expected = window_.controller()->session().plane().PreviewDetection(frame, &why);
   ASSERT_TRUE(expected.has_value()) << why;
   ASSERT_TRUE(window_.image_view()->detection().has_value());
   EXPECT_DOUBLE_EQ(window_.image_view()->detection()->end1.y(), expected->end1.y());

@@ -28,7 +28,7 @@ TEST(InvalidRequestTest, CalibrateBeforeDetectionIsDisabledRefusedAndShown) {
   EXPECT_FALSE(calibrate->isEnabled());
   EXPECT_FALSE(Find<QPushButton>(window, "exportButton")->isEnabled());
 
-  EXPECT_FALSE(window.controller()->session().RequestCalibrate());
+  EXPECT_FALSE(window.controller()->session().calibration().RequestCalibrate());
   EXPECT_EQ(window.controller()->session().state(), SessionState::kFramesLoaded);
   EXPECT_EQ(window.banner_text(),
             "Calibrating is not possible now: detect the lines first (Detect all).");

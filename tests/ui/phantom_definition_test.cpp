@@ -23,7 +23,7 @@ using testing::WaitForState;
 
 TEST(PhantomDefinitionTest, ARecordedWirePhantomTakesItsDefinitionInStepOne) {
   const std::string dir = ::uscal::testing::TempDir("gui_phantom_definition");
-  const SimulationOptions options = DemoOptions(SimulatedPhantom::kWire);
+  const SimulationOptions options = DemoOptions(Phantom::kWire);
   const std::string sequence = dir + "/wire.igs.mha", definition = dir + "/wire.json";
   WriteSequenceMetafile(Simulate(options).sequence, sequence);
   WritePhantomDefinition(options.phantom_definition, definition);
@@ -38,7 +38,7 @@ TEST(PhantomDefinitionTest, ARecordedWirePhantomTakesItsDefinitionInStepOne) {
   EXPECT_FALSE(button->isEnabled()) << "a plane phantom (the default) has no wires";
   EXPECT_EQ(label->text(), "only for wire phantoms");
 
-  phantom->setCurrentIndex(phantom->findData(static_cast<int>(SimulatedPhantom::kWire)));
+  phantom->setCurrentIndex(phantom->findData(static_cast<int>(Phantom::kWire)));
   EXPECT_TRUE(button->isEnabled()) << "before the data, as the stylus tip";
   EXPECT_TRUE(label->text().startsWith("none yet")) << label->text().toStdString();
   window.data_source()->OpenSequence(QString::fromStdString(sequence));

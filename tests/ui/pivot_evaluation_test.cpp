@@ -10,7 +10,7 @@
 #include <QTableWidget>
 #include <filesystem>
 
-#include "core/evaluation/studio_demo_files.h"
+#include "app/demo/studio_demo_files.h"
 #include "core/io/tool_poses.h"
 #include "core/simulation/demo_scans.h"
 #include "core/util/atomic_file.h"
@@ -181,11 +181,11 @@ TEST_F(PivotEvaluationTest, AMalformedCalibrationIsOneLineAndNoCrash) {
 
 TEST_F(PivotEvaluationTest, TheSessionsCalibrationIsOneOfTheEvaluated) {
   CalibrationSessionComponent& session = window_.controller()->session();
-  session.RequestLoadSimulated(DemoOptions(SimulatedPhantom::kCambridge));
+  session.RequestLoadSimulated(DemoOptions(Phantom::kCambridge));
   ASSERT_TRUE(WaitForState(window_, SessionState::kFramesLoaded));
-  session.RequestDetectLines();
+  session.plane().RequestDetectLines();
   ASSERT_TRUE(WaitForState(window_, SessionState::kFeaturesReady));
-  session.RequestCalibrate();
+  session.calibration().RequestCalibrate();
   ASSERT_TRUE(WaitForState(window_, SessionState::kCalibrated)) << session.last_error();
   const EvaluationDemoFiles files = WriteEvaluationDemoFiles(dir_, 5, 2);
   EvaluationPanel* panel = window_.evaluation_panel();

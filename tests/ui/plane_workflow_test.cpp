@@ -47,7 +47,7 @@ TEST(PlaneWorkflowTest, DemoToExportedXmlMatchesTheCommandLine) {
   QTest::mouseClick(Find<QPushButton>(window, "calibrateButton"), Qt::LeftButton);
   ASSERT_TRUE(WaitForState(window, SessionState::kCalibrated))
       << window.controller()->session().last_error();
-  EXPECT_FALSE(window.controller()->session().Scene().scan_planes.empty());
+  EXPECT_FALSE(window.controller()->session().calibration().Scene().scan_planes.empty());
   // 5. Export (the file dialog is the only part skipped).
   ASSERT_TRUE(window.export_panel()->ExportTo(gui_xml));
   EXPECT_EQ(window.controller()->session().state(), SessionState::kExported);
@@ -72,7 +72,7 @@ TEST(PlaneWorkflowTest, DemoToExportedXmlMatchesTheCommandLine) {
   const PrecomputedTransform cli = ReadPrecomputedTransformXml(cli_xml.toStdString());
   EXPECT_MATRIX_NEAR(gui.affine, cli.affine, 1e-9);
   EXPECT_NEAR(gui.estimation_error, cli.estimation_error, 1e-9);
-  EXPECT_MATRIX_NEAR(gui.affine, session.report()->probe_from_image.Affine(), 1e-9);
+  EXPECT_MATRIX_NEAR(gui.affine, session.calibration().report()->probe_from_image.Affine(), 1e-9);
   // `uscal info` reads the GUI's file back with the CLI's matrix.
   EXPECT_EQ(MatrixLines(RunUscal({"info", gui_xml})), MatrixLines(RunUscal({"info", cli_xml})));
 }

@@ -22,10 +22,10 @@ using testing::WaitForState;
 int SuggestedFrames(MainWindow& window) {
   const CalibrationSessionComponent& session = window.controller()->session();
   EXPECT_TRUE(QTest::qWaitFor(
-      [&] { return session.suggested_frame_count() == session.frame_count(); }, 60000));
+      [&] { return session.points().suggested_frame_count() == session.frame_count(); }, 60000));
   int with = 0;
   for (int frame = 0; frame < session.frame_count(); ++frame) {
-    with += session.Suggestion(frame) ? 1 : 0;
+    with += session.points().Suggestion(frame) ? 1 : 0;
   }
   return with;
 }
@@ -37,7 +37,7 @@ TEST(SuggestionOptionsTest, TheBoxesTuneTheSuggestionsAndTheSessionKeepsThem) {
   window.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
   auto* phantom = Find<QComboBox>(window, "phantomChoice");
-  phantom->setCurrentIndex(phantom->findData(static_cast<int>(SimulatedPhantom::kCrossWire)));
+  phantom->setCurrentIndex(phantom->findData(static_cast<int>(Phantom::kCrossWire)));
   window.data_source()->LoadSimulated();
   ASSERT_TRUE(WaitForState(window, SessionState::kFramesLoaded));
   const int by_default = SuggestedFrames(window);

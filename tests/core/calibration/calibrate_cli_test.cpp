@@ -20,7 +20,7 @@
 namespace uscal {
 namespace {
 
-SimulatedScan Scan(SimulatedPhantom phantom, ScanProtocol protocol = ScanProtocol::kPaper) {
+SimulatedScan Scan(Phantom phantom, ScanProtocol protocol = ScanProtocol::kPaper) {
   testing::SimulationSettings settings;
   settings.phantom = phantom;
   settings.seed = 5;
@@ -41,7 +41,7 @@ void ExpectXmlMatchesTruth(const std::string& dir, const SimulatedScan& scan) {
 
 TEST(CalibrateCliTest, CrossWireFromPointsMatchesTheTruth) {
   const std::string dir = testing::TempDir("CalibrateCliCrossWire");
-  const SimulatedScan scan = Scan(SimulatedPhantom::kCrossWire);
+  const SimulatedScan scan = Scan(Phantom::kCrossWire);
   WritePointsCsv(testing::PointsFromScan(scan, testing::kClickNoisePixels, 7), dir + "/points.csv");
   const testing::CliRun run = testing::RunUscal(dir, "calibrate --phantom cross-wire --points " + dir + "/points.csv --width 640 --height 480"
                                       " --out " + dir + "/cal.xml --report " + dir + "/report.json --html " + dir +
@@ -61,7 +61,7 @@ TEST(CalibrateCliTest, CrossWireFromPointsMatchesTheTruth) {
 
 TEST(CalibrateCliTest, AnUnwritableHtmlPathWritesNothing) {
   const std::string dir = testing::TempDir("CalibrateCliUnwritableHtml");
-  const SimulatedScan scan = Scan(SimulatedPhantom::kCrossWire);
+  const SimulatedScan scan = Scan(Phantom::kCrossWire);
   WritePointsCsv(testing::PointsFromScan(scan, testing::kClickNoisePixels, 7), dir + "/points.csv");
   const testing::CliRun run = testing::RunUscal(dir, "calibrate --phantom cross-wire --points " + dir + "/points.csv --width 640 --height 480"
                                       " --out " + dir + "/cal.xml --html /nonexistent-folder/report.html");
@@ -72,7 +72,7 @@ TEST(CalibrateCliTest, AnUnwritableHtmlPathWritesNothing) {
 
 TEST(CalibrateCliTest, CambridgeFromSequenceAndLinesMatchesTheTruth) {
   const std::string dir = testing::TempDir("CalibrateCliCambridge");
-  const SimulatedScan scan = Scan(SimulatedPhantom::kCambridge);
+  const SimulatedScan scan = Scan(Phantom::kCambridge);
   LineRecords lines;
   for (const PlaneObservation& o : PlaneObservationsFromPoints(testing::PointsFromScan(scan, 0.5, 7), "sim")) {
     LineRecord line;
@@ -92,7 +92,7 @@ TEST(CalibrateCliTest, CambridgeFromSequenceAndLinesMatchesTheTruth) {
 
 TEST(CalibrateCliTest, TranslationOnlyExitsWithThreeAndSaysWhatToDo) {
   const std::string dir = testing::TempDir("CalibrateCliDegenerate");
-  const SimulatedScan scan = Scan(SimulatedPhantom::kCrossWire, ScanProtocol::kTranslationOnly);
+  const SimulatedScan scan = Scan(Phantom::kCrossWire, ScanProtocol::kTranslationOnly);
   WritePointsCsv(testing::PointsFromScan(scan, testing::kClickNoisePixels, 7), dir + "/points.csv");
   const testing::CliRun run = testing::RunUscal(dir, "calibrate --phantom cross-wire --points " + dir + "/points.csv --out " + dir + "/cal.xml");
   EXPECT_EQ(run.exit_code, 3) << run.err;
@@ -114,7 +114,7 @@ TEST(CalibrateCliTest, BadInputExitsWithTwo) {
 
 TEST(PivotCliTest, PosesCsvGivesTheTip) {
   const std::string dir = testing::TempDir("PivotCli");
-  const SimulatedScan scan = Scan(SimulatedPhantom::kPivot);
+  const SimulatedScan scan = Scan(Phantom::kPivot);
   std::string csv = "# tracker_from_tool\n";
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 4; ++c) csv += std::string(r + c > 0 ? "," : "") + "ToolToTracker_" + std::to_string(r) + std::to_string(c);

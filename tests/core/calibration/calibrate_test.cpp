@@ -70,7 +70,7 @@ INSTANTIATE_TEST_SUITE_P(EveryMethod, MethodTest, ::testing::ValuesIn(AllMethodC
 
 TEST(CalibrateTest, CambridgeConditionNumbersFallAsInTable7) {
   const CalibrationReport report =
-      CalibrateCase({"cambridge", SimulatedPhantom::kCambridge}, SimulationSettings(), CalibrationOptions());
+      CalibrateCase({"cambridge", Phantom::kCambridge}, SimulationSettings(), CalibrationOptions());
   const ConditionNumbers& k = report.condition_numbers;
   EXPECT_GT(k.all, 1e3 * k.identifiable) << "x, y, alpha of the plane are not identifiable";
   EXPECT_GT(k.identifiable, 10 * k.scaled);
@@ -78,7 +78,7 @@ TEST(CalibrateTest, CambridgeConditionNumbersFallAsInTable7) {
 }
 
 TEST(CalibrateTest, DetmerAndLevenbergMarquardtAgree) {
-  const MethodCase cross_wire{"cross-wire", SimulatedPhantom::kCrossWire};
+  const MethodCase cross_wire{"cross-wire", Phantom::kCrossWire};
   CalibrationOptions options;
   const CalibrationReport lm = CalibrateCase(cross_wire, SimulationSettings(), options);
   options.solver = CalibrationSolver::kDetmer;
@@ -94,7 +94,7 @@ TEST(CalibrateTest, DetmerAndLevenbergMarquardtAgree) {
 }
 
 TEST(CalibrateTest, ClosedFormSolverIsTheStartOfLevenbergMarquardt) {
-  const MethodCase cambridge{"cambridge", SimulatedPhantom::kCambridge};
+  const MethodCase cambridge{"cambridge", Phantom::kCambridge};
   CalibrationOptions options;
   options.solver = CalibrationSolver::kClosedForm;
   const CalibrationReport closed = CalibrateCase(cambridge, SimulationSettings(), options);
@@ -105,7 +105,7 @@ TEST(CalibrateTest, ClosedFormSolverIsTheStartOfLevenbergMarquardt) {
 
 TEST(CalibrateTest, ReportTextAndJsonCarryTheContractKeys) {
   const CalibrationReport report =
-      CalibrateCase({"cross-wire", SimulatedPhantom::kCrossWire}, SimulationSettings(), CalibrationOptions());
+      CalibrateCase({"cross-wire", Phantom::kCrossWire}, SimulationSettings(), CalibrationOptions());
   const nlohmann::json j = nlohmann::json::parse(report.ToJson());
   for (const char* key : {"method", "solver", "probe_from_image", "sx", "sy", "x", "y", "z", "alpha", "beta", "gamma",
                           "rms_mm", "iterations", "condition_numbers", "frames_used", "frames_rejected",

@@ -10,14 +10,14 @@ namespace uscal::testing {
 
 std::vector<MethodCase> AllMethodCases() {
   using M = CalibrationMethod;
-  return {{"cross-wire", SimulatedPhantom::kCrossWire, false, M::kPointTarget},
-          {"cross-wire", SimulatedPhantom::kCrossWire, true, M::kPointTarget},
-          {"pointer", SimulatedPhantom::kPointer, false, M::kPointer, 15, false, false},
-          {"three-wire", SimulatedPhantom::kThreeWire, false, M::kWirePhantom, 15, true, false},
-          {"three-wire", SimulatedPhantom::kThreeWire, true, M::kWirePhantom, 15, true, false},
-          {"single-wall", SimulatedPhantom::kSingleWall, false, M::kPlane},
-          {"cambridge", SimulatedPhantom::kCambridge, false, M::kPlane},
-          {"cambridge", SimulatedPhantom::kCambridge, true, M::kPlane}};
+  return {{"cross-wire", Phantom::kCrossWire, false, M::kPointTarget},
+          {"cross-wire", Phantom::kCrossWire, true, M::kPointTarget},
+          {"pointer", Phantom::kPointer, false, M::kPointer, 15, false, false},
+          {"three-wire", Phantom::kThreeWire, false, M::kWirePhantom, 15, true, false},
+          {"three-wire", Phantom::kThreeWire, true, M::kWirePhantom, 15, true, false},
+          {"single-wall", Phantom::kSingleWall, false, M::kPlane},
+          {"cambridge", Phantom::kCambridge, false, M::kPlane},
+          {"cambridge", Phantom::kCambridge, true, M::kPlane}};
 }
 
 CalibrationReport CalibrateCase(const MethodCase& c, SimulationSettings settings, CalibrationOptions options,
@@ -32,13 +32,13 @@ CalibrationReport CalibrateCase(const MethodCase& c, SimulationSettings settings
   options.ransac.seed = settings.seed;
   if (scan_out != nullptr) *scan_out = scan;
   switch (c.phantom) {
-    case SimulatedPhantom::kCrossWire: return CalibratePointTarget(points, options);
-    case SimulatedPhantom::kPointer: return CalibratePointer(points, options);
-    case SimulatedPhantom::kThreeWire:
-    case SimulatedPhantom::kWire: return CalibrateWirePhantom(points, scan.truth.options.phantom_definition, options);
-    case SimulatedPhantom::kSingleWall:
-    case SimulatedPhantom::kCambridge: return CalibratePlane(PlaneObservationsFromPoints(points, "simulation"), options);
-    case SimulatedPhantom::kPivot: break;
+    case Phantom::kCrossWire: return CalibratePointTarget(points, options);
+    case Phantom::kPointer: return CalibratePointer(points, options);
+    case Phantom::kThreeWire:
+    case Phantom::kWire: return CalibrateWirePhantom(points, scan.truth.options.phantom_definition, options);
+    case Phantom::kSingleWall:
+    case Phantom::kCambridge: return CalibratePlane(PlaneObservationsFromPoints(points, "simulation"), options);
+    case Phantom::kPivot: break;
   }
   throw std::logic_error("no calibration for the pivot phantom");
 }

@@ -10,7 +10,7 @@ namespace uscal::testing {
 
 struct MethodCase {
   std::string name;  // the CLI's --phantom name
-  SimulatedPhantom phantom;
+  Phantom phantom;
   bool moving_phantom = false;
   CalibrationMethod method = CalibrationMethod::kPointTarget;
   // Issue 4: Levenberg-Marquardt from the closed form in <= 15 iterations, the single wall

@@ -20,7 +20,7 @@ using testing::PointsFromScan;
 using testing::SimulateForCalibration;
 using testing::SimulationSettings;
 
-SimulatedScan ExactScan(SimulatedPhantom phantom, bool moving = false) {
+SimulatedScan ExactScan(Phantom phantom, bool moving = false) {
   SimulationSettings settings;
   settings.phantom = phantom;
   settings.seed = 11;
@@ -34,7 +34,7 @@ void ExpectTrueCalibration(const ProbeFromImage& estimate, const SimulatedScan& 
 }
 
 TEST(ClosedFormTest, PointTargetStationary) {
-  const SimulatedScan scan = ExactScan(SimulatedPhantom::kCrossWire);
+  const SimulatedScan scan = ExactScan(Phantom::kCrossWire);
   const TrackedPoints points = PointsFromScan(scan, 0, 1);
   ASSERT_GE(points.size(), 20u);
   const auto models = PointTargetEstimator().Estimate(points);
@@ -47,7 +47,7 @@ TEST(ClosedFormTest, PointTargetStationary) {
 }
 
 TEST(ClosedFormTest, PointTargetWithMovingPhantom) {
-  const SimulatedScan scan = ExactScan(SimulatedPhantom::kCrossWire, true);
+  const SimulatedScan scan = ExactScan(Phantom::kCrossWire, true);
   const TrackedPoints points = PointsFromScan(scan, 0, 1);
   ASSERT_TRUE(points.front().tracker_from_phantom.has_value());
   const auto models = PointTargetEstimator().Estimate(points);
@@ -57,7 +57,7 @@ TEST(ClosedFormTest, PointTargetWithMovingPhantom) {
 }
 
 TEST(ClosedFormTest, MinimalSampleOfFourPoints) {
-  const SimulatedScan scan = ExactScan(SimulatedPhantom::kCrossWire);
+  const SimulatedScan scan = ExactScan(Phantom::kCrossWire);
   const TrackedPoints points = PointsFromScan(scan, 0, 1);
   const TrackedPoints four(points.begin(), points.begin() + 4);
   const auto models = PointTargetEstimator().Estimate(four);
@@ -67,7 +67,7 @@ TEST(ClosedFormTest, MinimalSampleOfFourPoints) {
 }
 
 TEST(ClosedFormTest, Pointer) {
-  const SimulatedScan scan = ExactScan(SimulatedPhantom::kPointer);
+  const SimulatedScan scan = ExactScan(Phantom::kPointer);
   const TrackedPoints points = PointsFromScan(scan, 0, 1);
   ASSERT_GE(points.size(), 10u);
   ASSERT_TRUE(points.front().tip_in_tracker.has_value());
@@ -77,7 +77,7 @@ TEST(ClosedFormTest, Pointer) {
 }
 
 TEST(ClosedFormTest, PlaneYanivA1) {
-  const SimulatedScan scan = ExactScan(SimulatedPhantom::kCambridge);
+  const SimulatedScan scan = ExactScan(Phantom::kCambridge);
   const PlaneObservations planes = PlaneObservationsFromPoints(PointsFromScan(scan, 0, 1), "sim");
   ASSERT_GE(planes.size(), 100u);
   const auto models = PlaneEstimator().Estimate(planes);
@@ -99,7 +99,7 @@ TEST(ClosedFormTest, PlaneYanivA1) {
 // Seven frames are the plane's minimal sample; the pattern search stops at 1e-5 rad, a few
 // micrometres at the corner.
 TEST(ClosedFormTest, PlaneFromSevenFrames) {
-  const SimulatedScan scan = ExactScan(SimulatedPhantom::kSingleWall);
+  const SimulatedScan scan = ExactScan(Phantom::kSingleWall);
   const PlaneObservations planes = PlaneObservationsFromPoints(PointsFromScan(scan, 0, 1), "sim");
   PlaneObservations seven;
   for (size_t i = 0; seven.size() < PlaneEstimator::kMinNumSamples; i += planes.size() / 7) seven.push_back(planes[i]);
@@ -114,7 +114,7 @@ TEST(ClosedFormTest, PlaneFromSevenFrames) {
 TEST(ClosedFormTest, PlaneOnTheSingleWallsNarrowMotion) {
   for (uint64_t seed = 100; seed < 110; ++seed) {
     SimulationSettings settings;
-    settings.phantom = SimulatedPhantom::kSingleWall;
+    settings.phantom = Phantom::kSingleWall;
     settings.seed = seed;
     const SimulatedScan scan = SimulateForCalibration(settings);
     const PlaneObservations planes =
@@ -128,7 +128,7 @@ TEST(ClosedFormTest, PlaneOnTheSingleWallsNarrowMotion) {
 }
 
 TEST(ClosedFormTest, WirePhantomWithGivenPose) {
-  const SimulatedScan scan = ExactScan(SimulatedPhantom::kThreeWire, true);
+  const SimulatedScan scan = ExactScan(Phantom::kThreeWire, true);
   const TrackedPoints points = PointsFromScan(scan, 0, 1);
   const auto models = WirePhantomEstimator(BuiltInThreeWirePhantom()).Estimate(points);
   ASSERT_EQ(models.size(), 1u);
@@ -136,7 +136,7 @@ TEST(ClosedFormTest, WirePhantomWithGivenPose) {
 }
 
 TEST(ClosedFormTest, OneWireDeterminesTheCalibration) {
-  const SimulatedScan scan = ExactScan(SimulatedPhantom::kThreeWire);
+  const SimulatedScan scan = ExactScan(Phantom::kThreeWire);
   TrackedPoints wire_x;
   for (const TrackedPoint& p : PointsFromScan(scan, 0, 1)) {
     if (p.label == "x") wire_x.push_back(p);
@@ -150,7 +150,7 @@ TEST(ClosedFormTest, OneWireDeterminesTheCalibration) {
 }
 
 TEST(ClosedFormTest, WirePhantomWithEstimatedPose) {
-  const SimulatedScan scan = ExactScan(SimulatedPhantom::kThreeWire);
+  const SimulatedScan scan = ExactScan(Phantom::kThreeWire);
   const TrackedPoints points = PointsFromScan(scan, 0, 1);
   const WirePhantomStart start = EstimateWirePhantom(points, BuiltInThreeWirePhantom(), nullptr);
   ExpectTrueCalibration(start.probe_from_image, scan);
@@ -160,7 +160,7 @@ TEST(ClosedFormTest, WirePhantomWithEstimatedPose) {
 }
 
 TEST(ClosedFormTest, PivotAlgebraicAndIterative) {
-  const SimulatedScan scan = ExactScan(SimulatedPhantom::kPivot);
+  const SimulatedScan scan = ExactScan(Phantom::kPivot);
   const std::vector<Eigen::Matrix4d> poses = testing::StylusPoses(scan);
   ASSERT_GE(poses.size(), 10u);
   const auto models = PivotEstimator().Estimate(poses);
@@ -174,7 +174,7 @@ TEST(ClosedFormTest, PivotAlgebraicAndIterative) {
 }
 
 TEST(ClosedFormTest, DetmerKeepsAnExactSolution) {
-  const SimulatedScan scan = ExactScan(SimulatedPhantom::kCrossWire);
+  const SimulatedScan scan = ExactScan(Phantom::kCrossWire);
   const TrackedPoints points = PointsFromScan(scan, 0, 1);
   PointTargetModel start;
   start.probe_from_image = scan.truth.probe_from_image;

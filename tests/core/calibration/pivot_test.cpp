@@ -14,7 +14,7 @@ namespace {
 
 std::vector<Eigen::Matrix4d> PivotPoses(uint64_t seed, double outlier_fraction) {
   testing::SimulationSettings settings;
-  settings.phantom = SimulatedPhantom::kPivot;
+  settings.phantom = Phantom::kPivot;
   settings.seed = seed;
   settings.outlier_fraction = outlier_fraction;
   return testing::StylusPoses(testing::SimulateForCalibration(settings));
@@ -23,7 +23,7 @@ std::vector<Eigen::Matrix4d> PivotPoses(uint64_t seed, double outlier_fraction) 
 TEST(PivotTest, BothSolversFindTheTipOverManySeeds) {
   for (uint64_t seed = 1; seed <= 20; ++seed) {
     testing::SimulationSettings settings;
-    settings.phantom = SimulatedPhantom::kPivot;
+    settings.phantom = Phantom::kPivot;
     settings.seed = seed;
     const SimulatedScan scan = testing::SimulateForCalibration(settings);
     const std::vector<Eigen::Matrix4d> poses = testing::StylusPoses(scan);
@@ -46,7 +46,7 @@ TEST(PivotTest, BothSolversFindTheTipOverManySeeds) {
 TEST(PivotTest, RansacKeepsTheTipWithThirtyPercentOutliers) {
   for (uint64_t seed = 1; seed <= 10; ++seed) {
     testing::SimulationSettings settings;
-    settings.phantom = SimulatedPhantom::kPivot;
+    settings.phantom = Phantom::kPivot;
     settings.seed = seed;
     settings.outlier_fraction = 0.3;
     const SimulatedScan scan = testing::SimulateForCalibration(settings);

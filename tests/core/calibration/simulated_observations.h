@@ -12,7 +12,7 @@
 namespace uscal::testing {
 
 struct SimulationSettings {
-  SimulatedPhantom phantom = SimulatedPhantom::kCrossWire;
+  Phantom phantom = Phantom::kCrossWire;
   uint64_t seed = 1;
   ScanProtocol protocol = ScanProtocol::kPaper;
   double outlier_fraction = 0;

@@ -1,4 +1,4 @@
-uscal_add_gtest(core_evaluation_tests LABELS unit SOURCES
+uscal_add_gtest(core_evaluation_tests LABELS unit LIBS uscal_demo_files SOURCES
   sample_statistics_test.cpp
   normality_test_test.cpp
   calibration_precision_test.cpp

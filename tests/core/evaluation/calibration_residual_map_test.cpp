@@ -9,7 +9,7 @@
 namespace uscal {
 namespace {
 
-SimulatedScan Scan(SimulatedPhantom phantom, uint64_t seed) {
+SimulatedScan Scan(Phantom phantom, uint64_t seed) {
   SimulationOptions options;
   options.phantom = phantom;
   options.seed = seed;
@@ -22,7 +22,7 @@ SimulatedScan Scan(SimulatedPhantom phantom, uint64_t seed) {
 // observation.
 TEST(CalibrationResidualMapTest, PointTargetErrorsAreTheCalibrationResiduals) {
   for (uint64_t seed = 1; seed <= 3; ++seed) {
-    const SimulatedScan scan = Scan(SimulatedPhantom::kCrossWire, seed);
+    const SimulatedScan scan = Scan(Phantom::kCrossWire, seed);
     std::mt19937_64 rng(seed);
     CalibrationData data;
     data.points = ClickedPoints(scan, LocalisationNoise{}, rng);
@@ -40,7 +40,7 @@ TEST(CalibrationResidualMapTest, PointTargetErrorsAreTheCalibrationResiduals) {
 
 // For a plane the report keeps the larger of a frame's two point residuals.
 TEST(CalibrationResidualMapTest, PlaneErrorsAreTheCalibrationResiduals) {
-  const SimulatedScan scan = Scan(SimulatedPhantom::kCambridge, 4);
+  const SimulatedScan scan = Scan(Phantom::kCambridge, 4);
   std::mt19937_64 rng(4);
   CalibrationData data;
   data.planes = DetectedLines(scan, LocalisationNoise{}, rng);
@@ -56,7 +56,7 @@ TEST(CalibrationResidualMapTest, PlaneErrorsAreTheCalibrationResiduals) {
 }
 
 TEST(CalibrationResidualMapTest, WirePhantomUsesTheEstimatedPose) {
-  const SimulatedScan scan = Scan(SimulatedPhantom::kThreeWire, 5);
+  const SimulatedScan scan = Scan(Phantom::kThreeWire, 5);
   std::mt19937_64 rng(5);
   CalibrationData data;
   data.points = ClickedPoints(scan, LocalisationNoise{}, rng);

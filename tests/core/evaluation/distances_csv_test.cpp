@@ -12,7 +12,7 @@ namespace {
 
 TEST(DistancesCsvTest, ReadsColumnsByNameWithCommentsAndCrLf) {
   const std::vector<KnownDistance> d = ParseDistancesCsv(
-      "# pins of seed 000 Fig. 10\r\n"
+      "# pins of Prager et al. 1998 Fig. 10\r\n"
       "distance_mm, note ,label_a,label_b\r\n"
       "\r\n"
       "100.02,measured,pin1,pin2\r\n"

@@ -11,7 +11,7 @@
 #include "core/evaluation/evaluated_calibration.h"
 #include "core/evaluation/evaluation_histograms.h"
 #include "core/evaluation/html_text.h"
-#include "core/evaluation/studio_demo_files.h"
+#include "app/demo/studio_demo_files.h"
 #include "core/io/points_csv.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"

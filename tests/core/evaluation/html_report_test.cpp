@@ -128,9 +128,13 @@ TEST(HtmlReportTest, EvaluationTablesAreAppended) {
   const std::string html = RenderCalibrationReportHtml(HandMadeReport(), &tables, FixedDate());
   ExpectSelfContained(html);
   for (const char* title :
-       {"Calibration precision (seed 000, Table 4)", "Reconstruction precision (seed 000, Table 5",
-        "Reconstruction accuracy (seed 000, Table 6)", "Validation on an independent set",
-        "Calibration difference (seed 001)", "not an independent validation", "views.csv"}) {
+       {"Calibration precision (Prager et al. 1998, Table 4)",
+        "Reconstruction precision (Prager et al. 1998, Table 5",
+        "Reconstruction accuracy (Prager et al. 1998, Table 6)", "Validation on an independent set",
+        "Calibration difference (Yaniv et al. 2011)", "not an independent validation", "views.csv",
+        // The references in full at the end.
+        "<h2>References</h2>", "Rapid calibration for 3-D freehand ultrasound",
+        "Ultrasound in Medicine and Biology 20(9):923-936, 1994"}) {
     EXPECT_NE(html.find(title), std::string::npos) << title;
   }
   EXPECT_NE(html.find("<td>6.39</td>"), std::string::npos);  // Table 4 mean: 639 * 0.01

@@ -19,7 +19,7 @@ LocalisationNoise NoLocalisationError() {
   return noise;
 }
 
-SimulatedScan NoiseFreeScan(SimulatedPhantom phantom, uint64_t seed) {
+SimulatedScan NoiseFreeScan(Phantom phantom, uint64_t seed) {
   SimulationOptions options;
   options.phantom = phantom;
   options.seed = seed;
@@ -29,7 +29,7 @@ SimulatedScan NoiseFreeScan(SimulatedPhantom phantom, uint64_t seed) {
 }
 
 TEST(ClickedPointsTest, WithoutErrorsTheCrossReconstructsExactly) {
-  const SimulatedScan scan = NoiseFreeScan(SimulatedPhantom::kCrossWire, 3);
+  const SimulatedScan scan = NoiseFreeScan(Phantom::kCrossWire, 3);
   std::mt19937_64 rng(1);
   const TrackedPoints points = ClickedPoints(scan, NoLocalisationError(), rng);
   ASSERT_GT(points.size(), 40u);
@@ -40,7 +40,7 @@ TEST(ClickedPointsTest, WithoutErrorsTheCrossReconstructsExactly) {
 }
 
 TEST(ClickedPointsTest, ElevationErrorMovesTheCrossOutOfThePlaneOnly) {
-  const SimulatedScan scan = NoiseFreeScan(SimulatedPhantom::kCrossWire, 4);
+  const SimulatedScan scan = NoiseFreeScan(Phantom::kCrossWire, 4);
   LocalisationNoise noise = NoLocalisationError();
   noise.elevation_sigma_mm = 1.0;
   std::mt19937_64 rng(2);
@@ -75,7 +75,7 @@ double PlaneHeight(const SimulatedScan& scan, const PlaneObservation& o, const E
 }
 
 TEST(DetectedLinesTest, WithoutErrorsTheEndsLieOnThePlane) {
-  const SimulatedScan scan = NoiseFreeScan(SimulatedPhantom::kCambridge, 5);
+  const SimulatedScan scan = NoiseFreeScan(Phantom::kCambridge, 5);
   std::mt19937_64 rng(3);
   const PlaneObservations lines = DetectedLines(scan, NoLocalisationError(), rng);
   ASSERT_GT(lines.size(), 500u);
@@ -88,7 +88,7 @@ TEST(DetectedLinesTest, WithoutErrorsTheEndsLieOnThePlane) {
 TEST(DetectedLinesTest, SingleWallEchoComesEarlyByTheBeamThicknessBias) {
   // Fig. 5: the line moves towards the probe (above the wall: height > 0) by w |tan| of the
   // wall's tilt out of the scan plane; never below the wall.
-  const SimulatedScan wall = NoiseFreeScan(SimulatedPhantom::kSingleWall, 6);
+  const SimulatedScan wall = NoiseFreeScan(Phantom::kSingleWall, 6);
   LocalisationNoise noise = NoLocalisationError();
   noise.wall_beam_half_width_mm = 0.8;
   std::mt19937_64 rng(4);
@@ -111,14 +111,14 @@ TEST(DetectedLinesTest, SingleWallEchoComesEarlyByTheBeamThicknessBias) {
   }
   EXPECT_GT(largest, 0.1);  // the protocol tilts the probe (Table 2: up to 19 degrees)
   // The Cambridge phantom's virtual plane has no such bias.
-  const SimulatedScan bar = NoiseFreeScan(SimulatedPhantom::kCambridge, 6);
+  const SimulatedScan bar = NoiseFreeScan(Phantom::kCambridge, 6);
   for (const PlaneObservation& o : DetectedLines(bar, noise, rng)) {
     EXPECT_NEAR(PlaneHeight(bar, o, o.points[0]), 0, 1e-9);
   }
 }
 
 TEST(PointViewsTest, ViewsSeeThePointAtTheClickedPixelWithinTheMotionLimits) {
-  const ProbeFromImage truth = NoiseFreeScan(SimulatedPhantom::kCrossWire, 1).truth.probe_from_image;
+  const ProbeFromImage truth = NoiseFreeScan(Phantom::kCrossWire, 1).truth.probe_from_image;
   PointViewOptions options;
   options.noise_position_mm = options.noise_rotation_deg = 0;
   options.localisation = NoLocalisationError();

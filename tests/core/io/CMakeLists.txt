@@ -18,6 +18,6 @@ uscal_add_gtest(core_io_tests LABELS unit SOURCES
   itk_tfm_test.cpp
   uscal_cli_test.cpp
   regression_inputs_test.cpp
-  LIBS VTK::IOImage VTK::CommonCore)
+  LIBS VTK::IOImage VTK::CommonCore uscal_demo_files)
 # uscal_cli_test.cpp runs the built CLI.
 add_dependencies(core_io_tests uscal)

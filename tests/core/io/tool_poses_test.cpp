@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include "core/evaluation/studio_demo_files.h"
+#include "app/demo/studio_demo_files.h"
 #include "core/io/text_fields.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"

@@ -25,7 +25,7 @@ namespace {
 
 constexpr double kDegrees = 180 / 3.14159265358979323846;
 
-SimulatedScan SimulatePlane(SimulatedPhantom phantom, uint64_t seed, int frames,
+SimulatedScan SimulatePlane(Phantom phantom, uint64_t seed, int frames,
                             ProbeGeometry probe = ProbeGeometry::kLinear) {
   SimulationOptions options;  // default noise, 640 x 480 at 40 mm
   options.phantom = phantom;
@@ -123,7 +123,7 @@ PlaneScanScore ScoreCambridgeScans(double max_tilt_deg) {
   const LineDetector detector(options, 640, 480);
   PlaneScanScore score;
   for (uint64_t seed = 1; seed <= 4; ++seed) {
-    ScorePlaneScan(SimulatePlane(SimulatedPhantom::kCambridge, seed, 60), detector, &score);
+    ScorePlaneScan(SimulatePlane(Phantom::kCambridge, seed, 60), detector, &score);
   }
   return score;
 }
@@ -182,7 +182,7 @@ TEST(SimulatedDetectionTest, CambridgeBiasGrowsWithTiltInTheImage) {
 TEST(SimulatedDetectionTest, FramesWithNoVisibleLineAreRejected) {
   // An ROI over the water above the bar only (its lowest pixel 15 rows above the true line
   // wherever the ROI is): speckle, no line. Each frame gets its own ROI, so its own detector.
-  const SimulatedScan scan = SimulatePlane(SimulatedPhantom::kCambridge, 7, 60);
+  const SimulatedScan scan = SimulatePlane(Phantom::kCambridge, 7, 60);
   int tested = 0, accepted = 0;
   for (size_t f = 0; f < scan.sequence.frames.size(); ++f) {
     const std::vector<Eigen::Vector2d>& truth = scan.truth.features[f].points;
@@ -207,7 +207,7 @@ TEST(SimulatedDetectionTest, SectorRoiUsesTheScanLinesTheLineCrosses) {
   // crosses only the middle scan lines' spans, so m < n, and a line that would fail
   // consensus >= p n is rightly accepted with consensus >= p m.
   SimulationOptions sim;
-  sim.phantom = SimulatedPhantom::kCambridge;
+  sim.phantom = Phantom::kCambridge;
   sim.probe = ProbeGeometry::kCurvilinear;
   sim.frames = 60;
   sim.seed = 3;
@@ -254,7 +254,7 @@ TEST(SimulatedDetectionTest, SingleWallBiasGrowsWithIncidenceTowardTheProbe) {
   const LineDetector detector(DetectorOptions(DefaultRoi()), 640, 480);
   PlaneScanScore score;
   for (uint64_t seed = 1; seed <= 3; ++seed) {
-    ScorePlaneScan(SimulatePlane(SimulatedPhantom::kSingleWall, seed, 200), detector, &score);
+    ScorePlaneScan(SimulatePlane(Phantom::kSingleWall, seed, 200), detector, &score);
   }
   // Only lines nearly level in the image (in-plane tilt < 10 degrees), so the table shows
   // the elevational effect of Fig. 5 alone, not the in-plane tilt's (see the Cambridge test).
@@ -292,7 +292,7 @@ TEST(SimulatedDetectionTest, SingleWallBiasGrowsWithIncidenceTowardTheProbe) {
 // The point-target proposals of a simulated wire scan against the true target positions.
 PointTargetScore ScorePointTargets(const SimulationOptions& base, int seeds) {
   PointTargetDetectorOptions options;
-  if (base.phantom == SimulatedPhantom::kCrossWire) options.shape = PointTargetDetectorOptions::Shape::kCross;
+  if (base.phantom == Phantom::kCrossWire) options.shape = PointTargetDetectorOptions::Shape::kCross;
   const PointTargetDetector detector{options};
   const RegionOfInterest roi = RegionOfInterest::Rectangle(8, 8, 624, 464);
   PointTargetScore score;
@@ -308,7 +308,7 @@ PointTargetScore ScorePointTargets(const SimulationOptions& base, int seeds) {
   return score;
 }
 
-SimulationOptions WireScan(SimulatedPhantom phantom, int frames) {
+SimulationOptions WireScan(Phantom phantom, int frames) {
   SimulationOptions options;
   options.phantom = phantom;
   options.frames = frames;
@@ -316,7 +316,7 @@ SimulationOptions WireScan(SimulatedPhantom phantom, int frames) {
 }
 
 TEST(SimulatedDetectionTest, PointTargetProposalsOnCrossWireScans) {
-  const PointTargetScore score = ScorePointTargets(WireScan(SimulatedPhantom::kCrossWire, 53), 3);
+  const PointTargetScore score = ScorePointTargets(WireScan(Phantom::kCrossWire, 53), 3);
   std::cout << "cross-wire: " << score.BriefReport() << "\n";
   // Measured (docs/line-detection.md): 94.7 % hits, median 2.2 px, p95 4.7 px. A proposal
   // is a suggestion the user accepts or corrects, so a couple of pixels (0.17 mm) is as good
@@ -328,7 +328,7 @@ TEST(SimulatedDetectionTest, PointTargetProposalsOnCrossWireScans) {
 }
 
 TEST(SimulatedDetectionTest, PointTargetProposalsOnThreeWireScans) {
-  const PointTargetScore score = ScorePointTargets(WireScan(SimulatedPhantom::kThreeWire, 60), 3);
+  const PointTargetScore score = ScorePointTargets(WireScan(Phantom::kThreeWire, 60), 3);
   std::cout << "three-wire: " << score.BriefReport() << "\n";
   // Measured (docs/line-detection.md): three-wire 84 % hits, median 2.1 px, p95 5.0 px;
   // N-wire 90 %, 2.2 px, 5.2 px (v is the dot's leading edge, u the middle of its streak).
@@ -340,7 +340,7 @@ TEST(SimulatedDetectionTest, PointTargetProposalsOnThreeWireScans) {
 }
 
 TEST(SimulatedDetectionTest, PointTargetProposalsOnNWireScans) {
-  SimulationOptions options = WireScan(SimulatedPhantom::kWire, 60);
+  SimulationOptions options = WireScan(Phantom::kWire, 60);
   options.phantom_definition = ReadPhantomDefinition(std::string(USCAL_SOURCE_DIR) + "/resources/phantoms/n-wire.json");
   const PointTargetScore score = ScorePointTargets(options, 3);
   std::cout << "n-wire: " << score.BriefReport() << "\n";

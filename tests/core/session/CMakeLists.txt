@@ -1,11 +1,15 @@
-uscal_add_gtest(core_session_tests LABELS unit SOURCES
+uscal_add_gtest(core_session_tests LABELS unit LIBS uscal_demo_files SOURCES
   annotation_session_test.cpp
   annotation_test.cpp
   batch_job_component_test.cpp
   calibration_session_component_test.cpp
   evaluation_component_test.cpp
   pivot_calibration_component_test.cpp
+  previous_session_test.cpp
   machine_diagrams_test.cpp
   roi_shape_test.cpp
   session_file_test.cpp
   session_machine_test.cpp)
+
+# Every request in every state for every phantom: about 20 s per phantom.
+uscal_add_gtest(core_session_acceptance_tests LABELS slow SOURCES request_acceptance_test.cpp)

@@ -32,7 +32,7 @@ void ClickTheTruth(CalibrationSessionComponent& session, uint64_t seed, double n
     if (clicked >= max_frames) break;
     if (truth.points.empty()) continue;
     const std::string label = truth.labels.empty() ? "" : truth.labels[0];
-    ASSERT_TRUE(session.RequestAnnotate(truth.frame, truth.points[0].x() + noise(random),
+    ASSERT_TRUE(session.points().RequestAnnotate(truth.frame, truth.points[0].x() + noise(random),
                                         truth.points[0].y() + noise(random), label))
         << session.last_error();
     ++clicked;
@@ -42,15 +42,15 @@ void ClickTheTruth(CalibrationSessionComponent& session, uint64_t seed, double n
 TEST(AnnotationSessionTest, EveryFrameGetsTheDetectorsBestCandidateInTheRoi) {
   InlineJobRunner runner;
   CalibrationSessionComponent session(&runner);
-  ASSERT_TRUE(session.RequestLoadSimulated(DemoOptions(SimulatedPhantom::kCrossWire)));
+  ASSERT_TRUE(session.RequestLoadSimulated(DemoOptions(Phantom::kCrossWire)));
   ASSERT_TRUE(session.annotating());
-  EXPECT_EQ(session.suggested_frame_count(), session.frame_count());
-  const PointTargetDetector detector(session.point_detector_options());
+  EXPECT_EQ(session.points().suggested_frame_count(), session.frame_count());
+  const PointTargetDetector detector(session.points().point_detector_options());
   int suggested = 0;
   for (int frame = 0; frame < session.frame_count(); ++frame) {
     const auto candidates = detector.Detect(session.sequence()->frames[frame].image,
                                             session.document().roi->ToRegion());
-    const auto suggestion = session.Suggestion(frame);
+    const auto suggestion = session.points().Suggestion(frame);
     ASSERT_EQ(suggestion.has_value(), !candidates.empty()) << frame;
     if (!suggestion) continue;
     ++suggested;
@@ -60,9 +60,9 @@ TEST(AnnotationSessionTest, EveryFrameGetsTheDetectorsBestCandidateInTheRoi) {
   EXPECT_GT(suggested, session.frame_count() / 2);
   // A smaller ROI searches again, inside it.
   ASSERT_TRUE(session.RequestSetRoi(RoiShape::Rectangle(0, 0, 40, 40)));
-  EXPECT_EQ(session.suggested_frame_count(), session.frame_count());
+  EXPECT_EQ(session.points().suggested_frame_count(), session.frame_count());
   for (int frame = 0; frame < session.frame_count(); ++frame) {
-    if (const auto suggestion = session.Suggestion(frame)) {
+    if (const auto suggestion = session.points().Suggestion(frame)) {
       EXPECT_LE(suggestion->u, 40);
       EXPECT_LE(suggestion->v, 40);
     }
@@ -76,35 +76,36 @@ TEST(AnnotationSessionTest, TheSuggestionsDetectorIsTunedAndKept) {
   InlineJobRunner runner;
   CalibrationSessionComponent session(&runner);
   session.SetAutosavePath(dir + "/session.json");
-  ASSERT_TRUE(session.RequestLoadSimulated(DemoOptions(SimulatedPhantom::kCrossWire)));
+  ASSERT_TRUE(session.RequestLoadSimulated(DemoOptions(Phantom::kCrossWire)));
   const auto suggested = [&] {
     int count = 0;
     for (int frame = 0; frame < session.frame_count(); ++frame) {
-      count += session.Suggestion(frame).has_value();
+      count += session.points().Suggestion(frame).has_value();
     }
     return count;
   };
   const int by_default = suggested();
   ClickTheTruth(session, 7, 0.5);
-  ASSERT_TRUE(session.RequestCalibrate());
+  ASSERT_TRUE(session.calibration().RequestCalibrate());
   ASSERT_EQ(session.state(), SessionState::kCalibrated) << session.last_error();
 
   PointTargetDetectorOptions strict = session.document().point_detector;
   strict.min_score = 1e6;
-  ASSERT_TRUE(session.RequestSetSuggestionOptions(strict)) << session.last_error();
+  ASSERT_TRUE(session.points().RequestSetSuggestionOptions(strict)) << session.last_error();
   EXPECT_EQ(session.state(), SessionState::kCalibrated) << "suggestions are not features";
   EXPECT_EQ(suggested(), 0) << "no frame scores a million";
-  EXPECT_EQ(session.point_detector_options().shape, PointTargetDetectorOptions::Shape::kCross)
+  EXPECT_EQ(session.points().point_detector_options().shape,
+            PointTargetDetectorOptions::Shape::kCross)
       << "the shape follows the phantom";
   PointTargetDetectorOptions bad = strict;
   bad.sigma = 0.1;
-  EXPECT_FALSE(session.RequestSetSuggestionOptions(bad));
+  EXPECT_FALSE(session.points().RequestSetSuggestionOptions(bad));
   EXPECT_NE(session.last_error().find("sigma"), std::string::npos) << session.last_error();
   EXPECT_EQ(ReadSessionFile(dir + "/session.json").point_detector.min_score, 1e6);
 
   PointTargetDetectorOptions wider;
   wider.sigma = 4.5;
-  ASSERT_TRUE(session.RequestSetSuggestionOptions(wider));
+  ASSERT_TRUE(session.points().RequestSetSuggestionOptions(wider));
   EXPECT_GT(suggested(), 0);
   EXPECT_GT(by_default, 0);
   CalibrationSessionComponent reopened(&runner);
@@ -116,33 +117,38 @@ TEST(AnnotationSessionTest, ClicksUndoRedoSkipAndTheRunningCalibration) {
   InlineJobRunner runner;
   CalibrationSessionComponent session(&runner);
   int results = 0;
+  std::string rejection;
   SessionEvents events;
   events.annotation_results_changed = [&] { ++results; };
+  events.request_rejected = [&](const SessionRejection& r) { rejection = r.message; };
   session.SetEvents(events);
-  ASSERT_TRUE(session.RequestLoadSimulated(DemoOptions(SimulatedPhantom::kCrossWire)));
+  ASSERT_TRUE(session.RequestLoadSimulated(DemoOptions(Phantom::kCrossWire)));
   EXPECT_EQ(session.state(), SessionState::kFramesLoaded);
-  EXPECT_FALSE(session.RequestDetectLines());  // clicked, not detected
-  EXPECT_NE(session.last_error().find("clicked, not detected"), std::string::npos);
+  // The point-target workflow's table has no line detection.
+  EXPECT_FALSE(session.Accepts(SessionInput::kRequestDetectLines));
+  EXPECT_FALSE(session.plane().RequestDetectLines());
+  EXPECT_NE(rejection.find("clicked, not detected"), std::string::npos) << rejection;
 
   ClickTheTruth(session, 1, 0.5, 5);
   EXPECT_EQ(session.state(), SessionState::kFeaturesReady);
-  EXPECT_EQ(session.Progress().points, 5);
-  EXPECT_FALSE(session.running_calibration().report.has_value());
-  EXPECT_NE(session.running_calibration().status.find("starts at 10 points"), std::string::npos);
+  EXPECT_EQ(session.points().Progress().points, 5);
+  EXPECT_FALSE(session.points().running_calibration().report.has_value());
+  EXPECT_NE(session.points().running_calibration().status.find("starts at 10 points"),
+            std::string::npos);
 
   ClickTheTruth(session, 1, 0.5);
-  const int points = session.Progress().points;
+  const int points = session.points().Progress().points;
   ASSERT_GE(points, 30);
-  ASSERT_TRUE(session.running_calibration().report.has_value()) << session.running_calibration().status;
-  EXPECT_EQ(static_cast<int>(session.running_calibration().residuals.size()), points);
-  EXPECT_LT(session.running_calibration().report->rms_mm, 1.5);
+  ASSERT_TRUE(session.points().running_calibration().report.has_value()) << session.points().running_calibration().status;
+  EXPECT_EQ(static_cast<int>(session.points().running_calibration().residuals.size()), points);
+  EXPECT_LT(session.points().running_calibration().report->rms_mm, 1.5);
   EXPECT_GT(results, 0);
 
   // A wrong click (60 px, 5 mm, off) has the largest residual.
-  const int wrong = session.running_calibration().residuals[7].frame;
+  const int wrong = session.points().running_calibration().residuals[7].frame;
   const AnnotatedPoint before = *session.document().annotations.at(wrong).Find("");
-  ASSERT_TRUE(session.RequestAnnotate(wrong, before.u + 60, before.v - 3, ""));
-  const auto& residuals = session.running_calibration().residuals;
+  ASSERT_TRUE(session.points().RequestAnnotate(wrong, before.u + 60, before.v - 3, ""));
+  const auto& residuals = session.points().running_calibration().residuals;
   const auto worst = std::max_element(residuals.begin(), residuals.end(), [](const auto& a, const auto& b) {
     return a.residual_mm < b.residual_mm;
   });
@@ -150,26 +156,26 @@ TEST(AnnotationSessionTest, ClicksUndoRedoSkipAndTheRunningCalibration) {
   EXPECT_EQ(worst->u, before.u + 60);
 
   // Undo puts the click back exactly; redo the wrong one again; undo again.
-  ASSERT_TRUE(session.RequestUndo());
-  EXPECT_EQ(session.last_edited_frame(), wrong);
+  ASSERT_TRUE(session.points().RequestUndo());
+  EXPECT_EQ(session.points().last_edited_frame(), wrong);
   EXPECT_EQ(session.document().annotations.at(wrong).Find("")->u, before.u);
-  ASSERT_TRUE(session.RequestRedo());
+  ASSERT_TRUE(session.points().RequestRedo());
   EXPECT_EQ(session.document().annotations.at(wrong).Find("")->u, before.u + 60);
-  ASSERT_TRUE(session.RequestUndo());
-  EXPECT_TRUE(session.CanRedo());
+  ASSERT_TRUE(session.points().RequestUndo());
+  EXPECT_TRUE(session.points().CanRedo());
 
   // Skip and clear.
-  ASSERT_TRUE(session.RequestSkipFrame(wrong));
+  ASSERT_TRUE(session.points().RequestSkipFrame(wrong));
   EXPECT_EQ(StatusOf(session.document().annotations, wrong), FrameStatus::kSkipped);
-  EXPECT_EQ(session.Progress().points, points - 1);
-  ASSERT_TRUE(session.RequestClearFrame(wrong));
+  EXPECT_EQ(session.points().Progress().points, points - 1);
+  ASSERT_TRUE(session.points().RequestClearFrame(wrong));
   EXPECT_EQ(StatusOf(session.document().annotations, wrong), FrameStatus::kLeft);
 
   // Bad arguments are errors that change nothing.
   const FrameAnnotations kept = session.document().annotations;
-  EXPECT_FALSE(session.RequestAnnotate(999, 10, 10, ""));
-  EXPECT_FALSE(session.RequestAnnotate(0, -3, 10, ""));
-  EXPECT_FALSE(session.RequestAnnotate(0, 10, 10, "x"));  // a cross-wire has no wires
+  EXPECT_FALSE(session.points().RequestAnnotate(999, 10, 10, ""));
+  EXPECT_FALSE(session.points().RequestAnnotate(0, -3, 10, ""));
+  EXPECT_FALSE(session.points().RequestAnnotate(0, 10, 10, "x"));  // a cross-wire has no wires
   EXPECT_EQ(session.document().annotations, kept);
 }
 
@@ -178,26 +184,29 @@ TEST(AnnotationSessionTest, CalibrationEqualsTheEngineOnTheExportedPointsAndReop
   InlineJobRunner runner;
   CalibrationSessionComponent session(&runner);
   session.SetAutosavePath(dir + "/session.json");
-  ASSERT_TRUE(session.RequestLoadSimulated(DemoOptions(SimulatedPhantom::kCrossWire)));
+  ASSERT_TRUE(session.RequestLoadSimulated(DemoOptions(Phantom::kCrossWire)));
   ClickTheTruth(session, 2, 0.5);
   int accepted = 0;
   for (int frame = 0; frame < session.frame_count(); ++frame) {
     if (StatusOf(session.document().annotations, frame) != FrameStatus::kLeft) continue;
-    if (session.Suggestion(frame) && session.RequestAcceptSuggestion(frame)) ++accepted;
+    if (session.points().Suggestion(frame) && session.points().RequestAcceptSuggestion(frame)) {
+      ++accepted;
+    }
   }
-  ASSERT_TRUE(session.RequestCalibrate());
+  ASSERT_TRUE(session.calibration().RequestCalibrate());
   ASSERT_EQ(session.state(), SessionState::kCalibrated) << session.last_error();
-  ASSERT_TRUE(session.RequestExportPoints(dir + "/points.csv"));
+  ASSERT_TRUE(session.points().RequestExportPoints(dir + "/points.csv"));
 
   // The engine on the CSV: the same matrix.
-  CalibrationOptions options = session.EffectiveCalibrationOptions();
+  CalibrationOptions options = session.calibration().EffectiveCalibrationOptions();
   CalibrationData data;
   data.points = ReadPointsCsv(dir + "/points.csv");
-  EXPECT_EQ(data.points.size(), static_cast<size_t>(session.Progress().points));
+  EXPECT_EQ(data.points.size(), static_cast<size_t>(session.points().Progress().points));
   const CalibrationReport engine = Calibrate(data, options);
-  EXPECT_MATRIX_NEAR(session.report()->probe_from_image.Matrix4(), engine.probe_from_image.Matrix4(), 1e-9);
+  EXPECT_MATRIX_NEAR(session.calibration().report()->probe_from_image.Matrix4(), engine.probe_from_image.Matrix4(), 1e-9);
   std::printf("clicked + %d suggestions: RMS %.3f mm, corner precision %.3f mm\n", accepted,
-              session.report()->rms_mm, session.report()->corner_precision_mm);
+              session.calibration().report()->rms_mm,
+              session.calibration().report()->corner_precision_mm);
 
   // Every click was autosaved; reopening restores them, the state and the calibration.
   const SessionDocument saved = ReadSessionFile(dir + "/session.json");
@@ -206,57 +215,57 @@ TEST(AnnotationSessionTest, CalibrationEqualsTheEngineOnTheExportedPointsAndReop
   ASSERT_TRUE(reopened.RequestOpenSession(dir + "/session.json"));
   EXPECT_EQ(reopened.state(), SessionState::kCalibrated) << reopened.last_error();
   EXPECT_EQ(reopened.document().annotations, session.document().annotations);
-  EXPECT_MATRIX_NEAR(reopened.report()->probe_from_image.Matrix4(), session.report()->probe_from_image.Matrix4(), 1e-9);
+  EXPECT_MATRIX_NEAR(reopened.calibration().report()->probe_from_image.Matrix4(), session.calibration().report()->probe_from_image.Matrix4(), 1e-9);
   // ... and the undo history: the last edit undone in the reopened session is the last one
   // made before it was closed, and redoing it gives the same annotations back.
-  ASSERT_TRUE(reopened.CanUndo());
-  EXPECT_FALSE(reopened.CanRedo());
+  ASSERT_TRUE(reopened.points().CanUndo());
+  EXPECT_FALSE(reopened.points().CanRedo());
   const int last_edited = session.document().annotation_history.commands().back().frame;
-  ASSERT_TRUE(reopened.RequestUndo());
+  ASSERT_TRUE(reopened.points().RequestUndo());
   EXPECT_NE(reopened.document().annotations, session.document().annotations);
   EXPECT_EQ(reopened.document().annotations.count(last_edited), 0u) << "its frame was empty before";
-  ASSERT_TRUE(reopened.RequestRedo());
+  ASSERT_TRUE(reopened.points().RequestRedo());
   EXPECT_EQ(reopened.document().annotations, session.document().annotations);
 
   // Import into a fresh session of the same data: the same annotations, undoable.
   CalibrationSessionComponent imported(&runner);
-  ASSERT_TRUE(imported.RequestLoadSimulated(DemoOptions(SimulatedPhantom::kCrossWire)));
-  ASSERT_TRUE(imported.RequestImportPoints(dir + "/points.csv")) << imported.last_error();
-  ASSERT_EQ(imported.document().annotations.size(), static_cast<size_t>(session.Progress().annotated));
+  ASSERT_TRUE(imported.RequestLoadSimulated(DemoOptions(Phantom::kCrossWire)));
+  ASSERT_TRUE(imported.points().RequestImportPoints(dir + "/points.csv")) << imported.last_error();
+  ASSERT_EQ(imported.document().annotations.size(), static_cast<size_t>(session.points().Progress().annotated));
   for (const auto& [frame, annotation] : imported.document().annotations) {
     EXPECT_EQ(annotation.points[0].u, session.document().annotations.at(frame).points[0].u);
     EXPECT_EQ(annotation.points[0].v, session.document().annotations.at(frame).points[0].v);
   }
-  ASSERT_TRUE(imported.RequestUndo());
-  EXPECT_EQ(imported.document().annotations.size(), static_cast<size_t>(session.Progress().annotated) - 1);
+  ASSERT_TRUE(imported.points().RequestUndo());
+  EXPECT_EQ(imported.document().annotations.size(), static_cast<size_t>(session.points().Progress().annotated) - 1);
   // Points of other data are refused in one line.
   CalibrationSessionComponent other(&runner);
-  SimulationOptions other_scan = DemoOptions(SimulatedPhantom::kCrossWire);
+  SimulationOptions other_scan = DemoOptions(Phantom::kCrossWire);
   other_scan.seed = 9;
   ASSERT_TRUE(other.RequestLoadSimulated(other_scan));
-  EXPECT_FALSE(other.RequestImportPoints(dir + "/points.csv"));
+  EXPECT_FALSE(other.points().RequestImportPoints(dir + "/points.csv"));
   EXPECT_NE(other.last_error().find("belong to other data"), std::string::npos) << other.last_error();
 }
 
 TEST(AnnotationSessionTest, ThreeWireDotsTakeTheWireOfTheirFrameRange) {
   InlineJobRunner runner;
   CalibrationSessionComponent session(&runner);
-  ASSERT_TRUE(session.RequestLoadSimulated(DemoOptions(SimulatedPhantom::kThreeWire)));
-  EXPECT_EQ(session.WireNames(), (std::vector<std::string>{"x", "y", "z"}));
-  EXPECT_FALSE(session.RequestAnnotate(0, 10, 10, ""));  // which wire?
-  EXPECT_FALSE(session.RequestAnnotate(0, 10, 10, "w"));
-  ASSERT_TRUE(session.RequestSetWire(0, "x"));
-  ASSERT_TRUE(session.RequestSetWire(30, "y"));
+  ASSERT_TRUE(session.RequestLoadSimulated(DemoOptions(Phantom::kThreeWire)));
+  EXPECT_EQ(session.points().WireNames(), (std::vector<std::string>{"x", "y", "z"}));
+  EXPECT_FALSE(session.points().RequestAnnotate(0, 10, 10, ""));  // which wire?
+  EXPECT_FALSE(session.points().RequestAnnotate(0, 10, 10, "w"));
+  ASSERT_TRUE(session.points().RequestSetWire(0, "x"));
+  ASSERT_TRUE(session.points().RequestSetWire(30, "y"));
   EXPECT_EQ(WireOfFrame(session.document().wire_ranges, 29), "x");
   EXPECT_EQ(WireOfFrame(session.document().wire_ranges, 31), "y");
   for (int frame : {5, 35}) {
-    if (!session.Suggestion(frame)) continue;
-    ASSERT_TRUE(session.RequestAcceptSuggestion(frame));
+    if (!session.points().Suggestion(frame)) continue;
+    ASSERT_TRUE(session.points().RequestAcceptSuggestion(frame));
     EXPECT_EQ(session.document().annotations.at(frame).points[0].label, frame < 30 ? "x" : "y");
     EXPECT_TRUE(session.document().annotations.at(frame).points[0].from_suggestion);
   }
   ClickTheTruth(session, 3, 0.5);
-  ASSERT_TRUE(session.RequestCalibrate());
+  ASSERT_TRUE(session.calibration().RequestCalibrate());
   EXPECT_EQ(session.state(), SessionState::kCalibrated) << session.last_error();
 }
 
@@ -264,18 +273,18 @@ TEST(AnnotationSessionTest, ThePointerNeedsTheStylusTipWhichCarriesOverToNewData
   InlineJobRunner runner;
   CalibrationSessionComponent session(&runner);
   ASSERT_TRUE(session.RequestSetStylusTip(Eigen::Vector3d(1, 2, 3)));  // before any data
-  ASSERT_TRUE(session.RequestLoadSimulated(DemoOptions(SimulatedPhantom::kPointer)));
+  ASSERT_TRUE(session.RequestLoadSimulated(DemoOptions(Phantom::kPointer)));
   EXPECT_EQ(*session.document().tip_in_stylus, Eigen::Vector3d(1, 2, 3));
   EXPECT_FALSE(session.RequestSetStylusTip(Eigen::Vector3d(0, std::nan(""), 0)));
   ClickTheTruth(session, 4, 0.5);
   const Eigen::Vector3d tip = session.truth()->tip_in_stylus;
   ASSERT_TRUE(session.RequestSetStylusTip(tip));
-  const AnnotatedTrackedPoints points = session.AnnotatedPoints();
+  const AnnotatedTrackedPoints points = session.points().AnnotatedPoints();
   ASSERT_FALSE(points.points.empty());
   EXPECT_TRUE(points.points[0].tip_in_tracker.has_value());
-  ASSERT_TRUE(session.RequestCalibrate());
+  ASSERT_TRUE(session.calibration().RequestCalibrate());
   ASSERT_EQ(session.state(), SessionState::kCalibrated) << session.last_error();
-  EXPECT_LT(session.report()->rms_mm, 3.0);
+  EXPECT_LT(session.calibration().report()->rms_mm, 3.0);
 }
 
 // The same clicks on a simulated wire-phantom scan and on that scan read back from a file:
@@ -284,10 +293,10 @@ TEST(AnnotationSessionTest, ARecordedWirePhantomCalibratesWithItsDefinitionFromA
   const std::string dir = testing::TempDir("annotation_wire_definition");
   InlineJobRunner runner;
   CalibrationSessionComponent simulated(&runner);
-  const SimulationOptions options = DemoOptions(SimulatedPhantom::kWire);
+  const SimulationOptions options = DemoOptions(Phantom::kWire);
   ASSERT_TRUE(simulated.RequestLoadSimulated(options));
   ClickTheTruth(simulated, 6, 0.5);
-  ASSERT_TRUE(simulated.RequestCalibrate());
+  ASSERT_TRUE(simulated.calibration().RequestCalibrate());
   ASSERT_EQ(simulated.state(), SessionState::kCalibrated) << simulated.last_error();
   const std::string sequence = dir + "/wire.igs.mha", definition = dir + "/wire.json";
   WriteSequenceMetafile(*simulated.sequence(), sequence);
@@ -295,11 +304,11 @@ TEST(AnnotationSessionTest, ARecordedWirePhantomCalibratesWithItsDefinitionFromA
   WriteFileAtomically(dir + "/broken.json", "{\"units\": \"mm\", \"wires\": [");
 
   CalibrationSessionComponent recorded(&runner);
-  ASSERT_TRUE(recorded.RequestLoadSequence(sequence, SimulatedPhantom::kWire));
+  ASSERT_TRUE(recorded.RequestLoadSequence(sequence, Phantom::kWire));
   ASSERT_EQ(recorded.state(), SessionState::kFramesLoaded) << recorded.last_error();
-  EXPECT_TRUE(recorded.WireNames().empty()) << "no definition yet";
+  EXPECT_TRUE(recorded.points().WireNames().empty()) << "no definition yet";
   const AnnotatedPoint& first = simulated.document().annotations.begin()->second.points.at(0);
-  EXPECT_FALSE(recorded.RequestAnnotate(0, first.u, first.v, first.label));
+  EXPECT_FALSE(recorded.points().RequestAnnotate(0, first.u, first.v, first.label));
   EXPECT_NE(recorded.last_error().find("Phantom definition"), std::string::npos)
       << recorded.last_error();
   EXPECT_FALSE(recorded.RequestSetPhantomDefinition(dir + "/broken.json"));
@@ -308,14 +317,14 @@ TEST(AnnotationSessionTest, ARecordedWirePhantomCalibratesWithItsDefinitionFromA
   ASSERT_TRUE(recorded.RequestSetPhantomDefinition(definition)) << recorded.last_error();
   std::vector<std::string> names;
   for (const Wire& wire : options.phantom_definition.wires) names.push_back(wire.name);
-  EXPECT_EQ(recorded.WireNames(), names);
+  EXPECT_EQ(recorded.points().WireNames(), names);
   for (const auto& [frame, annotation] : simulated.document().annotations) {
     for (const AnnotatedPoint& point : annotation.points) {
-      ASSERT_TRUE(recorded.RequestAnnotate(frame, point.u, point.v, point.label))
+      ASSERT_TRUE(recorded.points().RequestAnnotate(frame, point.u, point.v, point.label))
           << recorded.last_error();
     }
   }
-  ASSERT_TRUE(recorded.RequestCalibrate());
+  ASSERT_TRUE(recorded.calibration().RequestCalibrate());
   ASSERT_EQ(recorded.state(), SessionState::kCalibrated) << recorded.last_error();
   EXPECT_MATRIX_NEAR(recorded.document().result->probe_from_image,
                      simulated.document().result->probe_from_image, 1e-9);
@@ -327,26 +336,26 @@ TEST(AnnotationSessionTest, ARecordedWirePhantomCalibratesWithItsDefinitionFromA
   ASSERT_TRUE(reopened.phantom_definition.has_value());
   EXPECT_EQ(reopened.phantom_definition_path, definition);
   EXPECT_EQ(reopened.phantom_definition->wires.size(), names.size());
-  ASSERT_TRUE(recorded.RequestLoadSequence(sequence, SimulatedPhantom::kWire));
-  EXPECT_EQ(recorded.WireNames(), names);
+  ASSERT_TRUE(recorded.RequestLoadSequence(sequence, Phantom::kWire));
+  EXPECT_EQ(recorded.points().WireNames(), names);
 }
 
 TEST(AnnotationSessionTest, TheRunningCalibrationIsCoalescedAndOffTheOwnersThread) {
   testing::SteppedJobRunner runner;
   CalibrationSessionComponent session(&runner);
-  ASSERT_TRUE(session.RequestLoadSimulated(DemoOptions(SimulatedPhantom::kCrossWire)));
+  ASSERT_TRUE(session.RequestLoadSimulated(DemoOptions(Phantom::kCrossWire)));
   runner.Finish();  // the load, then the suggestions
   runner.Finish();
-  ASSERT_EQ(session.suggested_frame_count(), session.frame_count());
+  ASSERT_EQ(session.points().suggested_frame_count(), session.frame_count());
   ClickTheTruth(session, 5, 0.5);  // many clicks while the first run waits in the queue
-  EXPECT_TRUE(session.running_calibration_busy());
-  EXPECT_FALSE(session.running_calibration().report.has_value());
+  EXPECT_TRUE(session.points().running_calibration_busy());
+  EXPECT_FALSE(session.points().running_calibration().report.has_value());
   runner.Finish();  // the first run, which starts the one waiting run (the newest clicks)
-  EXPECT_TRUE(session.running_calibration_busy());
+  EXPECT_TRUE(session.points().running_calibration_busy());
   runner.Finish();
-  EXPECT_FALSE(session.running_calibration_busy());
-  ASSERT_TRUE(session.running_calibration().report.has_value());
-  EXPECT_EQ(static_cast<int>(session.running_calibration().residuals.size()), session.Progress().points);
+  EXPECT_FALSE(session.points().running_calibration_busy());
+  ASSERT_TRUE(session.points().running_calibration().report.has_value());
+  EXPECT_EQ(static_cast<int>(session.points().running_calibration().residuals.size()), session.points().Progress().points);
   EXPECT_TRUE(runner.idle());
 }
 

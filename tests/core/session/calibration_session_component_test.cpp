@@ -16,7 +16,7 @@ using testing::SteppedJobRunner;
 
 SimulationOptions SmallCambridgeScan(uint64_t seed = 7) {
   SimulationOptions options;
-  options.phantom = SimulatedPhantom::kCambridge;
+  options.phantom = Phantom::kCambridge;
   options.frames = 24;
   options.seed = seed;
   return options;
@@ -53,7 +53,7 @@ TEST(CalibrationSessionTest, LoadsTheSimulatedScanWithADefaultRoi) {
   EXPECT_TRUE(session.document().roi->ToRegion().FitsInImage(session.sequence()->width,
                                                              session.sequence()->height));
   ASSERT_TRUE(session.truth().has_value());
-  EXPECT_EQ(session.document().phantom, SimulatedPhantom::kCambridge);
+  EXPECT_EQ(session.document().phantom, Phantom::kCambridge);
   EXPECT_TRUE(recorder.errors.empty());
   EXPECT_GE(recorder.changes, 1);
 }
@@ -63,7 +63,7 @@ TEST(CalibrationSessionTest, AMissingSequenceIsAFailureStateWithTheFileNamed) {
   CalibrationSessionComponent session(&runner);
   Recorder recorder;
   session.SetEvents(recorder.Events());
-  EXPECT_TRUE(session.RequestLoadSequence("/nonexistent/scan.igs.mha", SimulatedPhantom::kSingleWall));
+  EXPECT_TRUE(session.RequestLoadSequence("/nonexistent/scan.igs.mha", Phantom::kSingleWall));
   EXPECT_EQ(session.state(), SessionState::kNoData);
   ASSERT_EQ(recorder.errors.size(), 1u);
   EXPECT_NE(recorder.errors[0].find("/nonexistent/scan.igs.mha"), std::string::npos)
@@ -75,15 +75,15 @@ TEST(CalibrationSessionTest, DetectingLinesGivesTheDetectorsRecordForEveryFrame)
   InlineJobRunner runner;
   CalibrationSessionComponent session(&runner);
   ASSERT_TRUE(session.RequestLoadSimulated(SmallCambridgeScan()));
-  ASSERT_TRUE(session.RequestDetectLines());
+  ASSERT_TRUE(session.plane().RequestDetectLines());
   ASSERT_EQ(session.state(), SessionState::kFeaturesReady) << session.last_error();
   ASSERT_EQ(session.document().lines.size(), 24u);
-  ASSERT_EQ(session.detections().size(), 24u);
+  ASSERT_EQ(session.plane().detections().size(), 24u);
   EXPECT_GT(session.document().AcceptedFrameCount(), 0);
   for (int i = 0; i < 24; ++i) {
     const LineRecord& record = session.document().lines[i];
     EXPECT_EQ(record.frame, i);
-    EXPECT_EQ(record.accepted, session.detections()[i].accepted);
+    EXPECT_EQ(record.accepted, session.plane().detections()[i].accepted);
     // A frame where the simulated plane is not in view has nothing to accept.
     if (session.truth()->features[i].points.empty()) {
       EXPECT_FALSE(record.accepted) << i;
@@ -91,10 +91,10 @@ TEST(CalibrationSessionTest, DetectingLinesGivesTheDetectorsRecordForEveryFrame)
   }
   // The preview of a frame is the batch result of that frame.
   std::string why;
-  const auto preview = session.PreviewDetection(5, &why);
+  const auto preview = session.plane().PreviewDetection(5, &why);
   ASSERT_TRUE(preview.has_value()) << why;
-  EXPECT_EQ(preview->accepted, session.detections()[5].accepted);
-  EXPECT_DOUBLE_EQ(preview->end1.y(), session.detections()[5].end1.y());
+  EXPECT_EQ(preview->accepted, session.plane().detections()[5].accepted);
+  EXPECT_DOUBLE_EQ(preview->end1.y(), session.plane().detections()[5].end1.y());
 }
 
 TEST(CalibrationSessionTest, InvalidRequestsAreRejectedWithAdvice) {
@@ -102,8 +102,8 @@ TEST(CalibrationSessionTest, InvalidRequestsAreRejectedWithAdvice) {
   CalibrationSessionComponent session(&runner);
   Recorder recorder;
   session.SetEvents(recorder.Events());
-  EXPECT_FALSE(session.RequestDetectLines());
-  EXPECT_FALSE(session.RequestToggleFrame(0));
+  EXPECT_FALSE(session.plane().RequestDetectLines());
+  EXPECT_FALSE(session.plane().RequestToggleFrame(0));
   EXPECT_FALSE(session.RequestCancel());
   EXPECT_EQ(session.state(), SessionState::kNoData);
   ASSERT_EQ(recorder.rejections.size(), 3u);
@@ -111,13 +111,13 @@ TEST(CalibrationSessionTest, InvalidRequestsAreRejectedWithAdvice) {
             "Detecting lines is not possible now: load a sequence or the simulated scan first.");
   EXPECT_EQ(recorder.rejections[2].message, "Cancelling is not possible now: nothing is running.");
   ASSERT_TRUE(session.RequestLoadSimulated(SmallCambridgeScan()));
-  EXPECT_FALSE(session.RequestToggleFrame(0));
+  EXPECT_FALSE(session.plane().RequestToggleFrame(0));
   EXPECT_EQ(recorder.rejections.back().message,
             "Accepting or rejecting a frame is not possible now: detect the lines first "
             "(Detect all).");
-  // Every rejection is in the machine's history, for replay.
+  // Every rejection is in the history of the machine that refused it, for replay.
   int rejected = 0;
-  for (const auto& entry : session.machine().history()) rejected += entry.accepted ? 0 : 1;
+  for (const auto& entry : session.plane().machine().history()) rejected += entry.accepted ? 0 : 1;
   EXPECT_EQ(rejected, 4);
 }
 
@@ -133,7 +133,7 @@ TEST(CalibrationSessionTest, BadArgumentsAreErrorsThatChangeNothing) {
       << recorder.errors.back();
   LineDetectorOptions options;
   options.sigma = -1;
-  EXPECT_FALSE(session.RequestSetDetectorOptions(options));
+  EXPECT_FALSE(session.plane().RequestSetDetectorOptions(options));
   EXPECT_NE(recorder.errors.back().find("sigma"), std::string::npos);
   EXPECT_FALSE(session.RequestSetSampleFrame(24));
   EXPECT_EQ(session.document().roi->rectangle.width, before.rectangle.width);
@@ -148,14 +148,14 @@ TEST(CalibrationSessionTest, NewSettingsMakeTheFeaturesStale) {
   InlineJobRunner runner;
   CalibrationSessionComponent session(&runner);
   ASSERT_TRUE(session.RequestLoadSimulated(SmallCambridgeScan()));
-  ASSERT_TRUE(session.RequestDetectLines());
+  ASSERT_TRUE(session.plane().RequestDetectLines());
   ASSERT_EQ(session.state(), SessionState::kFeaturesReady);
   LineDetectorOptions options = session.document().line_detector;
   options.num_scan_lines = 30;
-  ASSERT_TRUE(session.RequestSetDetectorOptions(options));
+  ASSERT_TRUE(session.plane().RequestSetDetectorOptions(options));
   EXPECT_EQ(session.state(), SessionState::kFramesLoaded);
   EXPECT_TRUE(session.document().lines.empty());
-  EXPECT_TRUE(session.detections().empty());
+  EXPECT_TRUE(session.plane().detections().empty());
   EXPECT_EQ(session.document().line_detector.num_scan_lines, 30);
 }
 
@@ -163,17 +163,17 @@ TEST(CalibrationSessionTest, TogglingAFrameOverridesTheDetectorAndTogglesBack) {
   InlineJobRunner runner;
   CalibrationSessionComponent session(&runner);
   ASSERT_TRUE(session.RequestLoadSimulated(SmallCambridgeScan()));
-  ASSERT_TRUE(session.RequestDetectLines());
+  ASSERT_TRUE(session.plane().RequestDetectLines());
   const int accepted = session.document().AcceptedFrameCount();
   int frame = 0;
   while (!session.document().lines[frame].accepted) ++frame;
-  ASSERT_TRUE(session.RequestToggleFrame(frame));
+  ASSERT_TRUE(session.plane().RequestToggleFrame(frame));
   EXPECT_EQ(session.document().AcceptedFrameCount(), accepted - 1);
   EXPECT_EQ(session.document().accepted_by_hand.at(frame), false);
-  ASSERT_TRUE(session.RequestToggleFrame(frame));
+  ASSERT_TRUE(session.plane().RequestToggleFrame(frame));
   EXPECT_EQ(session.document().AcceptedFrameCount(), accepted);
   EXPECT_TRUE(session.document().accepted_by_hand.empty());
-  EXPECT_FALSE(session.RequestToggleFrame(99));
+  EXPECT_FALSE(session.plane().RequestToggleFrame(99));
 }
 
 TEST(CalibrationSessionTest, CancellingDetectionReturnsToFramesLoaded) {
@@ -183,15 +183,15 @@ TEST(CalibrationSessionTest, CancellingDetectionReturnsToFramesLoaded) {
   EXPECT_EQ(session.state(), SessionState::kLoading);
   runner.Finish();
   ASSERT_EQ(session.state(), SessionState::kFramesLoaded);
-  ASSERT_TRUE(session.RequestDetectLines());
+  ASSERT_TRUE(session.plane().RequestDetectLines());
   EXPECT_EQ(session.state(), SessionState::kDetecting);
-  EXPECT_TRUE(session.detection_job().busy());
-  EXPECT_FALSE(session.RequestDetectLines());  // already running
+  EXPECT_TRUE(session.plane().detection_job().busy());
+  EXPECT_FALSE(session.plane().RequestDetectLines());  // already running
   ASSERT_TRUE(session.RequestCancel());
-  EXPECT_EQ(session.detection_job().state(), JobState::kCancelling);
+  EXPECT_EQ(session.plane().detection_job().state(), JobState::kCancelling);
   runner.Finish();
   EXPECT_EQ(session.state(), SessionState::kFramesLoaded);
-  EXPECT_EQ(session.detection_job().state(), JobState::kCancelled);
+  EXPECT_EQ(session.plane().detection_job().state(), JobState::kCancelled);
   EXPECT_TRUE(session.document().lines.empty());
 }
 
@@ -223,10 +223,10 @@ TEST(CalibrationSessionTest, AutosavedSessionReopensWithEverythingRestored) {
     ASSERT_TRUE(session.RequestSetRoi(RoiShape::Polygon({{60, 40}, {600, 50}, {580, 440}, {70, 430}})));
     LineDetectorOptions options = session.document().line_detector;
     options.sigma = 2.5;
-    ASSERT_TRUE(session.RequestSetDetectorOptions(options));
+    ASSERT_TRUE(session.plane().RequestSetDetectorOptions(options));
     ASSERT_TRUE(session.RequestSetSampleFrame(9));
-    ASSERT_TRUE(session.RequestDetectLines());
-    ASSERT_TRUE(session.RequestToggleFrame(3));
+    ASSERT_TRUE(session.plane().RequestDetectLines());
+    ASSERT_TRUE(session.plane().RequestToggleFrame(3));
     lines = session.document().lines;
     by_hand = session.document().accepted_by_hand;
     // No explicit save: the autosave after the last click is what a crash would leave.
@@ -252,7 +252,7 @@ TEST(CalibrationSessionTest, AutosavedSessionReopensWithEverythingRestored) {
   }
   // The simulator reproduces the same frames from the stored seed.
   std::string why;
-  EXPECT_DOUBLE_EQ(reopened.PreviewDetection(5, &why)->end1.y(), lines[5].y1);
+  EXPECT_DOUBLE_EQ(reopened.plane().PreviewDetection(5, &why)->end1.y(), lines[5].y1);
   EXPECT_TRUE(recorder.errors.empty());
 }
 
@@ -278,12 +278,12 @@ namespace {
 TEST(CalibrationSessionTest, CalibratesTheDemoCambridgeScanNearTheTruth) {
   InlineJobRunner runner;
   CalibrationSessionComponent session(&runner);
-  ASSERT_TRUE(session.RequestLoadSimulated(DemoOptions(SimulatedPhantom::kCambridge)));
-  ASSERT_TRUE(session.RequestDetectLines());
-  ASSERT_TRUE(session.RequestCalibrate());
+  ASSERT_TRUE(session.RequestLoadSimulated(DemoOptions(Phantom::kCambridge)));
+  ASSERT_TRUE(session.plane().RequestDetectLines());
+  ASSERT_TRUE(session.calibration().RequestCalibrate());
   ASSERT_EQ(session.state(), SessionState::kCalibrated) << session.last_error();
-  ASSERT_TRUE(session.report().has_value());
-  const CalibrationReport& report = *session.report();
+  ASSERT_TRUE(session.calibration().report().has_value());
+  const CalibrationReport& report = *session.calibration().report();
   EXPECT_EQ(report.method, "cambridge");
   EXPECT_LT(report.rms_mm, 2.0);
   // Where the image corner lands in the Probe frame, calibrated vs true.
@@ -295,9 +295,9 @@ TEST(CalibrationSessionTest, CalibratesTheDemoCambridgeScanNearTheTruth) {
   EXPECT_MATRIX_NEAR(session.document().result->probe_from_image,
                      report.probe_from_image.Matrix4(), 0);
   // A verdict changed by hand makes the calibration stale.
-  ASSERT_TRUE(session.RequestToggleFrame(0));
+  ASSERT_TRUE(session.plane().RequestToggleFrame(0));
   EXPECT_EQ(session.state(), SessionState::kFeaturesReady);
-  EXPECT_FALSE(session.report().has_value());
+  EXPECT_FALSE(session.calibration().report().has_value());
 }
 
 TEST(CalibrationSessionTest, CalibrateBeforeDetectionIsRejectedWithAdvice) {
@@ -305,9 +305,9 @@ TEST(CalibrationSessionTest, CalibrateBeforeDetectionIsRejectedWithAdvice) {
   CalibrationSessionComponent session(&runner);
   Recorder recorder;
   session.SetEvents(recorder.Events());
-  EXPECT_FALSE(session.RequestCalibrate());
+  EXPECT_FALSE(session.calibration().RequestCalibrate());
   ASSERT_TRUE(session.RequestLoadSimulated(SmallCambridgeScan()));
-  EXPECT_FALSE(session.RequestCalibrate());
+  EXPECT_FALSE(session.calibration().RequestCalibrate());
   EXPECT_EQ(session.state(), SessionState::kFramesLoaded);
   ASSERT_EQ(recorder.rejections.size(), 2u);
   EXPECT_EQ(recorder.rejections[1].message,
@@ -321,17 +321,17 @@ TEST(CalibrationSessionTest, DegenerateMotionIsACalibrationFailureWithAdvice) {
   CalibrationSessionComponent session(&runner);
   Recorder recorder;
   session.SetEvents(recorder.Events());
-  SimulationOptions options = DemoOptions(SimulatedPhantom::kCambridge);
+  SimulationOptions options = DemoOptions(Phantom::kCambridge);
   options.protocol = ScanProtocol::kTranslationOnly;
   ASSERT_TRUE(session.RequestLoadSimulated(options));
-  ASSERT_TRUE(session.RequestDetectLines());
+  ASSERT_TRUE(session.plane().RequestDetectLines());
   ASSERT_EQ(session.state(), SessionState::kFeaturesReady);
-  EXPECT_TRUE(session.RequestCalibrate());  // accepted: the attempt itself fails
+  EXPECT_TRUE(session.calibration().RequestCalibrate());  // accepted: the attempt itself fails
   EXPECT_EQ(session.state(), SessionState::kFeaturesReady);
-  EXPECT_EQ(session.calibration_job().state(), JobState::kFailed);
+  EXPECT_EQ(session.calibration().calibration_job().state(), JobState::kFailed);
   ASSERT_FALSE(recorder.errors.empty());
   EXPECT_EQ(recorder.errors.back().rfind("calibration failed: ", 0), 0u) << recorder.errors.back();
-  EXPECT_FALSE(session.report().has_value());
+  EXPECT_FALSE(session.calibration().report().has_value());
 }
 
 TEST(CalibrationSessionTest, AReopenedCalibratedSessionHasTheSameCalibration) {
@@ -341,18 +341,18 @@ TEST(CalibrationSessionTest, AReopenedCalibratedSessionHasTheSameCalibration) {
     InlineJobRunner runner;
     CalibrationSessionComponent session(&runner);
     session.SetAutosavePath(path);
-    ASSERT_TRUE(session.RequestLoadSimulated(DemoOptions(SimulatedPhantom::kCambridge)));
-    ASSERT_TRUE(session.RequestDetectLines());
-    ASSERT_TRUE(session.RequestCalibrate());
+    ASSERT_TRUE(session.RequestLoadSimulated(DemoOptions(Phantom::kCambridge)));
+    ASSERT_TRUE(session.plane().RequestDetectLines());
+    ASSERT_TRUE(session.calibration().RequestCalibrate());
     ASSERT_EQ(session.state(), SessionState::kCalibrated);
-    calibrated = session.report()->probe_from_image.Matrix4();
+    calibrated = session.calibration().report()->probe_from_image.Matrix4();
   }
   EXPECT_EQ(ReadSessionFile(path).state, "Calibrated");
   InlineJobRunner runner;
   CalibrationSessionComponent reopened(&runner);
   ASSERT_TRUE(reopened.RequestOpenSession(path));
   ASSERT_EQ(reopened.state(), SessionState::kCalibrated) << reopened.last_error();
-  EXPECT_MATRIX_NEAR(reopened.report()->probe_from_image.Matrix4(), calibrated, 1e-9);
+  EXPECT_MATRIX_NEAR(reopened.calibration().report()->probe_from_image.Matrix4(), calibrated, 1e-9);
 }
 
 }  // namespace

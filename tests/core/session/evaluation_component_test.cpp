@@ -6,7 +6,7 @@
 
 #include <filesystem>
 
-#include "core/evaluation/studio_demo_files.h"
+#include "app/demo/studio_demo_files.h"
 #include "core/util/atomic_file.h"
 #include "tests/core/session/stepped_job_runner.h"
 #include "tests/test_support.h"

@@ -28,7 +28,8 @@ TEST(MachineDiagramsTest, EveryMachineIsExportedByName) {
     EXPECT_NE(diagram.dot.find("digraph \"" + diagram.name + "\""), std::string::npos);
     EXPECT_NE(diagram.scxml.find("name=\"" + diagram.name + "\""), std::string::npos);
   }
-  EXPECT_EQ(names, (std::vector<std::string>{"CalibrationSession", "BatchJob"}));
+  EXPECT_EQ(names, (std::vector<std::string>{"CalibrationSession", "PlaneWorkflow",
+                                             "PointTargetWorkflow", "BatchJob"}));
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "core/evaluation/studio_demo_files.h"
+#include "app/demo/studio_demo_files.h"
 #include "core/io/tool_poses.h"
 #include "tests/core/session/stepped_job_runner.h"
 #include "tests/test_support.h"

@@ -18,7 +18,7 @@ SessionDocument FullDocument() {
   d.source.simulation.seed = 99;
   d.source.simulation.frames = 50;
   d.source.simulation.noise_position_mm = 0.4;
-  d.phantom = SimulatedPhantom::kSingleWall;
+  d.phantom = Phantom::kSingleWall;
   d.roi = RoiShape::Sector({320, -40}, 60, 500, -35, 30);
   d.line_detector.num_scan_lines = 33;
   d.line_detector.sigma = 1.5;
@@ -56,7 +56,7 @@ TEST(SessionFileTest, RoundTripKeepsEveryField) {
   EXPECT_EQ(back.source.simulation.seed, 99u);
   EXPECT_EQ(back.source.simulation.frames, 50);
   EXPECT_DOUBLE_EQ(back.source.simulation.noise_position_mm, 0.4);
-  EXPECT_EQ(back.phantom, SimulatedPhantom::kSingleWall);
+  EXPECT_EQ(back.phantom, Phantom::kSingleWall);
   ASSERT_TRUE(back.roi.has_value());
   EXPECT_EQ(back.roi->kind, RoiKind::kSector);
   EXPECT_DOUBLE_EQ(back.roi->sector.from_degrees, -35);
@@ -147,7 +147,7 @@ TEST(SessionFileTest, UnreadableFileIsAnInputError) {
 
 SessionDocument AnnotatedDocument() {
   SessionDocument d = FullDocument();
-  d.phantom = SimulatedPhantom::kThreeWire;
+  d.phantom = Phantom::kThreeWire;
   d.lines.clear();
   d.accepted_by_hand.clear();
   FrameAnnotation two_dots;

@@ -57,7 +57,7 @@ double Mean(const std::vector<double>& values) {
   return sum / values.size();
 }
 
-SimulationOptions PlaneScan(SimulatedPhantom phantom, uint64_t seed) {
+SimulationOptions PlaneScan(Phantom phantom, uint64_t seed) {
   SimulationOptions o;
   o.phantom = phantom;
   o.frames = 60;
@@ -67,7 +67,7 @@ SimulationOptions PlaneScan(SimulatedPhantom phantom, uint64_t seed) {
 
 TEST(BScanRenderer, CambridgeLeadingEdgeIsTheTruePlane) {
   for (uint64_t seed : {1u, 2u, 3u}) {
-    const SimulatedScan scan = Simulate(PlaneScan(SimulatedPhantom::kCambridge, seed));
+    const SimulatedScan scan = Simulate(PlaneScan(Phantom::kCambridge, seed));
     // Nearly level bars: the edge is where the echo starts, within a quarter of the pulse
     // length (1.8 px). What remains is the log compression, which makes the partly covered
     // first pixel of the echo's rising flank almost as bright as the rest (about -0.7 px).
@@ -89,12 +89,12 @@ TEST(BScanRenderer, SingleWallEdgeIsBiasedTowardTheProbeWhenTilted) {
   // Tilt out of the plane only (rotation about the image's lateral axis): the beam's edge
   // nearest the floor echoes first (seed 000, Fig. 5), by about tan(tilt) x half the beam's
   // thickness.
-  SimulationOptions o = PlaneScan(SimulatedPhantom::kSingleWall, 4);
+  SimulationOptions o = PlaneScan(Phantom::kSingleWall, 4);
   o.protocol = ScanProtocol::kMinimal;
   o.frames = 120;
   const SimulatedScan scan = Simulate(o);
   SimulationOptions bar = o;
-  bar.phantom = SimulatedPhantom::kCambridge;
+  bar.phantom = Phantom::kCambridge;
   const SimulatedScan reference = Simulate(bar);
   // Minimal protocol, segment 5 of 6 is the out-of-plane tilt (ScanTrajectory): frames
   // 80-99, tilted most at 85; keep the well tilted middle of it.
@@ -117,7 +117,7 @@ TEST(BScanRenderer, SingleWallEdgeIsBiasedTowardTheProbeWhenTilted) {
 
 TEST(BScanRenderer, CrossIsBrightAtTheTrueCrossing) {
   SimulationOptions o;
-  o.phantom = SimulatedPhantom::kCrossWire;
+  o.phantom = Phantom::kCrossWire;
   o.frames = 53;
   const SimulatedScan scan = Simulate(o);
   int checked = 0;
@@ -138,7 +138,7 @@ TEST(BScanRenderer, CrossIsBrightAtTheTrueCrossing) {
 
 TEST(BScanRenderer, CurvilinearImageIsDarkOutsideTheSector) {
   SimulationOptions o;
-  o.phantom = SimulatedPhantom::kCambridge;
+  o.phantom = Phantom::kCambridge;
   o.probe = ProbeGeometry::kCurvilinear;
   o.frames = 5;
   const SimulatedScan scan = Simulate(o);

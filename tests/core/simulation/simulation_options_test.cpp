@@ -8,11 +8,11 @@ namespace uscal {
 namespace {
 
 TEST(SimulationOptions, NamesRoundTrip) {
-  for (SimulatedPhantom p : {SimulatedPhantom::kCrossWire, SimulatedPhantom::kThreeWire,
-                             SimulatedPhantom::kWire, SimulatedPhantom::kSingleWall,
-                             SimulatedPhantom::kCambridge, SimulatedPhantom::kPointer,
-                             SimulatedPhantom::kPivot}) {
-    EXPECT_EQ(ParseSimulatedPhantom(PhantomName(p)), p) << PhantomName(p);
+  for (Phantom p : {Phantom::kCrossWire, Phantom::kThreeWire,
+                             Phantom::kWire, Phantom::kSingleWall,
+                             Phantom::kCambridge, Phantom::kPointer,
+                             Phantom::kPivot}) {
+    EXPECT_EQ(ParsePhantom(PhantomName(p)), p) << PhantomName(p);
   }
   for (ScanProtocol p : {ScanProtocol::kPaper, ScanProtocol::kMinimal,
                          ScanProtocol::kTranslationOnly, ScanProtocol::kNoTilt}) {
@@ -20,7 +20,7 @@ TEST(SimulationOptions, NamesRoundTrip) {
   }
   EXPECT_EQ(ParseProbeGeometry("linear"), ProbeGeometry::kLinear);
   EXPECT_EQ(ParseProbeGeometry("curvilinear"), ProbeGeometry::kCurvilinear);
-  EXPECT_FALSE(ParseSimulatedPhantom("Cambridge"));
+  EXPECT_FALSE(ParsePhantom("Cambridge"));
   EXPECT_FALSE(ParseScanProtocol(""));
   EXPECT_FALSE(ParseProbeGeometry("sector"));
   EXPECT_EQ(AllPhantomNames(), "cross-wire|three-wire|wire|single-wall|cambridge|pointer|pivot");
@@ -29,7 +29,7 @@ TEST(SimulationOptions, NamesRoundTrip) {
 
 TEST(SimulationOptions, DefaultsArePinned) {
   const SimulationOptions o;
-  EXPECT_EQ(o.phantom, SimulatedPhantom::kCambridge);
+  EXPECT_EQ(o.phantom, Phantom::kCambridge);
   EXPECT_EQ(o.protocol, ScanProtocol::kPaper);
   EXPECT_EQ(o.seed, 1u);
   EXPECT_DOUBLE_EQ(o.noise_position_mm, 0.8);
@@ -47,9 +47,9 @@ TEST(SimulationOptions, DefaultsArePinned) {
   EXPECT_EQ(o.phantom_definition.wires.size(), 3u);
   // Seed 000, Table 2.
   EXPECT_EQ(o.FrameCount(), 530);
-  EXPECT_EQ(DefaultFrameCount(SimulatedPhantom::kCrossWire), 53);
-  EXPECT_EQ(DefaultFrameCount(SimulatedPhantom::kThreeWire), 193);
-  EXPECT_EQ(DefaultFrameCount(SimulatedPhantom::kSingleWall), 578);
+  EXPECT_EQ(DefaultFrameCount(Phantom::kCrossWire), 53);
+  EXPECT_EQ(DefaultFrameCount(Phantom::kThreeWire), 193);
+  EXPECT_EQ(DefaultFrameCount(Phantom::kSingleWall), 578);
   std::string why;
   EXPECT_TRUE(o.IsValid(&why)) << why;
 }
@@ -91,11 +91,11 @@ TEST(SimulationOptions, RejectsBadSettingsWithAReason) {
   o.render_images = false;
   EXPECT_FALSE(rejected(o));
   o = SimulationOptions();
-  o.phantom = SimulatedPhantom::kPivot;
+  o.phantom = Phantom::kPivot;
   o.moving_phantom = true;
   EXPECT_TRUE(rejected(o));
   o = SimulationOptions();
-  o.phantom = SimulatedPhantom::kWire;
+  o.phantom = Phantom::kWire;
   o.phantom_definition.wires.clear();
   EXPECT_TRUE(rejected(o));
   o.phantom_definition.wires = {{"short", Eigen::Vector3d::Zero(), Eigen::Vector3d(0.5, 0, 0)}};
@@ -103,10 +103,10 @@ TEST(SimulationOptions, RejectsBadSettingsWithAReason) {
 }
 
 TEST(DemoOptions, AreSmallAndValid) {
-  for (SimulatedPhantom p : {SimulatedPhantom::kCrossWire, SimulatedPhantom::kThreeWire,
-                             SimulatedPhantom::kWire, SimulatedPhantom::kSingleWall,
-                             SimulatedPhantom::kCambridge, SimulatedPhantom::kPointer,
-                             SimulatedPhantom::kPivot}) {
+  for (Phantom p : {Phantom::kCrossWire, Phantom::kThreeWire,
+                             Phantom::kWire, Phantom::kSingleWall,
+                             Phantom::kCambridge, Phantom::kPointer,
+                             Phantom::kPivot}) {
     const SimulationOptions o = DemoOptions(p);
     std::string why;
     EXPECT_TRUE(o.IsValid(&why)) << why;

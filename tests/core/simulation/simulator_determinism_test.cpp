@@ -13,7 +13,7 @@
 namespace uscal {
 namespace {
 
-SimulationOptions SmallScan(SimulatedPhantom phantom, uint64_t seed) {
+SimulationOptions SmallScan(Phantom phantom, uint64_t seed) {
   SimulationOptions o;
   o.phantom = phantom;
   o.frames = 12;
@@ -38,8 +38,8 @@ bool SamePixels(const TrackedSequence& a, const TrackedSequence& b) {
 }
 
 TEST(SimulatorDeterminism, SameSeedSamePixelsAndPoses) {
-  for (SimulatedPhantom phantom : {SimulatedPhantom::kCrossWire, SimulatedPhantom::kSingleWall,
-                                   SimulatedPhantom::kPointer}) {
+  for (Phantom phantom : {Phantom::kCrossWire, Phantom::kSingleWall,
+                                   Phantom::kPointer}) {
     const SimulatedScan a = Simulate(SmallScan(phantom, 4));
     const SimulatedScan b = Simulate(SmallScan(phantom, 4));
     const SimulatedScan c = Simulate(SmallScan(phantom, 5));
@@ -61,7 +61,7 @@ TEST(SimulatorDeterminism, SameOptionsSameFiles) {
   const std::string dir = testing::TempDir("SimulatorDeterminism_SameOptionsSameFiles");
   std::vector<std::string> sequences, truths;
   for (int run = 0; run < 2; ++run) {
-    const SimulatedScan scan = Simulate(SmallScan(SimulatedPhantom::kCambridge, 8));
+    const SimulatedScan scan = Simulate(SmallScan(Phantom::kCambridge, 8));
     const std::string path = dir + "/run" + std::to_string(run) + ".igs.mha";
     WriteSequenceMetafile(scan.sequence, path);
     WriteSimulationTruth(scan.truth, TruthPathForSequence(path));
@@ -74,7 +74,7 @@ TEST(SimulatorDeterminism, SameOptionsSameFiles) {
 }
 
 TEST(SimulatorDeterminism, NoiseSettingsDoNotChangeTheTrueMotionOrThePixels) {
-  SimulationOptions quiet = SmallScan(SimulatedPhantom::kThreeWire, 3);
+  SimulationOptions quiet = SmallScan(Phantom::kThreeWire, 3);
   quiet.noise_position_mm = 0;
   quiet.outlier_fraction = 0;
   SimulationOptions noisy = quiet;
@@ -92,7 +92,7 @@ TEST(SimulatorDeterminism, NoiseSettingsDoNotChangeTheTrueMotionOrThePixels) {
 TEST(SimulatorDeterminism, CancelledJobReturnsAnEmptyScan) {
   JobControl control;
   control.RequestCancel();
-  const SimulatedScan scan = Simulate(SmallScan(SimulatedPhantom::kCambridge, 1), &control);
+  const SimulatedScan scan = Simulate(SmallScan(Phantom::kCambridge, 1), &control);
   EXPECT_TRUE(scan.sequence.frames.empty());
 }
 

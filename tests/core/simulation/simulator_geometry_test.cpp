@@ -33,13 +33,13 @@ double DistanceToWire(const Wire& wire, const Eigen::Vector3d& p, double* along)
   return (p - wire.from).cross(d).norm() / d.norm();
 }
 
-using GeometryCase = std::tuple<SimulatedPhantom, ScanProtocol, ProbeGeometry, bool>;
+using GeometryCase = std::tuple<Phantom, ScanProtocol, ProbeGeometry, bool>;
 
 class SimulatorGeometry : public ::testing::TestWithParam<GeometryCase> {};
 
 TEST_P(SimulatorGeometry, TrueFeaturesLandOnThePhantom) {
   const auto [phantom, protocol, probe, moving] = GetParam();
-  if (moving && (phantom == SimulatedPhantom::kPointer || phantom == SimulatedPhantom::kPivot)) {
+  if (moving && (phantom == Phantom::kPointer || phantom == Phantom::kPivot)) {
     GTEST_SKIP() << "a moving phantom does not apply to the pointer or the pivot";
   }
   int features_checked = 0;
@@ -60,7 +60,7 @@ TEST_P(SimulatorGeometry, TrueFeaturesLandOnThePhantom) {
     ASSERT_EQ(static_cast<int>(truth.true_tracker_from_phantom.size()), n);
     EXPECT_LT(std::abs(Degrees(truth.probe_from_image.Parameters().angles.beta)), 60);
 
-    if (phantom == SimulatedPhantom::kPivot) {
+    if (phantom == Phantom::kPivot) {
       ASSERT_EQ(static_cast<int>(truth.true_tracker_from_stylus.size()), n);
       for (int i = 0; i < n; ++i) {
         const Eigen::Matrix4d& pose = truth.true_tracker_from_stylus[i];
@@ -88,11 +88,11 @@ TEST_P(SimulatorGeometry, TrueFeaturesLandOnThePhantom) {
         const Eigen::Vector3d p = PointInPhantom(truth, i, uv);
         ++features_checked;
         switch (phantom) {
-          case SimulatedPhantom::kCrossWire:
+          case Phantom::kCrossWire:
             EXPECT_LE(p.norm(), kExact_mm) << "frame " << i;  // the crossing is the origin
             break;
-          case SimulatedPhantom::kThreeWire:
-          case SimulatedPhantom::kWire: {
+          case Phantom::kThreeWire:
+          case Phantom::kWire: {
             const Wire* wire = options.phantom_definition.FindWire(f.labels[k]);
             ASSERT_NE(wire, nullptr) << "label '" << f.labels[k] << "'";
             double along = 0;
@@ -101,22 +101,22 @@ TEST_P(SimulatorGeometry, TrueFeaturesLandOnThePhantom) {
             EXPECT_LE(along, 1);
             break;
           }
-          case SimulatedPhantom::kSingleWall:
-          case SimulatedPhantom::kCambridge:
+          case Phantom::kSingleWall:
+          case Phantom::kCambridge:
             EXPECT_LE(std::abs(p.z()), kExact_mm) << "frame " << i;
             break;
-          case SimulatedPhantom::kPointer: {
+          case Phantom::kPointer: {
             const Eigen::Matrix4d& stylus = truth.true_tracker_from_stylus[i];
             const Eigen::Vector3d tip =
                 stylus.topLeftCorner<3, 3>() * truth.tip_in_stylus + stylus.topRightCorner<3, 1>();
             EXPECT_LE((PointInTracker(truth, i, uv) - tip).norm(), kExact_mm) << "frame " << i;
             break;
           }
-          case SimulatedPhantom::kPivot:
+          case Phantom::kPivot:
             break;
         }
       }
-      if (phantom == SimulatedPhantom::kSingleWall || phantom == SimulatedPhantom::kCambridge) {
+      if (phantom == Phantom::kSingleWall || phantom == Phantom::kCambridge) {
         EXPECT_EQ(f.points.size(), 2u) << "frame " << i << ": the line must cross the image";
         // The probe face stays above the plane (it cannot go through the floor or the bar):
         // 2 mm along the beam, at most 69 degrees from the vertical.
@@ -145,10 +145,10 @@ std::string CaseName(const ::testing::TestParamInfo<GeometryCase>& info) {
 
 INSTANTIATE_TEST_SUITE_P(
     AllPhantoms, SimulatorGeometry,
-    ::testing::Combine(::testing::Values(SimulatedPhantom::kCrossWire, SimulatedPhantom::kThreeWire,
-                                         SimulatedPhantom::kWire, SimulatedPhantom::kSingleWall,
-                                         SimulatedPhantom::kCambridge, SimulatedPhantom::kPointer,
-                                         SimulatedPhantom::kPivot),
+    ::testing::Combine(::testing::Values(Phantom::kCrossWire, Phantom::kThreeWire,
+                                         Phantom::kWire, Phantom::kSingleWall,
+                                         Phantom::kCambridge, Phantom::kPointer,
+                                         Phantom::kPivot),
                        ::testing::Values(ScanProtocol::kPaper, ScanProtocol::kMinimal,
                                          ScanProtocol::kTranslationOnly, ScanProtocol::kNoTilt),
                        ::testing::Values(ProbeGeometry::kLinear, ProbeGeometry::kCurvilinear),
@@ -158,7 +158,7 @@ INSTANTIATE_TEST_SUITE_P(
 // An N-wire phantom from a definition (formats.md 2.3): three layers of N-shaped wires.
 TEST(SimulatorGeometry, NWirePhantomDotsAreLabelledAndOnTheirWires) {
   SimulationOptions options;
-  options.phantom = SimulatedPhantom::kWire;
+  options.phantom = Phantom::kWire;
   options.render_images = false;
   options.phantom_definition.name = "n-wire";
   options.phantom_definition.wires.clear();

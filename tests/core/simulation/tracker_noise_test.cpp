@@ -35,7 +35,7 @@ RmsError RmsOf(const std::vector<Eigen::Matrix4d>& truth, const TrackedSequence&
   return rms;
 }
 
-SimulationOptions PosesOnly(SimulatedPhantom phantom, int frames, uint64_t seed) {
+SimulationOptions PosesOnly(Phantom phantom, int frames, uint64_t seed) {
   SimulationOptions o;
   o.phantom = phantom;
   o.frames = frames;
@@ -47,7 +47,7 @@ SimulationOptions PosesOnly(SimulatedPhantom phantom, int frames, uint64_t seed)
 TEST(TrackerNoise, RmsMatchesTheSettingsForEverySensor) {
   for (uint64_t seed : {1u, 7u, 42u}) {
     for (const auto& [position, rotation] : {std::pair{0.8, 0.15}, std::pair{2.5, 0.5}}) {
-      SimulationOptions o = PosesOnly(SimulatedPhantom::kCambridge, 5000, seed);
+      SimulationOptions o = PosesOnly(Phantom::kCambridge, 5000, seed);
       o.noise_position_mm = position;
       o.noise_rotation_deg = rotation;
       o.moving_phantom = true;
@@ -62,7 +62,7 @@ TEST(TrackerNoise, RmsMatchesTheSettingsForEverySensor) {
       EXPECT_NEAR(phantom.position_mm, position, 0.03 * position);
       EXPECT_NEAR(phantom.rotation_deg, rotation, 0.03 * rotation);
     }
-    const SimulatedScan pointer = Simulate(PosesOnly(SimulatedPhantom::kPointer, 5000, seed));
+    const SimulatedScan pointer = Simulate(PosesOnly(Phantom::kPointer, 5000, seed));
     const RmsError stylus =
         RmsOf(pointer.truth.true_tracker_from_stylus, pointer.sequence, kTrackerFromStylus);
     EXPECT_NEAR(stylus.position_mm, 0.8, 0.03 * 0.8);
@@ -71,7 +71,7 @@ TEST(TrackerNoise, RmsMatchesTheSettingsForEverySensor) {
 }
 
 TEST(TrackerNoise, NoiseIsUnbiasedAndIsotropic) {
-  SimulationOptions o = PosesOnly(SimulatedPhantom::kSingleWall, 6000, 3);
+  SimulationOptions o = PosesOnly(Phantom::kSingleWall, 6000, 3);
   o.noise_position_mm = 1.0;
   const SimulatedScan scan = Simulate(o);
   Eigen::Vector3d sum = Eigen::Vector3d::Zero(), sum2 = Eigen::Vector3d::Zero();
@@ -89,7 +89,7 @@ TEST(TrackerNoise, NoiseIsUnbiasedAndIsotropic) {
 }
 
 TEST(TrackerNoise, ZeroNoiseRecordsTheTruePoses) {
-  for (SimulatedPhantom phantom : {SimulatedPhantom::kCrossWire, SimulatedPhantom::kPointer}) {
+  for (Phantom phantom : {Phantom::kCrossWire, Phantom::kPointer}) {
     SimulationOptions o = PosesOnly(phantom, 200, 5);
     o.noise_position_mm = 0;
     o.noise_rotation_deg = 0;
@@ -102,7 +102,7 @@ TEST(TrackerNoise, ZeroNoiseRecordsTheTruePoses) {
 }
 
 TEST(TrackerNoise, LatencyRecordsTheEarlierPose) {
-  SimulationOptions o = PosesOnly(SimulatedPhantom::kCambridge, 300, 9);
+  SimulationOptions o = PosesOnly(Phantom::kCambridge, 300, 9);
   o.noise_position_mm = 0;
   o.noise_rotation_deg = 0;
   o.latency_s = 3 / o.frame_rate_hz;  // three frames
@@ -118,7 +118,7 @@ TEST(TrackerNoise, LatencyRecordsTheEarlierPose) {
 }
 
 TEST(TrackerNoise, OutliersAndDropoutsHitTheRequestedFrames) {
-  for (SimulatedPhantom phantom : {SimulatedPhantom::kSingleWall, SimulatedPhantom::kPivot}) {
+  for (Phantom phantom : {Phantom::kSingleWall, Phantom::kPivot}) {
     SimulationOptions o = PosesOnly(phantom, 500, 11);
     o.outlier_fraction = 0.1;
     o.dropout_fraction = 0.2;
@@ -126,7 +126,7 @@ TEST(TrackerNoise, OutliersAndDropoutsHitTheRequestedFrames) {
     const SimulationTruth& truth = scan.truth;
     ASSERT_EQ(truth.outlier_frames.size(), 50u);
     ASSERT_EQ(truth.dropout_frames.size(), 100u);
-    const bool pivot = phantom == SimulatedPhantom::kPivot;
+    const bool pivot = phantom == Phantom::kPivot;
     const TransformName& name = pivot ? kTrackerFromStylus : kTrackerFromProbe;
     const std::vector<Eigen::Matrix4d>& true_poses =
         pivot ? truth.true_tracker_from_stylus : truth.true_tracker_from_probe;

@@ -11,18 +11,18 @@
 namespace uscal {
 namespace {
 
-SimulationTruth SmallTruth(SimulatedPhantom phantom) {
+SimulationTruth SmallTruth(Phantom phantom) {
   SimulationOptions o;
   o.phantom = phantom;
   o.frames = 30;
   o.render_images = false;
   o.outlier_fraction = 0.1;
-  o.moving_phantom = phantom == SimulatedPhantom::kThreeWire;
+  o.moving_phantom = phantom == Phantom::kThreeWire;
   return Simulate(o).truth;
 }
 
 TEST(TruthJson, HasTheContractKeys) {
-  const nlohmann::json root = nlohmann::json::parse(SimulationTruthJson(SmallTruth(SimulatedPhantom::kThreeWire)));
+  const nlohmann::json root = nlohmann::json::parse(SimulationTruthJson(SmallTruth(Phantom::kThreeWire)));
   for (const char* key : {"phantom", "seed", "probe_from_image", "sx", "sy",
                           "tracker_from_phantom", "image_size", "noise", "features"}) {
     EXPECT_TRUE(root.contains(key)) << key;
@@ -38,9 +38,9 @@ TEST(TruthJson, HasTheContractKeys) {
 
 TEST(TruthJson, RoundTripsEveryPhantom) {
   const std::string dir = testing::TempDir("TruthJson_RoundTrips");
-  for (SimulatedPhantom phantom : {SimulatedPhantom::kCrossWire, SimulatedPhantom::kThreeWire,
-                                   SimulatedPhantom::kCambridge, SimulatedPhantom::kPointer,
-                                   SimulatedPhantom::kPivot}) {
+  for (Phantom phantom : {Phantom::kCrossWire, Phantom::kThreeWire,
+                                   Phantom::kCambridge, Phantom::kPointer,
+                                   Phantom::kPivot}) {
     const SimulationTruth truth = SmallTruth(phantom);
     const std::string path = dir + "/" + PhantomName(phantom) + ".truth.json";
     WriteSimulationTruth(truth, path);
@@ -86,7 +86,7 @@ void ExpectOneLineError(const std::string& dir, const std::string& name, const s
 
 TEST(TruthJson, MalformedFilesGiveOneClearLine) {
   const std::string dir = testing::TempDir("TruthJson_Malformed");
-  const std::string good = SimulationTruthJson(SmallTruth(SimulatedPhantom::kCambridge));
+  const std::string good = SimulationTruthJson(SmallTruth(Phantom::kCambridge));
   ExpectOneLineError(dir, "truncated.json", good.substr(0, good.size() / 2), "not valid JSON");
   ExpectOneLineError(dir, "empty.json", "", "not valid JSON");
   ExpectOneLineError(dir, "array.json", "[1, 2]", "expected a JSON object");

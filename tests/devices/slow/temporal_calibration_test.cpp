@@ -12,7 +12,7 @@ namespace {
 
 // A plane scanned with one motion at a time (seed 000, Fig. 6's minimal sequence), which
 // includes moving the probe up and down: the recording temporal calibration asks for.
-SimulationOptions PlaneScan(SimulatedPhantom phantom, double latency_s, uint64_t seed) {
+SimulationOptions PlaneScan(Phantom phantom, double latency_s, uint64_t seed) {
   SimulationOptions options;
   options.phantom = phantom;
   options.protocol = ScanProtocol::kMinimal;
@@ -26,7 +26,7 @@ SimulationOptions PlaneScan(SimulatedPhantom phantom, double latency_s, uint64_t
 }
 
 struct Case {
-  SimulatedPhantom phantom;
+  Phantom phantom;
   double latency_s;
   uint64_t seed;
 };
@@ -36,9 +36,9 @@ struct Case {
 // phantoms.
 TEST(TemporalCalibrationTest, RecoversASimulatedLatencyWithinOneFramePeriod) {
   const std::vector<Case> cases = {
-      {SimulatedPhantom::kCambridge, 0.0, 1},    {SimulatedPhantom::kCambridge, 0.08, 2},
-      {SimulatedPhantom::kCambridge, -0.05, 3},  {SimulatedPhantom::kCambridge, 0.2, 4},
-      {SimulatedPhantom::kSingleWall, 0.12, 5},  {SimulatedPhantom::kSingleWall, -0.1, 6},
+      {Phantom::kCambridge, 0.0, 1},    {Phantom::kCambridge, 0.08, 2},
+      {Phantom::kCambridge, -0.05, 3},  {Phantom::kCambridge, 0.2, 4},
+      {Phantom::kSingleWall, 0.12, 5},  {Phantom::kSingleWall, -0.1, 6},
   };
   for (const Case& c : cases) {
     const SimulatedScan scan = Simulate(PlaneScan(c.phantom, c.latency_s, c.seed));
@@ -55,7 +55,7 @@ TEST(TemporalCalibrationTest, RecoversASimulatedLatencyWithinOneFramePeriod) {
 }
 
 TEST(TemporalCalibrationTest, AStillProbeCannotDetermineTheLag) {
-  SimulatedScan scan = Simulate(PlaneScan(SimulatedPhantom::kCambridge, 0, 7));
+  SimulatedScan scan = Simulate(PlaneScan(Phantom::kCambridge, 0, 7));
   // Freeze the scene: every frame shows the first image.
   for (TrackedFrame& frame : scan.sequence.frames) frame.image = scan.sequence.frames.front().image;
   EXPECT_THROW(CalibrateVideoLatency(scan.sequence, TemporalCalibrationOptions{}), UnidentifiableError);
@@ -66,7 +66,7 @@ TEST(TemporalCalibrationTest, BadOptionsAndTrackerOnlyInputAreInputErrors) {
   options.max_lag_s = 0;
   std::string why;
   EXPECT_FALSE(options.IsValid(&why));
-  const SimulatedScan scan = Simulate(PlaneScan(SimulatedPhantom::kCambridge, 0, 8));
+  const SimulatedScan scan = Simulate(PlaneScan(Phantom::kCambridge, 0, 8));
   EXPECT_THROW(CalibrateVideoLatency(scan.sequence, options), InputError);
   TrackedSequence tracker_only;
   EXPECT_THROW(CalibrateVideoLatency(tracker_only, TemporalCalibrationOptions{}), InputError);

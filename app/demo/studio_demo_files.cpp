@@ -1,4 +1,4 @@
-#include "core/evaluation/studio_demo_files.h"
+#include "app/demo/studio_demo_files.h"
 
 #include <random>
 
@@ -15,12 +15,12 @@ namespace uscal {
 
 namespace {
 
-// Where seed 000's evaluation scans put the cross (prager_reproduction.cpp does the same).
+// Where Prager 1998's evaluation scans put the cross (prager_reproduction.cpp does the same).
 const Eigen::Vector3d kCrossInTracker(0, 0, -20);
 
 SimulationOptions CrossWireScan(uint64_t seed) {
   SimulationOptions options;
-  options.phantom = SimulatedPhantom::kCrossWire;
+  options.phantom = Phantom::kCrossWire;
   options.seed = seed;
   options.render_images = false;  // the clicks come from the truth (localised_features.h)
   return options;
@@ -74,7 +74,7 @@ EvaluationDemoFiles WriteEvaluationDemoFiles(const std::string& folder, uint64_t
 
 SimulationTruth WritePivotDemoSequence(const std::string& path, uint64_t seed) {
   SimulationOptions options;
-  options.phantom = SimulatedPhantom::kPivot;
+  options.phantom = Phantom::kPivot;
   options.seed = seed;
   const SimulatedScan scan = Simulate(options);
   WriteSequenceMetafile(scan.sequence, path);

@@ -1,9 +1,9 @@
 #pragma once
 // Files a user of the studio's Pivot and Evaluation tabs would have, all simulated from one
 // seed (for the demo screenshots and the tests; nothing is embedded): repeated cross-wire
-// calibrations, the evaluation scans of seed 000 (49 views of a cross, Fig. 9; 8 views of
+// calibrations, the evaluation scans of Prager 1998 (49 views of a cross, Fig. 9; 8 views of
 // each of 8 pins 100 mm apart, Fig. 10-11) with the pins' known distances, and a stylus
-// recorded pivoting about a fixed point (seed 002's bead experiment).
+// recorded pivoting about a fixed point (Detmer 1994's bead experiment).
 #include <Eigen/Core>
 #include <cstdint>
 #include <string>

@@ -1,0 +1,246 @@
+// The calibration session's shared step: the calibration's options and input, the
+// background run, and the calibration files it exports and imports (docs/formats.md 1.2-1.4).
+#include "core/session/calibration_step.h"
+
+#include <ctime>
+#include <memory>
+#include <string>
+#include <utility>
+
+#include "core/calibration/calibration_data.h"
+#include "core/io/igstk_xml.h"
+#include "core/io/itk_tfm.h"
+#include "core/io/plus_transform.h"
+#include "core/session/annotated_points.h"
+#include "core/util/atomic_file.h"
+#include "core/util/errors.h"
+
+namespace uscal {
+
+using I = SessionInput;
+
+CalibrationStep::CalibrationStep(SessionContext* context)
+    : context_(context), calibration_job_("CalibrationJob", context->runner) {
+  calibration_job_.SetProgressObserver([this](const JobProgress& progress) {
+    if (context_->events.progress) context_->events.progress(progress);
+  });
+}
+
+// --- Calibration ---------------------------------------------------------------------------
+
+CalibrationOptions CalibrationStep::EffectiveCalibrationOptions() const {
+  const SessionDocument& document = context_->document;
+  CalibrationOptions options = document.calibration;
+  options.method = MethodOf(document.phantom);
+  options.phantom_name = PhantomName(document.phantom);
+  options.source = document.source.Description();
+  if (context_->sequence) {
+    options.image_width = context_->sequence->width;
+    options.image_height = context_->sequence->height;
+  }
+  return options;
+}
+
+CalibrationScene CalibrationStep::Scene() const {
+  const SessionDocument& document = context_->document;
+  const std::optional<CalibrationReport>& report = context_->report;
+  if (!context_->sequence || !document.result) return {};
+  std::optional<Eigen::Matrix4d> phantom_from_tracker;
+  if (report && report->has_phantom_pose && !report->reference_is_phantom_sensor) {
+    phantom_from_tracker = report->phantom_from_reference;
+  }
+  return BuildPlaneScene(
+      *context_->sequence, document.EffectiveLines(),
+      ProbeFromImage::FromAffine(document.result->probe_from_image.topRows<3>()),
+      phantom_from_tracker);
+}
+
+bool CalibrationStep::RequestSetCalibrationOptions(const CalibrationOptions& options) {
+  const bool done = context_->Request(I::kRequestSetCalibrationOptions, [&] {
+    CalibrationOptions effective = options;
+    effective.method = MethodOf(context_->document.phantom);
+    std::string why;
+    return effective.IsValid(&why) || context_->Fail("calibration settings: " + why);
+  });
+  if (!done) return false;
+  context_->document.calibration = options;
+  context_->CalibrationInputsChanged();
+  return true;
+}
+
+bool CalibrationStep::RequestCalibrate() {
+  CalibrationData data;
+  const CalibrationOptions options = EffectiveCalibrationOptions();
+  const bool done = context_->Request(I::kRequestCalibrate, [&] {
+    std::string why;
+    return CalibrationInput(&data, &why) || context_->Fail(why);
+  });
+  if (!done) return false;
+  auto report = std::make_shared<CalibrationReport>();
+  calibration_job_.RequestStart(
+      [data = std::move(data), options, report](JobControl* control) {
+        *report = Calibrate(data, options, control);
+        return report->cancelled ? JobOutcome::Cancelled() : JobOutcome::Succeeded();
+      },
+      [this, report](const JobOutcome& outcome) { FinishCalibration(outcome, report.get()); });
+  context_->Changed();
+  return true;
+}
+
+void CalibrationStep::FinishCalibration(const JobOutcome& outcome, CalibrationReport* report) {
+  switch (outcome.kind) {
+    case JobOutcome::Kind::kSucceeded:
+      context_->report = std::move(*report);
+      context_->document.result = SessionCalibration{context_->report->probe_from_image.Matrix4(),
+                                                     context_->report->rms_mm, ""};
+      context_->Process(I::kCalibrationSucceeded);
+      break;
+    case JobOutcome::Kind::kCancelled: context_->Process(I::kCalibrationCancelled); break;
+    case JobOutcome::Kind::kFailed:
+      context_->Process(I::kCalibrationFailed);
+      context_->Fail("calibration failed: " + outcome.message);
+      break;
+  }
+  context_->Changed();
+}
+
+bool CalibrationStep::CalibrationInput(CalibrationData* data, std::string* why) const {
+  const SessionDocument& document = context_->document;
+  const CalibrationOptions options = EffectiveCalibrationOptions();
+  if (!options.IsValid(why)) {
+    *why = "calibration settings: " + *why;
+    return false;
+  }
+  if (options.method == CalibrationMethod::kPointer && !document.tip_in_stylus) {
+    *why = "the pointer method needs the stylus tip (in the Stylus frame): run the pivot "
+           "calibration first";
+    return false;
+  }
+  const std::optional<PhantomDefinition> wires = SessionWirePhantom(document, document.phantom);
+  if (NeedsDefinition(document.phantom) && !wires) {
+    *why = "a wire phantom read from a sequence needs its definition (docs/formats.md 2.3): "
+           "give it in step 1 (\"Phantom definition...\") or use the three-wire phantom";
+    return false;
+  }
+  CalibrationFeatures features;
+  features.phantom = document.phantom;
+  features.definition = wires;
+  const LineRecords lines = document.EffectiveLines();
+  TrackedPoints points;
+  try {
+    if (IsPlanePhantom(document.phantom)) {
+      features.sequence = context_->sequence.get();
+      features.lines = &lines;
+      features.source = "the detected lines";
+    } else {
+      points = TrackedPointsFromAnnotations(*context_->sequence, document.annotations,
+                                            options.method == CalibrationMethod::kPointer
+                                                ? document.tip_in_stylus
+                                                : std::nullopt)
+                   .points;
+      features.points = &points;
+      features.source = "the annotated points";
+    }
+    *data = AssembleCalibrationData(features);
+  } catch (const InputError& e) {
+    *why = e.what();
+    return false;
+  }
+  if (!IsPlanePhantom(document.phantom) && data->points.empty()) {
+    *why = "no annotated points yet: click the target on some frames (Enter accepts a suggestion)";
+    return false;
+  }
+  return true;
+}
+
+// --- Export and import -----------------------------------------------------------------
+
+namespace {
+
+bool EndsWith(const std::string& text, const std::string& end) {
+  return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
+}
+
+// probe_from_image and its error from any of the three calibration files.
+SessionCalibration ReadCalibrationFile(const std::string& path) {
+  SessionCalibration calibration;
+  calibration.imported_from = path;
+  if (EndsWith(path, ".tfm")) {
+    calibration.probe_from_image.topRows<3>() = ReadItkTfm(path);
+    return calibration;
+  }
+  const std::string text = ReadWholeFile(path);
+  if (text.find("precomputed_transform") != std::string::npos ||
+      text.find("PRECOMPUTED_TRANSFORM") != std::string::npos) {
+    const PrecomputedTransform transform = ParsePrecomputedTransformXml(text, path);
+    if (transform.kind != PrecomputedTransform::kAffine) {
+      ThrowInputError(path, 0, "a rigid transform has no pixel scales: an ultrasound calibration "
+                               "is affine (12 numbers)");
+    }
+    calibration.probe_from_image.topRows<3>() = transform.affine;
+    calibration.rms_mm = transform.estimation_error;
+    return calibration;
+  }
+  const PlusTransformElement element = ParsePlusTransformXml(text, path);
+  calibration.probe_from_image = element.matrix;
+  calibration.rms_mm = element.error_mm;
+  return calibration;
+}
+
+}  // namespace
+
+bool CalibrationStep::RequestExport(const std::string& path, CalibrationFileFormat format) {
+  if (!context_->Request(I::kRequestExport)) return false;
+  SessionDocument& document = context_->document;
+  const SessionCalibration& result = *document.result;
+  const ProbeFromImage probe_from_image =
+      ProbeFromImage::FromAffine(result.probe_from_image.topRows<3>());
+  try {
+    switch (format) {
+      case CalibrationFileFormat::kIgstkXml:
+        WriteCalibrationXml(probe_from_image, result.rms_mm,
+                            "uscal " + std::string(PhantomName(document.phantom)) +
+                                " calibration, probe_from_image (pixel -> mm) of " +
+                                document.source.Description(),
+                            path);
+        break;
+      case CalibrationFileFormat::kPlusTransform: {
+        PlusTransformElement element;
+        element.matrix = result.probe_from_image;
+        element.error_mm = result.rms_mm;
+        const std::time_t now = std::time(nullptr);
+        element.date = PlusDate(*std::localtime(&now));
+        WritePlusTransformXml(element, path);
+        break;
+      }
+      case CalibrationFileFormat::kItkTfm: WriteItkTfm(probe_from_image.Affine(), path); break;
+    }
+  } catch (const InputError& e) {
+    context_->Process(I::kExportFailed);
+    return context_->Fail(std::string("export failed: ") + e.what() +
+                          " (choose another folder or name)");
+  }
+  document.exported_path = path;
+  context_->Process(I::kExportSucceeded);
+  context_->Changed();
+  return true;
+}
+
+bool CalibrationStep::RequestImportCalibration(const std::string& path) {
+  if (!context_->Request(I::kRequestImportCalibration)) return false;
+  SessionDocument& document = context_->document;
+  SessionCalibration imported;
+  try {
+    imported = ReadCalibrationFile(path);
+  } catch (const InputError& e) {
+    context_->Process(I::kImportFailed);
+    context_->Changed();
+    return context_->Fail(std::string("import failed: ") + e.what());
+  }
+  document.result = imported;
+  context_->Process(I::kImportSucceeded);
+  context_->Changed();
+  return true;
+}
+
+}  // namespace uscal
