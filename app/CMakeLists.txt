@@ -24,7 +24,16 @@ target_link_libraries(uscal PRIVATE uscal_core uscal_devices CLI11::CLI11)
 uscal_target_warnings(uscal)
 
 if(USCAL_BUILD_GUI)
+  # The screenshot and demo drivers (--screenshot): scaffolding, kept out of the product's
+  # ui library (issue 16); they drive the window through its public requests and signals.
+  set(CMAKE_AUTOMOC ON)
+  add_library(uscal_studio_demo STATIC
+    studio_demo/annotation_demo.cpp
+    studio_demo/demo_workflow.cpp
+  )
+  target_link_libraries(uscal_studio_demo PUBLIC uscal_ui)
+  uscal_target_warnings(uscal_studio_demo)
   add_executable(uscal-studio studio_main.cpp)
-  target_link_libraries(uscal-studio PRIVATE uscal_ui)
+  target_link_libraries(uscal-studio PRIVATE uscal_ui uscal_studio_demo)
   uscal_target_warnings(uscal-studio)
 endif()

@@ -1,9 +1,11 @@
 // uscal-studio: the desktop application (cli.md):
-//   uscal-studio [--demo] [--session FILE] [--screenshot FILE.png [--screenshot-step STEP]]
-// --demo opens on the embedded default, a simulated Cambridge scan (no files, no hardware).
-// --session FILE opens that session if it exists and autosaves into it on every change
-// (default: the user's data folder). --screenshot walks the demo to STEP, writes a PNG of
-// the window and exits.
+//   uscal-studio [--demo] [--session FILE] [--read-only]
+//                [--screenshot FILE.png [--screenshot-step STEP]]
+// The session (--session FILE, default: the user's data folder) is restored when it exists,
+// autosaved into once data is loaded, and locked against a second window; --read-only opens
+// a locked one without asking. --demo opens on the embedded default, a simulated Cambridge
+// scan (no files, no hardware), unless a session was restored. --screenshot walks the demo
+// to STEP, writes a PNG of the window and exits (without a session unless one is given).
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
@@ -11,9 +13,12 @@
 #include <QStandardPaths>
 #include <QTimer>
 #include <cstdio>
+#include <cstring>
+#include <optional>
+#include <string>
+#include <vector>
 
-#include "ui/data_source_widget.h"
-#include "ui/demo_workflow.h"
+#include "app/studio_demo/demo_workflow.h"
 #include "ui/main_window.h"
 #include "ui/surface_format.h"
 
@@ -25,9 +30,47 @@ QString DefaultSessionPath() {
   return folder + "/autosave-session.json";
 }
 
+// Qt's X11 platform takes "-session ID" and "--session ID" for its own session management
+// and removes them from argv (QGuiApplication), so ours is taken out of argv before the
+// QApplication sees it, in every form: --session FILE, --session=FILE, -session FILE.
+// Returns false (with `error`) for a --session without its FILE.
+bool TakeSessionArgument(int* argc, char** argv, std::optional<std::string>* session,
+                         std::string* error) {
+  std::vector<char*> kept;
+  for (int i = 0; i < *argc; ++i) {
+    const char* arg = argv[i];
+    const char* name = arg[0] == '-' && arg[1] == '-' ? arg + 2 : arg[0] == '-' ? arg + 1 : nullptr;
+    if (i == 0 || name == nullptr || std::strncmp(name, "session", 7) != 0 ||
+        (name[7] != '\0' && name[7] != '=')) {
+      kept.push_back(argv[i]);
+    } else if (name[7] == '=') {
+      *session = std::string(name + 8);
+    } else if (i + 1 < *argc) {
+      *session = std::string(argv[++i]);
+    } else {
+      *error = "--session needs a FILE";
+      return false;
+    }
+  }
+  if (session->has_value() && (*session)->empty()) {
+    *error = "--session needs a FILE";
+    return false;
+  }
+  for (size_t i = 0; i < kept.size(); ++i) argv[i] = kept[i];
+  *argc = static_cast<int>(kept.size());
+  argv[*argc] = nullptr;
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  std::optional<std::string> session_argument;
+  std::string argument_error;
+  if (!TakeSessionArgument(&argc, argv, &session_argument, &argument_error)) {
+    std::fprintf(stderr, "uscal-studio: %s\n", argument_error.c_str());
+    return 2;
+  }
   uscal::ui::SetDefaultSurfaceFormat();  // before the QApplication (vtk-qt6.md)
   QApplication application(argc, argv);
   QApplication::setApplicationName("uscal-studio");
@@ -36,15 +79,20 @@ int main(int argc, char** argv) {
   QCommandLineParser parser;
   parser.setApplicationDescription("uscal-studio: calibration of tracked freehand 3-D ultrasound probes");
   parser.addHelpOption();
-  const QCommandLineOption demo("demo", "Open on the embedded simulated Cambridge scan.");
-  const QCommandLineOption session("session", "Open FILE if it exists; autosave into it.", "FILE");
+  const QCommandLineOption demo("demo", "Open on the embedded simulated Cambridge scan, unless a "
+                                "session is restored.");
+  // Documented here; taken out of argv above, before Qt's platform could take it.
+  const QCommandLineOption session("session", "The session: restored when FILE exists, "
+                                   "autosaved into (default: the user's data folder).", "FILE");
+  const QCommandLineOption read_only("read-only", "When the session is open in another "
+                                     "uscal-studio, open it read-only without asking.");
   const QCommandLineOption screenshot("screenshot", "Write a PNG of the window and exit.", "FILE.png");
   const QCommandLineOption step("screenshot-step",
                                 "Demo step to picture: " + uscal::ui::DemoStepNames() + " (default load).",
                                 "STEP", "load");
   const QCommandLineOption export_path("export", "Where the demo's export step writes (default: "
                                        "beside the screenshot).", "FILE.xml");
-  parser.addOptions({demo, session, screenshot, step, export_path});
+  parser.addOptions({demo, session, read_only, screenshot, step, export_path});
   parser.process(application);
 
   const auto target = uscal::ui::ParseDemoStep(parser.value(step));
@@ -54,10 +102,23 @@ int main(int argc, char** argv) {
     return 2;
   }
   uscal::ui::MainWindow window;
-  const QString session_path = parser.isSet(session) ? parser.value(session) : DefaultSessionPath();
-  window.controller()->session().SetAutosavePath(session_path.toStdString());
-  if (parser.isSet(session) && QFileInfo::exists(session_path)) {
-    window.controller()->session().RequestOpenSession(session_path.toStdString());
+  // A screenshot run walks the demo from scratch: it neither restores nor overwrites the
+  // user's autosave unless a session is named.
+  using Outcome = uscal::ui::SessionKeeper::Outcome;
+  Outcome outcome = Outcome::kStarted;
+  if (session_argument || !parser.isSet(screenshot)) {
+    const QString path =
+        session_argument ? QString::fromStdString(*session_argument) : DefaultSessionPath();
+    outcome = window.OpenSession(path, parser.isSet(read_only) ? uscal::ui::WhenLocked::kOpenReadOnly
+                                                               : uscal::ui::WhenLocked::kAsk);
+    if (outcome == Outcome::kLocked) {
+      std::fprintf(stderr, "uscal-studio: %s is open in %s; not opened\n", qPrintable(path),
+                   qPrintable(uscal::ui::SessionKeeper::LockHolder(path)));
+      return 1;
+    }
+    std::fprintf(stderr, "uscal-studio: session %s%s: %s\n", qPrintable(path),
+                 window.session_read_only() ? " (read-only)" : "",
+                 outcome == Outcome::kRestored ? "restoring" : "new");
   }
   window.show();
 
@@ -75,8 +136,8 @@ int main(int argc, char** argv) {
                        QApplication::exit(ok && saved ? 0 : 1);
                      });
     QTimer::singleShot(0, workflow, &uscal::ui::DemoWorkflow::Start);
-  } else if (parser.isSet(demo) && window.controller()->session().state() == uscal::SessionState::kNoData) {
-    window.data_source()->LoadSimulated();
+  } else if (parser.isSet(demo) && outcome == Outcome::kStarted) {
+    window.LoadSimulatedScan();
   }
   return application.exec();
 }

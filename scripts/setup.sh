@@ -17,7 +17,7 @@ PACKAGES=(
   # GUI: Qt6 and VTK without its Qt5 module (shared/docs/vtk-qt6.md)
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev libvtk9-dev libgl1-mesa-dri
   # tests
-  libgtest-dev libgmock-dev xvfb xauth python3 python3-venv
+  libgtest-dev libgmock-dev xvfb xauth xdotool python3 python3-venv
 )
 
 SUDO=""

@@ -5,14 +5,13 @@ find_package(VTK 9.1 REQUIRED COMPONENTS CommonCore CommonDataModel RenderingCor
   RenderingOpenGL2 InteractionStyle)
 set(CMAKE_AUTOMOC ON)
 add_library(uscal_ui STATIC
-  annotation_demo.cpp
   annotation_panel.cpp
   annotation_view.cpp
   annotation_workspace.cpp
   calibrate_panel.cpp
   data_source_widget.cpp
-  demo_workflow.cpp
   detection_overlay.cpp
+  elided_label.cpp
   evaluation_controller.cpp
   evaluation_panel.cpp
   export_panel.cpp
@@ -21,20 +20,26 @@ add_library(uscal_ui STATIC
   frame_status_strip.cpp
   histogram_chart_widget.cpp
   image_view.cpp
+  job_progress_bar.cpp
   line_detector_panel.cpp
   live_controller.cpp
   live_source_form.cpp
   live_view_widget.cpp
   log_panel.cpp
   main_window.cpp
+  next_step_text.cpp
   pivot_panel.cpp
   qt_job_runner.cpp
+  recent_sessions.cpp
   residual_list_widget.cpp
   residual_chart_widget.cpp
   results_panel.cpp
   roi_editor.cpp
+  roi_numbers_widget.cpp
   scene3d_widget.cpp
   session_controller.cpp
+  session_keeper.cpp
+  session_menu.cpp
   surface_format.cpp
 )
 target_link_libraries(uscal_ui PUBLIC uscal_core uscal_devices Qt6::Widgets Qt6::OpenGLWidgets

@@ -86,8 +86,14 @@ AnnotationPanel::AnnotationPanel(SessionController* controller, AnnotationWorksp
   layout->addStretch(1);
 
   connect(wire_, &QComboBox::activated, this, [this](int index) {
-    controller_->session().RequestSetWire(workspace_->current_frame(),
-                                          wire_->itemText(index).toStdString());
+    const std::string wire = wire_->itemText(index).toStdString();
+    // A wire phantom's choice labels the next click only (a relabel); a three-wire
+    // phantom's sets the wire of this and the following frames.
+    if (controller_->session().document().phantom == SimulatedPhantom::kWire) {
+      workspace_->ChooseNextWire(wire);
+    } else {
+      controller_->session().RequestSetWire(workspace_->current_frame(), wire);
+    }
     workspace_->view()->setFocus();
   });
   connect(export_, &QPushButton::clicked, this, [this] {
@@ -188,8 +194,11 @@ void AnnotationPanel::Refresh() {
     wire_->clear();
     for (const std::string& wire : wires) wire_->addItem(QString::fromStdString(wire));
   }
+  const bool wire_phantom = session.document().phantom == SimulatedPhantom::kWire;
+  wire_label_->setText(wire_phantom ? "next dot is wire" : "wire from this frame on");
   const std::string current =
-      WireOfFrame(session.document().wire_ranges, workspace_->current_frame());
+      wire_phantom ? workspace_->NextWire()
+                   : WireOfFrame(session.document().wire_ranges, workspace_->current_frame());
   wire_->setCurrentIndex(current.empty() ? -1 : wire_->findText(QString::fromStdString(current)));
   wire_->setEnabled(editable);
   QString running = QString::fromStdString(session.running_calibration().status);

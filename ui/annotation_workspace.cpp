@@ -2,6 +2,8 @@
 
 #include <QVBoxLayout>
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace uscal::ui {
 
@@ -11,7 +13,7 @@ AnnotationWorkspace::AnnotationWorkspace(SessionController* controller, QWidget*
   view_->setObjectName("annotationView");
   strip_ = new FrameStatusStrip(this);
   strip_->setObjectName("frameStatusStrip");
-  frame_line_ = new QLabel(this);
+  frame_line_ = new ElidedLabel(this);
   frame_line_->setObjectName("annotationFrameLine");
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -30,14 +32,59 @@ std::string AnnotationWorkspace::LabelOfFrame(int frame) const {
   return WireOfFrame(controller_->session().document().wire_ranges, frame);
 }
 
+bool AnnotationWorkspace::ClicksTakeNextWire() const {
+  const CalibrationSessionComponent& session = controller_->session();
+  return session.document().phantom == SimulatedPhantom::kWire && !session.WireNames().empty();
+}
+
+std::string AnnotationWorkspace::NextWire() const {
+  if (!ClicksTakeNextWire()) return {};
+  if (!chosen_wire_.empty()) return chosen_wire_;
+  const SessionDocument& document = controller_->session().document();
+  const auto annotation = document.annotations.find(frame_);
+  for (const std::string& wire : controller_->session().WireNames()) {
+    const bool has_dot =
+        annotation != document.annotations.end() &&
+        std::any_of(annotation->second.points.begin(), annotation->second.points.end(),
+                    [&](const AnnotatedPoint& point) { return point.label == wire; });
+    if (!has_dot) return wire;
+  }
+  return {};  // every wire has its dot
+}
+
+void AnnotationWorkspace::ChooseNextWire(const std::string& wire) {
+  chosen_wire_ = wire;
+  Refresh();
+}
+
+std::string AnnotationWorkspace::NearestLabel(double u, double v) const {
+  const SessionDocument& document = controller_->session().document();
+  const auto annotation = document.annotations.find(frame_);
+  if (annotation == document.annotations.end()) return {};
+  std::string nearest;
+  double best = std::numeric_limits<double>::infinity();
+  for (const AnnotatedPoint& point : annotation->second.points) {
+    const double distance = std::hypot(point.u - u, point.v - v);
+    if (distance < best) best = distance, nearest = point.label;
+  }
+  return nearest;
+}
+
 void AnnotationWorkspace::Click(double u, double v) {
-  controller_->session().RequestAnnotate(frame_, u, v, LabelOfFrame(frame_));
+  std::string label = LabelOfFrame(frame_);
+  if (ClicksTakeNextWire()) {
+    label = NextWire();
+    if (label.empty()) label = NearestLabel(u, v);  // every wire has its dot: move the nearest
+    chosen_wire_.clear();
+  }
+  controller_->session().RequestAnnotate(frame_, u, v, label);
 }
 
 void AnnotationWorkspace::SetCurrentFrame(int frame) {
   const int count = controller_->session().frame_count();
   frame = count > 0 ? std::clamp(frame, 0, count - 1) : 0;
   const bool changed = frame != frame_;
+  if (changed) chosen_wire_.clear();
   frame_ = frame;
   Refresh();
   if (changed) emit currentFrameChanged(frame_);
@@ -80,7 +127,7 @@ void AnnotationWorkspace::Refresh() {
     view_->SetImage(GrayImage());
     view_->SetOverlay({});
     strip_->SetStatuses({}, {}, -1);
-    frame_line_->clear();
+    frame_line_->SetFullText({});
     shown_frame_ = -1;
     shown_sequence_ = nullptr;
     return;
@@ -89,6 +136,7 @@ void AnnotationWorkspace::Refresh() {
   frame_ = std::clamp(frame_, 0, count - 1);
   if (frame_ != shown_frame_ || sequence.get() != shown_sequence_) {
     view_->SetImage(sequence->frames[frame_].image);
+    if (sequence.get() != shown_sequence_) view_->ResetView();  // new data: automatic window
     shown_frame_ = frame_;
     shown_sequence_ = sequence.get();
   }
@@ -130,7 +178,16 @@ void AnnotationWorkspace::Refresh() {
     }
   }
   const std::string wire = LabelOfFrame(frame_);
-  if (!session.WireNames().empty()) {
+  if (ClicksTakeNextWire()) {
+    const std::vector<std::string> wires = session.WireNames();
+    const std::string next = NextWire();
+    const auto at = std::find(wires.begin(), wires.end(), next);
+    line += next.empty() ? QString(" | every wire has its dot: a click moves the nearest")
+                         : QString(" | next dot: wire %1 (%2 of %3)")
+                               .arg(QString::fromStdString(next))
+                               .arg(at - wires.begin() + 1)
+                               .arg(wires.size());
+  } else if (!session.WireNames().empty()) {
     line += wire.empty() ? " | no wire chosen for this frame"
                          : QString(" | wire %1").arg(QString::fromStdString(wire));
   }
@@ -144,7 +201,7 @@ void AnnotationWorkspace::Refresh() {
   } else {
     line += " | no suggestion";
   }
-  frame_line_->setText(line);
+  frame_line_->SetFullText(line);
 }
 
 }  // namespace uscal::ui

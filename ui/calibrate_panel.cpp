@@ -16,8 +16,9 @@ CalibratePanel::CalibratePanel(SessionController* controller, QWidget* parent)
                               CalibrationSolver::kDetmer}) {
     solver_->addItem(SolverName(s), static_cast<int>(s));
   }
-  solver_->setToolTip("lm: Levenberg-Marquardt (seed 000 eq. 6); closed-form: seed 001's "
-                      "analytic solution alone; detmer: constrained least squares (cross-wire)");
+  solver_->setToolTip("lm: Levenberg-Marquardt (Prager et al. 1998, eq. 6); closed-form: the "
+                      "analytic solution of Yaniv et al. 2011 alone; detmer: constrained least "
+                      "squares (Detmer et al. 1994, cross-wire)");
   ransac_ = new QCheckBox("RANSAC (reject outlying frames)", this);
   ransac_->setObjectName("calibrationRansac");
   threshold_ = new QDoubleSpinBox(this);
@@ -33,7 +34,7 @@ CalibratePanel::CalibratePanel(SessionController* controller, QWidget* parent)
   calibrate_->setObjectName("calibrateButton");
   cancel_ = new QPushButton("Cancel", this);
   cancel_->setObjectName("cancelCalibrationButton");
-  progress_ = new QProgressBar(this);
+  progress_ = new JobProgressBar(this);
   progress_->setObjectName("calibrationProgress");
 
   auto* form = new QFormLayout;
@@ -85,8 +86,7 @@ void CalibratePanel::ShowState() {
   calibrate_->setEnabled(controller_->Accepts(SessionInput::kRequestCalibrate));
   const bool calibrating = controller_->session().state() == SessionState::kCalibrating;
   cancel_->setEnabled(calibrating && controller_->Accepts(SessionInput::kRequestCancel));
-  if (calibrating) progress_->setRange(0, 0);  // busy until the first progress report
-  if (!calibrating && progress_->maximum() == 0) progress_->setRange(0, 1);
+  progress_->SetRunning(calibrating);
   ShowDocument();
 }
 
@@ -100,10 +100,7 @@ void CalibratePanel::SendOptions() {
 }
 
 void CalibratePanel::ShowProgress(const QString& stage, qint64 done, qint64 total) {
-  if (controller_->session().state() != SessionState::kCalibrating) return;
-  progress_->setRange(0, total > 0 ? static_cast<int>(total) : 0);
-  progress_->setValue(static_cast<int>(done));
-  progress_->setFormat(stage);
+  if (controller_->session().state() == SessionState::kCalibrating) progress_->Show(stage, done, total);
 }
 
 }  // namespace uscal::ui

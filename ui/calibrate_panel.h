@@ -2,16 +2,16 @@
 // Step 4: the calibration's options, bound to the CalibrationOptions struct the CLI fills
 // from --solver, --ransac, --threshold and --seed; "Calibrate" runs it in the background
 // with progress and cancel. The equations follow from the phantom (plane for single-wall
-// and Cambridge, seed 000 eq. 8).
+// and Cambridge, Prager 1998, eq. 8).
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
-#include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QWidget>
 
+#include "ui/job_progress_bar.h"
 #include "ui/session_controller.h"
 
 namespace uscal::ui {
@@ -35,7 +35,7 @@ class CalibratePanel : public QWidget {
   QSpinBox* seed_;
   QPushButton* calibrate_;
   QPushButton* cancel_;
-  QProgressBar* progress_;
+  JobProgressBar* progress_;
 };
 
 }  // namespace uscal::ui

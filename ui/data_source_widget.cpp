@@ -10,21 +10,11 @@
 
 namespace uscal::ui {
 
-namespace {
-
-// The phantoms of seed 000 and seed 001 that a calibration can use, plane phantoms first
-// (the workflow this window completes).
-constexpr SimulatedPhantom kPhantoms[] = {SimulatedPhantom::kCambridge, SimulatedPhantom::kSingleWall,
-                                          SimulatedPhantom::kCrossWire, SimulatedPhantom::kThreeWire,
-                                          SimulatedPhantom::kWire, SimulatedPhantom::kPointer};
-
-}  // namespace
-
 DataSourceWidget::DataSourceWidget(SessionController* controller, QWidget* parent)
     : QWidget(parent), controller_(controller) {
   phantom_ = new QComboBox(this);
   phantom_->setObjectName("phantomChoice");
-  for (SimulatedPhantom p : kPhantoms) phantom_->addItem(PhantomName(p), static_cast<int>(p));
+  for (SimulatedPhantom p : kCalibrationPhantoms) phantom_->addItem(PhantomName(p), static_cast<int>(p));
   seed_ = new QSpinBox(this);
   seed_->setObjectName("simulationSeed");
   seed_->setRange(0, 1 << 30);
@@ -43,10 +33,9 @@ DataSourceWidget::DataSourceWidget(SessionController* controller, QWidget* paren
   phantom_definition_ = new QPushButton("Phantom definition...", this);
   phantom_definition_->setObjectName("phantomDefinitionButton");
   phantom_definition_->setToolTip("The wires of the phantom a recorded sequence shows, in the "
-                                  "Phantom frame (a JSON file, formats.md 2.3)");
-  phantom_definition_label_ = new QLabel(this);
+                                  "Phantom frame (a JSON file: docs/formats-conventions.md, Phantom definition JSON)");
+  phantom_definition_label_ = new ElidedLabel(this);
   phantom_definition_label_->setObjectName("phantomDefinitionLabel");
-  phantom_definition_label_->setWordWrap(true);
   source_ = new QLabel(this);
   source_->setObjectName("dataSourceLabel");
   source_->setWordWrap(true);
@@ -82,7 +71,7 @@ DataSourceWidget::DataSourceWidget(SessionController* controller, QWidget* paren
   connect(open_session_, &QPushButton::clicked, this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, "Open a session", {},
                                                       "uscal sessions (*.json)");
-    if (!path.isEmpty()) OpenSession(path);
+    if (!path.isEmpty()) emit openSessionRequested(path);
   });
   connect(phantom_definition_, &QPushButton::clicked, this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, "Open a phantom definition", {},
@@ -118,10 +107,6 @@ void DataSourceWidget::OpenSequence(const QString& path) {
   controller_->session().RequestLoadSequence(path.toStdString(), phantom());
 }
 
-void DataSourceWidget::OpenSession(const QString& path) {
-  controller_->session().RequestOpenSession(path.toStdString());
-}
-
 bool DataSourceWidget::SetPhantomDefinition(const QString& path) {
   return controller_->session().RequestSetPhantomDefinition(path.toStdString());
 }
@@ -148,7 +133,7 @@ void DataSourceWidget::ShowPhantomDefinition() {
   } else {
     text = "none yet: needed to calibrate a recorded wire phantom";
   }
-  phantom_definition_label_->setText(text);
+  phantom_definition_label_->SetFullText(text);
 }
 
 void DataSourceWidget::ShowState() {

@@ -9,9 +9,16 @@
 #include <QSpinBox>
 #include <QWidget>
 
+#include "ui/elided_label.h"
 #include "ui/session_controller.h"
 
 namespace uscal::ui {
+
+// The phantoms of Prager 1998 and Yaniv 2011 that a calibration can use, plane phantoms
+// first (the workflow this window completes).
+inline constexpr SimulatedPhantom kCalibrationPhantoms[] = {
+    SimulatedPhantom::kCambridge, SimulatedPhantom::kSingleWall, SimulatedPhantom::kCrossWire,
+    SimulatedPhantom::kThreeWire, SimulatedPhantom::kWire,       SimulatedPhantom::kPointer};
 
 class DataSourceWidget : public QWidget {
   Q_OBJECT
@@ -22,9 +29,12 @@ class DataSourceWidget : public QWidget {
   // The simulated scan of the chosen phantom, seed and frame count.
   void LoadSimulated();
   void OpenSequence(const QString& path);
-  void OpenSession(const QString& path);
   // What "Phantom definition..." does with the file chosen (formats.md 2.3).
   bool SetPhantomDefinition(const QString& path);
+
+ signals:
+  // "Open session...": the window makes the file the session (it autosaves there).
+  void openSessionRequested(const QString& path);
 
  private:
   void ShowState();
@@ -39,7 +49,7 @@ class DataSourceWidget : public QWidget {
   QPushButton* open_sequence_;
   QPushButton* open_session_;
   QPushButton* phantom_definition_;
-  QLabel* phantom_definition_label_;
+  ElidedLabel* phantom_definition_label_;  // one line: the buttons below stay put
   QLabel* source_;
 };
 

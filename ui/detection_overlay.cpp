@@ -12,18 +12,26 @@ const QColor kScanLine(90, 200, 255, 110);
 
 }  // namespace
 
-QString DetectionVerdictText(const LineDetection& detection, double fraction_p) {
+QString DetectionVerdictText(const LineDetection& detection, double fraction_p,
+                             std::optional<bool> by_hand) {
   const QString counts = QString("%1 edge points, consensus %2 of m %3 (needs p\u00b7m = %4)")
                              .arg(detection.num_edges)
                              .arg(detection.consensus)
                              .arg(detection.m)
                              .arg(std::ceil(fraction_p * detection.m - 1e-9));
-  if (detection.accepted) return "accepted: " + counts;
-  return QString("rejected (%1): %2").arg(QString::fromStdString(detection.reason), counts);
+  const QString detector = detection.accepted
+                               ? "accepted: " + counts
+                               : QString("rejected (%1): %2")
+                                     .arg(QString::fromStdString(detection.reason), counts);
+  if (!by_hand || *by_hand == detection.accepted) return detector;
+  return QString("%1 by hand (the detector %2)").arg(*by_hand ? "accepted" : "rejected",
+                                                      detector);
 }
 
 void PaintLineDetection(QPainter* painter, const QTransform& image_to_widget,
-                        const LineDetection& detection, double fraction_p) {
+                        const LineDetection& detection, double fraction_p,
+                        std::optional<bool> by_hand) {
+  const bool accepted = by_hand.value_or(detection.accepted);
   painter->save();
   painter->setRenderHint(QPainter::Antialiasing);
   QPen scan_pen(kScanLine, 1);
@@ -35,8 +43,7 @@ void PaintLineDetection(QPainter* painter, const QTransform& image_to_widget,
     }
   }
   if (detection.has_line) {
-    QPen line_pen(detection.accepted ? kInlier : kOutlier, 2,
-                  detection.accepted ? Qt::SolidLine : Qt::DashLine);
+    QPen line_pen(accepted ? kInlier : kOutlier, 2, accepted ? Qt::SolidLine : Qt::DashLine);
     line_pen.setCosmetic(true);
     painter->setPen(line_pen);
     painter->drawLine(image_to_widget.map(QLineF(detection.end1.x(), detection.end1.y(),
@@ -50,7 +57,7 @@ void PaintLineDetection(QPainter* painter, const QTransform& image_to_widget,
     painter->drawEllipse(image_to_widget.map(QPointF(scan.x, scan.edge_y)), 3.5, 3.5);
   }
   // The verdict in the top-left corner, on a dark band so it reads on any image.
-  const QString text = DetectionVerdictText(detection, fraction_p);
+  const QString text = DetectionVerdictText(detection, fraction_p, by_hand);
   painter->resetTransform();
   QFont font = painter->font();
   font.setBold(true);
@@ -60,7 +67,7 @@ void PaintLineDetection(QPainter* painter, const QTransform& image_to_widget,
   painter->setPen(Qt::NoPen);
   painter->setBrush(QColor(0, 0, 0, 170));
   painter->drawRect(band);
-  painter->setPen(detection.accepted ? kInlier : kOutlier);
+  painter->setPen(accepted ? kInlier : kOutlier);
   painter->drawText(band, Qt::AlignCenter, text);
   painter->restore();
 }

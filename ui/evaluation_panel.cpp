@@ -41,7 +41,7 @@ QDoubleSpinBox* Coordinate(const QString& name, QWidget* parent) {
 
 QString Mm(double value) { return QString::number(value, 'f', 2); }
 
-// One summary row of the table: seed 000's columns (count, mean, std, min, max) and the median.
+// One summary row of the table: Prager 1998's columns (count, mean, std, min, max) and the median.
 void AddSummaryRow(QTableWidget* table, const QString& name, const SampleSummary& s,
                    const QString& unit) {
   const int row = table->rowCount();
@@ -172,7 +172,7 @@ QWidget* EvaluationPanel::BuildInputs() {
   form_->addRow("Image corner (pixels)", corner_row_);
 
   form_->addRow("Points CSV", FileRow(&points_, "evaluationPoints",
-                                      "tracked points (formats.md 2.1)", "Points (*.csv)"));
+                                      "tracked points (a CSV file)", "Points (*.csv)"));
   form_->addRow("Distances CSV", FileRow(&distances_, "evaluationDistances",
                                          "label_a,label_b,distance_mm", "Distances (*.csv)"));
   target_kind_ = new QComboBox(box);
@@ -192,7 +192,7 @@ QWidget* EvaluationPanel::BuildInputs() {
   }
   form_->addRow("Target in Phantom (mm)", target_row_);
   form_->addRow("Phantom definition", FileRow(&phantom_def_, "validationPhantomDef",
-                                              "DEF.json (formats.md 2.3)", "Phantoms (*.json)"));
+                                              "DEF.json (a phantom definition)", "Phantoms (*.json)"));
   plane_row_ = new QWidget(box);
   auto* plane_layout = new QHBoxLayout(plane_row_);
   plane_layout->setContentsMargins(0, 0, 0, 0);

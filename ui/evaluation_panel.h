@@ -1,7 +1,7 @@
 #pragma once
 // The Evaluation tab (issue 8, "Evaluation in the GUI"): the measures of `uscal evaluate` on
 // files the user chooses (and, as one of the calibrations, the session's own): calibration
-// precision and operator variability over several calibrations (seed 000 Table 4, seed 001),
+// precision and operator variability over several calibrations (Prager 1998, Table 4; Yaniv 2011),
 // reconstruction precision of a point seen from many views (Table 5), reconstruction
 // accuracy on known distances (Table 6), validation against an independent set. The inputs
 // fill the same EvaluationOptions as the CLI's flags; the evaluation runs off the GUI thread

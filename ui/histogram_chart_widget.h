@@ -1,6 +1,6 @@
 #pragma once
 // One evaluation histogram (core/evaluation/evaluation_histograms.h) as a Qt chart: the bars
-// as a filled step outline over a numeric axis, and the marker (the mean, or seed 001's
+// as a filled step outline over a numeric axis, and the marker (the mean, or Yaniv 2011's
 // median) as a dashed vertical line. The bins are the report's; the widget only draws them.
 #include <QWidget>
 

@@ -5,6 +5,7 @@
 #include <QPainter>
 #include <QWheelEvent>
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "ui/detection_overlay.h"
@@ -50,13 +51,16 @@ void ImageView::SetRoiTool(RoiTool tool) {
   update();
 }
 
-void ImageView::SetDetection(const std::optional<LineDetection>& detection, double fraction_p) {
+void ImageView::SetDetection(const std::optional<LineDetection>& detection, double fraction_p,
+                             std::optional<bool> by_hand) {
   detection_ = detection;
   fraction_p_ = fraction_p;
+  by_hand_ = by_hand;
   update();
 }
 
 void ImageView::SetWindowLevel(double window, double level) {
+  automatic_window_ = false;
   window_ = std::clamp(window, 1.0, 512.0);
   level_ = std::clamp(level, 0.0, 255.0);
   RebuildColourTable();
@@ -67,10 +71,43 @@ void ImageView::SetWindowLevel(double window, double level) {
 void ImageView::ResetView() {
   zoom_ = 1;
   pan_ = QPointF(0, 0);
+  AutoWindowLevel();
+}
+
+void ImageView::AutoWindowLevel() {
+  automatic_window_ = true;
   window_ = 255;
   level_ = 127.5;
+  if (!image_.empty()) {
+    // Display only: a histogram of the shown frame's grey levels, nothing the session uses.
+    std::array<long long, 256> histogram{};
+    const uint8_t* pixel = image_.data();
+    const long long count = static_cast<long long>(image_.width()) * image_.height();
+    for (long long i = 0; i < count; ++i) ++histogram[pixel[i]];
+    const auto level_at = [&](double percentile) {
+      const long long wanted = static_cast<long long>(percentile / 100 * (count - 1));
+      long long seen = 0;
+      for (int grey = 0; grey < 256; ++grey) {
+        seen += histogram[grey];
+        if (seen > wanted) return grey;
+      }
+      return 255;
+    };
+    const int low = level_at(kLowPercentile), high = level_at(kHighPercentile);
+    window_ = std::max(high - low, 1);
+    level_ = (low + high) / 2.0;
+  }
   RebuildColourTable();
   update();
+  emit windowLevelChanged(window_, level_);
+}
+
+QString ImageView::WindowLevelText() const {
+  return QString("grey %1-%2 (%3)")
+      .arg(std::max(0.0, level_ - window_ / 2), 0, 'f', 0)
+      .arg(std::min(255.0, level_ + window_ / 2), 0, 'f', 0)
+      .arg(automatic_window_ ? "automatic; right-drag to change"
+                             : "by hand; A: automatic");
 }
 
 void ImageView::RebuildColourTable() {
@@ -130,8 +167,18 @@ void ImageView::paintEvent(QPaintEvent*) {
   painter.setRenderHint(QPainter::SmoothPixmapTransform, transform.m11() < 1);
   painter.drawImage(QRectF(-0.5, -0.5, image_.width(), image_.height()), qimage_);
   painter.restore();
-  if (detection_) PaintLineDetection(&painter, transform, *detection_, fraction_p_);
+  if (detection_) PaintLineDetection(&painter, transform, *detection_, fraction_p_, by_hand_);
   editor_.Paint(&painter, transform);
+  // The window/level readout, bottom left, on a dark band.
+  const QString readout = WindowLevelText();
+  const QRectF band(6, height() - painter.fontMetrics().height() - 12,
+                    painter.fontMetrics().horizontalAdvance(readout) + 12,
+                    painter.fontMetrics().height() + 6);
+  painter.setPen(Qt::NoPen);
+  painter.setBrush(QColor(0, 0, 0, 150));
+  painter.drawRect(band);
+  painter.setPen(QColor(200, 200, 210));
+  painter.drawText(band, Qt::AlignCenter, readout);
 }
 
 void ImageView::mousePressEvent(QMouseEvent* event) {
@@ -193,6 +240,10 @@ void ImageView::wheelEvent(QWheelEvent* event) {
 }
 
 void ImageView::keyPressEvent(QKeyEvent* event) {
+  if (event->key() == Qt::Key_A && event->modifiers() == Qt::NoModifier && !image_.empty()) {
+    AutoWindowLevel();
+    return;
+  }
   if (event->key() == Qt::Key_Escape && editor_.drawing()) {
     editor_.CancelDrawing();
     update();

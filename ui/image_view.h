@@ -1,7 +1,9 @@
 #pragma once
 // One B-scan on screen: zoom (wheel, about the cursor), pan (middle drag), window/level
-// (right drag: horizontal = window, vertical = level), the ROI with its editor (left
-// button) and the line detector's overlay. Pixel (u, v) is drawn centred on image
+// (automatic on new data: the 1st to 99.5th percentile of the grey levels, so a dark
+// recording is readable at once; right drag: horizontal = window, vertical = level; A goes
+// back to automatic; the readout is in the bottom-left corner), the ROI with its editor
+// (left button) and the line detector's overlay. Pixel (u, v) is drawn centred on image
 // coordinate (u, v), as core/ counts pixels.
 #include <QImage>
 #include <QWidget>
@@ -25,12 +27,20 @@ class ImageView : public QWidget {
   // The ROI can be edited only when the session accepts a new one.
   void SetRoiEditable(bool editable);
   void SetRoiTool(RoiTool tool);
-  void SetDetection(const std::optional<LineDetection>& detection, double fraction_p);
+  // `by_hand`: the user's verdict when it overrides the detector's.
+  void SetDetection(const std::optional<LineDetection>& detection, double fraction_p,
+                    std::optional<bool> by_hand = std::nullopt);
   void SetWindowLevel(double window, double level);
   double window() const { return window_; }
   double level() const { return level_; }
-  // Fit the image to the widget, window/level to the full 8-bit range.
+  // Fit the image to the widget, window/level automatic (new data).
   void ResetView();
+  // Window/level from the shown image's percentiles (kLowPercentile to kHighPercentile).
+  void AutoWindowLevel();
+  bool automatic_window() const { return automatic_window_; }
+  // "window 12-87 (automatic)": what the readout says.
+  QString WindowLevelText() const;
+  static constexpr double kLowPercentile = 1, kHighPercentile = 99.5;
 
   // Image coordinates <-> widget coordinates with the current zoom and pan.
   QTransform ImageToWidget() const;
@@ -63,11 +73,13 @@ class ImageView : public QWidget {
   QString empty_text_ = "No frames yet: choose the simulated scan or open a sequence (step 1).";
   std::optional<LineDetection> detection_;
   double fraction_p_ = 0;
+  std::optional<bool> by_hand_;
   RoiEditor editor_;
   bool roi_editable_ = false;
   double zoom_ = 1;            // on top of the fit-to-widget scale
   QPointF pan_{0, 0};          // widget pixels
   double window_ = 255, level_ = 127.5;
+  bool automatic_window_ = true;
   enum class Drag { kNone, kPan, kWindowLevel, kRoi };
   Drag drag_ = Drag::kNone;
   QPointF drag_last_;

@@ -6,6 +6,8 @@
 #include <QHBoxLayout>
 #include <QVBoxLayout>
 
+#include "ui/roi_numbers_widget.h"
+
 namespace uscal::ui {
 
 namespace {
@@ -57,7 +59,7 @@ LineDetectorPanel::LineDetectorPanel(SessionController* controller, QWidget* par
   random_frame_ = Button("Another random frame", "randomFrameButton", this);
   detect_all_ = Button("Detect all frames", "detectAllButton", this);
   cancel_ = Button("Cancel", "cancelDetectionButton", this);
-  progress_ = new QProgressBar(this);
+  progress_ = new JobProgressBar(this);
   progress_->setObjectName("detectionProgress");
   verdict_ = new QLabel(this);
   verdict_->setObjectName("previewVerdict");
@@ -67,9 +69,12 @@ LineDetectorPanel::LineDetectorPanel(SessionController* controller, QWidget* par
   summary_->setWordWrap(true);
 
   auto* roi_box = new QGroupBox("Region of interest (draw on the image)", this);
-  auto* roi_layout = new QHBoxLayout(roi_box);
-  for (QPushButton* b : {rectangle_, polygon_, sector_, reset_roi_}) roi_layout->addWidget(b);
-  auto* parameters = new QGroupBox("Line detector (seed 000, Appendix)", this);
+  auto* roi_layout = new QVBoxLayout(roi_box);
+  auto* roi_tools = new QHBoxLayout;
+  for (QPushButton* b : {rectangle_, polygon_, sector_, reset_roi_}) roi_tools->addWidget(b);
+  roi_layout->addLayout(roi_tools);
+  roi_layout->addWidget(new RoiNumbersWidget(controller_, roi_box));
+  auto* parameters = new QGroupBox("Line detector (Prager et al. 1998, Appendix)", this);
   auto* form = new QFormLayout(parameters);
   form->addRow("n scan lines", n_);
   form->addRow("sigma (px)", sigma_);
@@ -149,7 +154,7 @@ void LineDetectorPanel::ShowState() {
   detect_all_->setEnabled(c.Accepts(SessionInput::kRequestDetectLines));
   const bool detecting = c.session().state() == SessionState::kDetecting;
   cancel_->setEnabled(detecting && c.Accepts(SessionInput::kRequestCancel));
-  if (detecting) progress_->setValue(0);
+  progress_->SetRunning(detecting);
   ShowDocument();
 }
 
@@ -166,10 +171,7 @@ void LineDetectorPanel::SendOptions() {
 }
 
 void LineDetectorPanel::ShowProgress(const QString& stage, qint64 done, qint64 total) {
-  if (controller_->session().state() != SessionState::kDetecting) return;
-  progress_->setMaximum(total > 0 ? static_cast<int>(total) : 0);
-  progress_->setValue(static_cast<int>(done));
-  progress_->setFormat(stage + " %v / %m");
+  if (controller_->session().state() == SessionState::kDetecting) progress_->Show(stage, done, total);
 }
 
 }  // namespace uscal::ui

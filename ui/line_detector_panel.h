@@ -1,5 +1,5 @@
 #pragma once
-// Step 2 of the plane workflow (seed 000, Appendix): the ROI tools and the line detector's
+// Step 2 of the plane workflow (Prager 1998, Appendix): the ROI tools and the line detector's
 // five parameters n, sigma, T, d and p, bound to the same LineDetectorOptions struct the CLI
 // fills from --n --sigma --threshold --distance --fraction. Every edit is a request to the
 // session; the image shows the detector's result on the current frame at once. "Another
@@ -7,12 +7,12 @@
 // detector on every frame in the background, with progress and cancel.
 #include <QDoubleSpinBox>
 #include <QLabel>
-#include <QProgressBar>
 #include <QPushButton>
 #include <QSpinBox>
 #include <QWidget>
 
 #include "ui/roi_editor.h"
+#include "ui/job_progress_bar.h"
 #include "ui/session_controller.h"
 
 namespace uscal::ui {
@@ -49,7 +49,7 @@ class LineDetectorPanel : public QWidget {
   QPushButton* random_frame_;
   QPushButton* detect_all_;
   QPushButton* cancel_;
-  QProgressBar* progress_;
+  JobProgressBar* progress_;
   QLabel* verdict_;
   QLabel* summary_;
 };

@@ -96,7 +96,10 @@ void LiveController::TakeNewestFrame() {
   emit frameArrived();
 }
 
-void LiveController::OnTransition(AcquisitionState from, AcquisitionInput, AcquisitionState to) {
+void LiveController::OnTransition(AcquisitionState from, AcquisitionInput input,
+                                  AcquisitionState to) {
+  if (input == AcquisitionInput::kSourceEnded) source_ended_ = true;
+  if (input == AcquisitionInput::kRequestConnect) source_ended_ = false;
   const AcquisitionStats now = stats();
   if (now.triggers != triggers_seen_) {
     triggers_seen_ = now.triggers;
@@ -127,6 +130,7 @@ void LiveController::RequestConnect(const DeviceSetOptions& source) {
   manual_trigger_ = std::make_shared<ManualTrigger>("space bar");
   devices.push_back(manual_trigger_);
   component_.reset();  // joins the previous one's thread before its replacement starts
+  source_ended_ = false;
   latest_frame_.reset();
   triggers_seen_ = 0;
   component_ = std::make_unique<AcquisitionComponent>(ForDeviceSet(source, AcquisitionOptions{}), devices,
@@ -143,6 +147,12 @@ void LiveController::StartRecording(const QString& path, bool on_trigger) {
     emit requestRejected(AcquisitionRejectionText(
         AcquisitionState::kIdle, on_trigger ? AcquisitionInput::kRequestStartCapturing
                                             : AcquisitionInput::kRequestStartRecording));
+    return;
+  }
+  if (source_ended_) {
+    emit requestRejected(QString("%1 is not possible now: the source has ended (every frame "
+                                 "of it was delivered). Connect again to start it over.")
+                             .arg(on_trigger ? "Capturing on trigger" : "Recording"));
     return;
   }
   RecordingOptions recording;
@@ -171,6 +181,10 @@ void LiveController::RequestStop() {
 
 bool LiveController::Accepts(AcquisitionInput input) const {
   if (!component_) return input == AcquisitionInput::kRequestConnect;
+  if (source_ended_ && (input == AcquisitionInput::kRequestStartRecording ||
+                        input == AcquisitionInput::kRequestStartCapturing)) {
+    return false;
+  }
   return component_->Accepts(input);
 }
 

@@ -40,6 +40,9 @@ class LiveController : public QObject {
   bool Accepts(AcquisitionInput input) const;
   AcquisitionState state() const;
   AcquisitionStats stats() const;
+  // A finite source (the simulated scan, a playback) delivered everything: connected, but
+  // nothing more comes, so recording is refused in words until the next connection.
+  bool source_ended() const { return source_ended_; }
   // The newest paired frame shown (none before the first).
   const std::optional<TrackedFrame>& latest_frame() const { return latest_frame_; }
 
@@ -65,6 +68,7 @@ class LiveController : public QObject {
   std::shared_ptr<ManualTrigger> manual_trigger_;  // the space bar and the capture button
   std::unique_ptr<AcquisitionComponent> component_;
   QString recording_path_;  // of the recording requested last
+  bool source_ended_ = false;
   qint64 triggers_seen_ = 0;
   std::optional<TrackedFrame> latest_frame_;
   // Written on the acquisition thread, taken on the GUI thread.

@@ -54,7 +54,9 @@ LiveSourceForm::LiveSourceForm(QWidget* parent) : QWidget(parent) {
   auto* form = new QFormLayout(this);
   form->setContentsMargins(0, 0, 0, 0);
   form->addRow("source", kind_);
-  form->addRow("address", address_);
+  address_label_ = new QLabel(this);
+  address_label_->setObjectName("liveSourceAddressLabel");
+  form->addRow(address_label_, address_);
   form->addRow("tracker", tracker_);
   form->addRow("speed", speed_);
   form->addRow("foot pedal", pedal_);
@@ -79,6 +81,7 @@ LiveSourceKind LiveSourceForm::kind() const {
 void LiveSourceForm::ShowKind() {
   const LiveSourceKind k = kind();
   address_->setPlaceholderText(TextOf(k).address_label);
+  address_label_->setText(TextOf(k).address_label);
   tracker_->setEnabled(k == LiveSourceKind::kFrameGrabber && kind_->isEnabled());
   speed_->setEnabled((k == LiveSourceKind::kSimulated || k == LiveSourceKind::kPlayback) &&
                      kind_->isEnabled());

@@ -5,6 +5,7 @@
 // DeviceSetOptions that `uscal record`'s flags fill (devices/device_set.h).
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QLabel>
 #include <QLineEdit>
 #include <QWidget>
 
@@ -29,6 +30,7 @@ class LiveSourceForm : public QWidget {
   void ShowKind();
 
   QComboBox* kind_;
+  QLabel* address_label_;  // says what the address holds for the kind ("phantom", "file")
   QLineEdit* address_;  // phantom name, file, index/URL or HOST:PORT, by kind
   QLineEdit* tracker_;  // the frame grabber's tracker
   QDoubleSpinBox* speed_;

@@ -1,5 +1,6 @@
 #include "ui/live_view_widget.h"
 
+#include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QFontDatabase>
@@ -17,6 +18,17 @@
 namespace uscal::ui {
 
 namespace {
+
+// The documents folder, created when missing (a fresh account has none); the application's
+// data folder when it cannot be.
+QString DefaultRecordingFolder() {
+  const QString documents = QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation);
+  if (!documents.isEmpty() && QDir().mkpath(documents)) return documents;
+  const QString data = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation) +
+                       "/recordings";
+  QDir().mkpath(data);
+  return data;
+}
 
 constexpr int kFlashMs = 350;
 const char* kIndicatorIdle = "QLabel { background: #e6e6e6; color: #444; padding: 4px; border-radius: 4px; }";
@@ -80,8 +92,7 @@ LiveViewWidget::LiveViewWidget(LiveController* controller, QWidget* parent)
   recording_path_ = new QLineEdit(this);
   recording_path_->setObjectName("liveRecordingPath");
   choose_path_ = Button("...", "liveChooseRecordingPath");
-  SetRecordingPath(QStandardPaths::writableLocation(QStandardPaths::DocumentsLocation) +
-                   "/uscal-recording.igs.mha");
+  SetRecordingPath(DefaultRecordingFolder() + "/uscal-recording.igs.mha");
   view_ = new ImageView(this);
   view_->setObjectName("liveImageView");
   view_->setMinimumSize(320, 240);
@@ -149,6 +160,7 @@ LiveViewWidget::LiveViewWidget(LiveController* controller, QWidget* parent)
     pivot_recording_->hide();
     const DeviceSetOptions source = source_->Options();
     poses_only_tool_ = QString::fromStdString(source.poses_only);
+    source_phantom_ = QString::fromStdString(source.simulated);
     view_->SetImage(GrayImage());
     view_->SetEmptyText(
         poses_only_tool_.isEmpty()
@@ -157,8 +169,15 @@ LiveViewWidget::LiveViewWidget(LiveController* controller, QWidget* parent)
     controller_->RequestConnect(source);
   });
   connect(disconnect_, &QPushButton::clicked, controller_, &LiveController::RequestDisconnect);
-  connect(record_, &QPushButton::clicked, this,
-          [this] { controller_->RequestStartRecording(recording_path_->text().trimmed()); });
+  connect(record_, &QPushButton::clicked, this, [this] {
+    // Pressed while connecting: kept, and started once the devices are connected.
+    if (controller_->state() == AcquisitionState::kConnecting) {
+      record_queued_ = true;
+      ShowMessage("Recording starts as soon as the devices are connected.", false);
+      return;
+    }
+    controller_->RequestStartRecording(recording_path_->text().trimmed());
+  });
   connect(capture_mode_, &QPushButton::clicked, this,
           [this] { controller_->RequestStartCapturing(recording_path_->text().trimmed()); });
   connect(capture_, &QPushButton::clicked, controller_, &LiveController::RequestCapture);
@@ -169,7 +188,7 @@ LiveViewWidget::LiveViewWidget(LiveController* controller, QWidget* parent)
     if (!path.isEmpty()) SetRecordingPath(path);
   });
   connect(open_recording_, &QPushButton::clicked, this,
-          [this] { emit openRecordingRequested(finished_path_); });
+          [this] { emit openRecordingRequested(finished_path_, source_phantom_); });
   connect(pivot_recording_, &QPushButton::clicked, this,
           [this] { emit pivotRecordingRequested(finished_path_, poses_only_tool_); });
   // The space bar captures while the live view (or a button in it) has the focus; text
@@ -208,7 +227,22 @@ void LiveViewWidget::SetRecordingPath(const QString& path) { recording_path_->se
 
 void LiveViewWidget::ShowState(AcquisitionState state) {
   // The label and the buttons change together, when the transition reaches this thread.
-  state_->setText(QString("State: %1").arg(AcquisitionStateName(state)));
+  const bool ended = controller_->source_ended() && state == AcquisitionState::kConnected;
+  state_->setText(QString("State: %1%2").arg(AcquisitionStateName(state),
+                                             ended ? " (the source has ended)" : ""));
+  if (ended) {
+    ShowMessage("The source has ended: every frame of it was delivered. Connect again to "
+                "start it over.", false);
+  }
+  if (record_queued_ && state != AcquisitionState::kConnecting) {
+    record_queued_ = false;
+    if (state == AcquisitionState::kConnected && !controller_->source_ended()) {
+      controller_->RequestStartRecording(recording_path_->text().trimmed());
+    } else if (state != AcquisitionState::kRecording) {
+      ShowMessage("The recording asked for while connecting did not start: the connection "
+                  "did not succeed.", true);
+    }
+  }
   EnableButtons();
 }
 
@@ -216,7 +250,8 @@ void LiveViewWidget::EnableButtons() {
   const LiveController& c = *controller_;
   connect_->setEnabled(c.Accepts(AcquisitionInput::kRequestConnect));
   disconnect_->setEnabled(c.Accepts(AcquisitionInput::kRequestDisconnect));
-  record_->setEnabled(c.Accepts(AcquisitionInput::kRequestStartRecording));
+  record_->setEnabled(c.Accepts(AcquisitionInput::kRequestStartRecording) ||
+                      (c.state() == AcquisitionState::kConnecting && !record_queued_));
   capture_mode_->setEnabled(c.Accepts(AcquisitionInput::kRequestStartCapturing));
   capture_->setEnabled(c.Accepts(AcquisitionInput::kRequestCapture));
   stop_->setEnabled(c.Accepts(AcquisitionInput::kRequestStop));

@@ -30,8 +30,9 @@ class LiveViewWidget : public QWidget {
   void SetRecordingPath(const QString& path);
 
  signals:
-  // "Calibrate this recording" was pressed for the recording at `path`.
-  void openRecordingRequested(const QString& path);
+  // "Calibrate this recording" was pressed for the recording at `path`, of the phantom
+  // `phantom` (the simulated source's; empty when the source does not say).
+  void openRecordingRequested(const QString& path, const QString& phantom);
   // "Pivot-calibrate this recording" was pressed for a recording of `tool`'s poses alone.
   void pivotRecordingRequested(const QString& path, const QString& tool);
 
@@ -69,6 +70,8 @@ class LiveViewWidget : public QWidget {
   QPushButton* pivot_recording_;
   QString finished_path_;
   QString poses_only_tool_;  // of the connection the recording came from; "": images
+  QString source_phantom_;   // of the connection (simulated sources only)
+  bool record_queued_ = false;  // Record pressed while connecting: starts once connected
   int flash_generation_ = 0;  // the newest flash's, so an older reset does not end it early
 };
 

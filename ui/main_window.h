@@ -9,12 +9,15 @@
 #include <QGroupBox>
 #include <QLabel>
 #include <QMainWindow>
+#include <QSplitter>
 #include <QStackedWidget>
 #include <QTabWidget>
 
 #include "ui/evaluation_controller.h"
 #include "ui/live_controller.h"
 #include "ui/session_controller.h"
+#include "ui/session_keeper.h"
+#include "ui/session_menu.h"
 
 namespace uscal::ui {
 
@@ -40,28 +43,26 @@ class MainWindow : public QMainWindow {
  public:
   explicit MainWindow(QWidget* parent = nullptr);
 
+  // The window's parts a user drives (widgets are not handed out: tests and the demo
+  // drivers find them by object name, as a user finds them by their labels).
   SessionController* controller() { return controller_; }
-  DataSourceWidget* data_source() { return data_source_; }
-  ImageView* image_view() { return image_view_; }
-  FrameBrowserWidget* frame_browser() { return frame_browser_; }
-  LineDetectorPanel* line_detector_panel() { return detector_panel_; }
-  CalibratePanel* calibrate_panel() { return calibrate_panel_; }
-  ExportPanel* export_panel() { return export_panel_; }
-  Scene3DWidget* scene_view() { return scene_view_; }
   LiveController* live_controller() { return live_controller_; }
-  LiveViewWidget* live_view() { return live_view_; }
-  // Point-target phantoms: step 2 and the centre annotate (issue 8); the "Residuals" tab.
-  AnnotationPanel* annotation_panel() { return annotation_panel_; }
-  AnnotationWorkspace* annotation_workspace() { return annotation_workspace_; }
-  ResidualListWidget* residual_list() { return residual_list_; }
   EvaluationController* evaluation_controller() { return evaluation_controller_; }
-  PivotPanel* pivot_panel() { return pivot_panel_; }
-  EvaluationPanel* evaluation_panel() { return evaluation_panel_; }
-  // The right-hand tabs: "Frames", "Results", "Residuals", "3-D view", "Log", "Live", "Pivot",
-  // "Evaluation".
-  void ShowTab(const QString& title);
+  // The right-hand tabs, in their order. kFrames shows the frame review (plane phantoms) or
+  // the running calibration's residuals (point targets): one tab per job, never both.
+  enum class Tab { kFrames, kResults, kScene, kLog, kLive, kPivot, kEvaluation };
+  void ShowTab(Tab tab);
+  Tab current_tab() const;
   // What the banner says now (empty when hidden).
   QString banner_text() const;
+  // Makes `path` the session: restored when it exists, autosaved into, locked against a
+  // second window (asked, or read-only, when another instance holds it).
+  SessionKeeper::Outcome OpenSession(const QString& path, WhenLocked when_locked);
+  bool session_read_only() const { return keeper_->read_only(); }
+  // The simulated scan of the phantom chosen in step 1 (the embedded demo).
+  void LoadSimulatedScan();
+  // Opens a tracked sequence showing the phantom chosen in step 1.
+  void OpenSequence(const QString& path);
 
  private:
   QWidget* BuildSteps();
@@ -74,6 +75,14 @@ class MainWindow : public QMainWindow {
   // Line detection (plane phantoms) or annotation (point targets) in step 2 and the centre.
   void ShowWorkflowStep2();
   void ShowBanner(const QString& message, bool is_error);
+  void HideBanner();
+  // Keeps the window inside the screen's available geometry (issue 18).
+  void FitOnScreen();
+  void RememberLayout();
+  void moveEvent(QMoveEvent* event) override;
+  void resizeEvent(QResizeEvent* event) override;
+  void showEvent(QShowEvent* event) override;
+  void ShowSessionInTitle(const QString& path, bool read_only);
 
   SessionController* controller_;
   LiveController* live_controller_;
@@ -93,14 +102,22 @@ class MainWindow : public QMainWindow {
   ResidualListWidget* residual_list_ = nullptr;
   QStackedWidget* step2_pages_ = nullptr;
   QStackedWidget* centre_pages_ = nullptr;
+  QStackedWidget* frames_pages_ = nullptr;  // the Frames tab: review or residuals
+  QSplitter* splitter_ = nullptr;
   QGroupBox* step2_box_ = nullptr;
   EvaluationController* evaluation_controller_;
+  SessionKeeper* keeper_ = nullptr;
   PivotPanel* pivot_panel_ = nullptr;
   EvaluationPanel* evaluation_panel_ = nullptr;
   QTabWidget* tabs_ = nullptr;
   QLabel* banner_ = nullptr;
   QLabel* state_label_ = nullptr;
   int shown_sample_frame_ = -1;
+  const TrackedSequence* shown_sequence_ = nullptr;  // whose frames the image view shows
+  // What the banner's message was about: a new phantom or new data clears it.
+  SimulatedPhantom banner_phantom_ = SimulatedPhantom::kCambridge;
+  SessionState previous_state_ = SessionState::kNoData;
+  const TrackedSequence* calibrated_data_ = nullptr;  // whose calibration Results shows
 };
 
 }  // namespace uscal::ui

@@ -44,7 +44,7 @@ PivotPanel::PivotPanel(EvaluationController* controller, SessionController* sess
   solver_ = new QComboBox(this);
   solver_->setObjectName("pivotSolver");
   solver_->addItem("algebraic, one step", static_cast<int>(PivotSolver::kAlgebraic));
-  solver_->addItem("iterative (seed 002, eq. 5-6)", static_cast<int>(PivotSolver::kIterative));
+  solver_->addItem("iterative (Detmer et al. 1994, eq. 5-6)", static_cast<int>(PivotSolver::kIterative));
   ransac_ = new QCheckBox("reject gross outliers first (RANSAC)", this);
   ransac_->setObjectName("pivotRansac");
   ransac_->setChecked(defaults.use_ransac);
@@ -190,7 +190,7 @@ void PivotPanel::ShowReport() {
   ShowError({});
   summary_->setText(
       QString("<b>RMS %1 mm</b> (tip estimates from the pivot), RMS location uncertainty %2 mm "
-              "(seed 002), %3 poses used, %4 rejected, condition number %5.")
+              "(Detmer et al. 1994), %3 poses used, %4 rejected, condition number %5.")
           .arg(Mm(report->rms_mm), Mm(report->rms_uncertainty_mm))
           .arg(report->poses_used)
           .arg(report->poses_rejected)

@@ -2,7 +2,7 @@
 // The Pivot tab (issue 8, "Pointer and pivot"): choose a recording of the stylus turned about
 // a fixed point (a tracked sequence with <Tool>ToTracker, or a poses CSV), run the pivot
 // calibration off the GUI thread, see the tip in the stylus frame, the pivot in the tracker
-// frame, the RMS and seed 002's per-axis spread, and hand the tip to the pointer method
+// frame, the RMS and Detmer 1994's per-axis spread, and hand the tip to the pointer method
 // ("Use for pointer calibration" -> RequestSetStylusTip). The solver settings fill the same
 // PivotOptions as `uscal pivot`'s flags. All figures come from the core's PivotReport.
 #include <QCheckBox>

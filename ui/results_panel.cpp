@@ -1,8 +1,12 @@
 #include "ui/results_panel.h"
 
 #include <QVBoxLayout>
+#include <algorithm>
+#include <cmath>
 
+#include "core/calibration/calibration_model.h"
 #include "core/geometry/fixed_angles.h"
+#include "ui/next_step_text.h"
 
 namespace uscal::ui {
 
@@ -14,6 +18,39 @@ QString Row(const QString& name, double value, double std_dev, const QString& un
       .arg(value, 0, 'f', decimals)
       .arg(std_dev, 0, 'f', decimals)
       .arg(unit);
+}
+
+// The phantom parameters the equations leave free (Prager et al. 1998, Table 1): with them
+// in, J^T J is singular and the condition number of all parameters is infinite by design.
+QStringList UndeterminedPhantomParameters(const CalibrationReport& r) {
+  QStringList free;
+  if (!r.has_phantom_pose) return free;
+  for (int k = kPhantomX; k <= kPhantomGamma; ++k) {
+    const std::string name = CalibrationParameterName(k);
+    const auto& known = r.identifiable_phantom_parameters;
+    if (std::find(known.begin(), known.end(), name) == known.end()) {
+      free.append(QString::fromStdString(name));
+    }
+  }
+  return free;
+}
+
+QString ConditionNumbersHtml(const CalibrationReport& r) {
+  const ConditionNumbers& c = r.condition_numbers;
+  QString all = QString::number(c.all, 'g', 3);
+  if (!std::isfinite(c.all)) {
+    const QStringList free = UndeterminedPhantomParameters(r);
+    all = free.isEmpty()
+              ? QString("infinite")
+              : QString("infinite by design (the %1 equations do not determine %2; "
+                        "Table 1)")
+                    .arg(QString::fromStdString(r.method), free.join(", "));
+  }
+  return QString("Condition numbers (Prager et al. 1998, Table 7): all %1; identifiable "
+                 "%2; scaled <b>%3</b> (below 100 is well conditioned).<br>")
+      .arg(all)
+      .arg(c.identifiable, 0, 'g', 3)
+      .arg(c.scaled, 0, 'g', 3);
 }
 
 QString ReportHtml(const CalibrationReport& r) {
@@ -34,11 +71,7 @@ QString ReportHtml(const CalibrationReport& r) {
               .arg(r.num_equations)
               .arg(r.num_inliers())
               .arg(r.inlier_mask.size());
-  html += QString("Condition numbers (seed 000, Table 7): all %1, identifiable %2, scaled <b>%3</b>"
-                  " (below 100 is well conditioned).<br>")
-              .arg(r.condition_numbers.all, 0, 'g', 3)
-              .arg(r.condition_numbers.identifiable, 0, 'g', 3)
-              .arg(r.condition_numbers.scaled, 0, 'g', 3);
+  html += ConditionNumbersHtml(r);
   html += QString("Predicted precision of the image corner (%1, %2): %3 mm.<br>")
               .arg(r.corner.x(), 0, 'f', 0)
               .arg(r.corner.y(), 0, 'f', 0)
@@ -62,6 +95,7 @@ ResultsPanel::ResultsPanel(SessionController* controller, QWidget* parent)
   summary_->setObjectName("resultsSummary");
   summary_->setTextFormat(Qt::RichText);
   summary_->setWordWrap(true);
+  summary_->setAlignment(Qt::AlignTop | Qt::AlignLeft);
   summary_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   failure_ = new QLabel(this);
   failure_->setObjectName("resultsFailure");
@@ -75,6 +109,7 @@ ResultsPanel::ResultsPanel(SessionController* controller, QWidget* parent)
   mono.setStyleHint(QFont::Monospace);
   full_report_->setFont(mono);
   chart_ = new ResidualChartWidget(this);
+  chart_->setObjectName("residualChart");
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(failure_);
   layout->addWidget(summary_);
@@ -88,26 +123,53 @@ ResultsPanel::ResultsPanel(SessionController* controller, QWidget* parent)
 }
 
 void ResultsPanel::Refresh() {
-  const auto& report = controller_->session().report();
+  const CalibrationSessionComponent& session = controller_->session();
+  const SessionState state = session.state();
+  if (state == SessionState::kCalibrating || state == SessionState::kLoading) {
+    calibration_failed_ = false;
+    failure_->hide();
+  }
+  // A calibration belongs to its data: new data drops the stale one.
+  if (session.sequence().get() != stale_data_) stale_.reset();
+  const auto& report = session.report();
   if (report) {
     failure_->hide();
+    stale_ = *report;
+    stale_data_ = session.sequence().get();
     summary_->setText(ReportHtml(*report));
     full_report_->setPlainText(QString::fromStdString(report->FullReport()));
+    full_report_->setEnabled(true);
+    full_report_->setVisible(true);
     chart_->SetResiduals(report->residuals);
+    chart_->setVisible(true);
     return;
   }
-  const SessionState state = controller_->session().state();
-  summary_->setText(state == SessionState::kCalibrating
-                        ? "Calibrating..."
-                        : "No calibration yet: detect the lines, then press Calibrate (step 4).");
+  const QString next = NextStepText(session, calibration_failed_);
+  if (stale_ && state != SessionState::kCalibrating) {
+    // Still shown, greyed: the user sees what the edit changed, and that it needs redoing.
+    summary_->setText("<div style='background:#fff5d6; color:#6a4b00; padding:4px'><b>Stale:"
+                      "</b> the features or the options changed after this calibration. Press "
+                      "Calibrate (step 3) to recalibrate.</div><span style='color:#8a8a8a'>" +
+                      ReportHtml(*stale_) + "</span>");
+    full_report_->setPlainText(QString::fromStdString(stale_->FullReport()));
+    full_report_->setEnabled(false);
+    full_report_->setVisible(true);
+    chart_->setVisible(false);
+    return;
+  }
+  summary_->setText(next.toHtmlEscaped());
   full_report_->clear();
+  full_report_->setVisible(false);
   chart_->SetResiduals({});
+  chart_->setVisible(false);  // an empty chart's axis says nothing ("0 0 0 0 1")
 }
 
 void ResultsPanel::ShowFailure(const QString& message) {
   if (!message.startsWith("calibration failed")) return;
+  calibration_failed_ = true;
   failure_->setText("<b>The calibration failed.</b> " + message.toHtmlEscaped());
   failure_->show();
+  Refresh();
 }
 
 }  // namespace uscal::ui

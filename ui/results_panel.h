@@ -1,12 +1,17 @@
 #pragma once
-// The calibration's results in words: the canonical parameters (seed 000 eq. 1-2) with one
-// standard deviation each, the RMS residual, Table 7's condition numbers, the predicted
-// precision of the image corner, warnings, and, when a calibration failed, why and what to
-// do (the degeneracy advice of the calibration engine). All text comes from the session's
-// CalibrationReport; the panel formats, it never computes. The residual plot is below it.
+// The calibration's results in words: the canonical parameters (Prager 1998, eq. 1-2) with
+// one standard deviation each, the RMS residual, Table 7's condition numbers (saying which
+// parameters make one infinite by design), the predicted precision of the image corner,
+// warnings, and, when a calibration failed, why and what to do (the degeneracy advice of the
+// calibration engine). Without a calibration it says what to do next for the phantom and
+// state. An edit after calibrating leaves the last calibration shown, greyed and marked
+// stale, until the next one (issue 18: nothing disappears silently). All text comes from
+// the session's CalibrationReport; the panel formats, it never computes. The residual plot
+// is below it, hidden while there is nothing to plot.
 #include <QLabel>
 #include <QPlainTextEdit>
 #include <QWidget>
+#include <optional>
 
 #include "ui/residual_chart_widget.h"
 #include "ui/session_controller.h"
@@ -18,6 +23,9 @@ class ResultsPanel : public QWidget {
  public:
   ResultsPanel(SessionController* controller, QWidget* parent = nullptr);
 
+  // The calibration shown is older than the features (greyed, "recalibrate").
+  bool showing_stale() const { return stale_.has_value() && !controller_->session().report(); }
+
  private:
   void Refresh();
   void ShowFailure(const QString& message);
@@ -27,6 +35,10 @@ class ResultsPanel : public QWidget {
   QLabel* failure_;
   QPlainTextEdit* full_report_;
   ResidualChartWidget* chart_;
+  // The last calibration of the data shown, kept when an edit drops the session's.
+  std::optional<CalibrationReport> stale_;
+  const TrackedSequence* stale_data_ = nullptr;
+  bool calibration_failed_ = false;
 };
 
 }  // namespace uscal::ui

@@ -1,5 +1,5 @@
 #pragma once
-// Mouse editing of the ROI over the image (seed 000, Appendix: "the graphical interface
+// Mouse editing of the ROI over the image (Prager 1998, Appendix: "the graphical interface
 // also allows the user to draw the ROI"): draw a rectangle (drag), a polygon (click the
 // vertices, double-click or click the first vertex to close) or a sector (drag from the
 // apex to a point of the outer arc), then drag any handle or the whole shape. Works in image

@@ -166,9 +166,14 @@ MotionCoverage MeasureMotion(const CalibrationModel& model, const Eigen::Matrix3
 }
 
 std::vector<std::string> MotionAdvice(const MotionCoverage& c) {
-  // Seed 000, Table 2: every protocol tilted the probe by 19 to 69 degrees and twisted it by
+  // Prager 1998, Table 2: every protocol tilted the probe by 19 to 69 degrees and twisted it by
   // about 90 degrees; 10 degrees is far below what any of them used.
   constexpr double kSmallFraction = 0.25;
+  // The range needed beside the range measured (issue 18): the least this check accepts,
+  // and what the paper's protocols used.
+  const std::string needed = "; at least " + Number(kSmallRotationDeg) +
+                              " are needed, and the protocols of Prager et al. 1998 (Table 2) "
+                              "turned the probe by 19 to 90";
   std::vector<std::string> advice;
   if (!c.axes_known && c.axes_turned == 1) {
     // Which image axis it was is not known; a single axis is nearly always the twist or
@@ -178,15 +183,18 @@ std::vector<std::string> MotionAdvice(const MotionCoverage& c) {
   } else {
     if (c.rotation_about_lateral_deg < kSmallRotationDeg) {
       advice.push_back("tilt the probe about its long axis, fanning the scan plane forwards and "
-                       "backwards (tilt range was " + Number(c.rotation_about_lateral_deg) + " degrees)");
+                       "backwards (tilt range was " + Number(c.rotation_about_lateral_deg) + " degrees" +
+                       needed + ")");
     }
     if (c.rotation_about_elevation_deg < kSmallRotationDeg) {
       advice.push_back("rock the probe from side to side within the scan plane (rocking range was " +
-                       Number(c.rotation_about_elevation_deg) + " degrees)");
+                       Number(c.rotation_about_elevation_deg) + " degrees" +
+                       needed + ")");
     }
     if (c.rotation_about_beam_deg < kSmallRotationDeg) {
       advice.push_back("rotate the probe about the beam axis (twist) (twist range was " +
-                       Number(c.rotation_about_beam_deg) + " degrees)");
+                       Number(c.rotation_about_beam_deg) + " degrees" +
+                       needed + ")");
     }
   }
   if (c.depth_fraction > 0 && c.depth_fraction < kSmallFraction) {

@@ -14,6 +14,14 @@ uscal_add_gtest(ui_tests LABELS gui SOURCES
   plane_workflow_test.cpp
   roi_editing_test.cpp
   scene3d_widget_test.cpp
+  studio_conveniences_test.cpp
+  studio_layout_test.cpp
+  studio_messages_test.cpp
+  studio_session_test.cpp
   LIBS uscal_ui Qt6::Test)
 # The workflow test runs the CLI on the same data.
 add_dependencies(ui_tests uscal)
+# The session test starts the studio itself (issue 18).
+if(TARGET uscal-studio)
+  add_dependencies(ui_tests uscal-studio)
+endif()

@@ -48,7 +48,7 @@ TEST(AnnotationKillTest, ChildAnnotatesUntilKilled) {
   QTest::mouseClick(Find<QPushButton>(window, "simulateButton"), Qt::LeftButton);
   ASSERT_TRUE(WaitForState(window, SessionState::kFramesLoaded));
   const CalibrationSessionComponent& session = window.controller()->session();
-  AnnotationWorkspace* workspace = window.annotation_workspace();
+  AnnotationWorkspace* workspace = Find<AnnotationWorkspace>(window, "annotationWorkspace");
   std::mt19937_64 random(21);
   std::normal_distribution<double> noise(0, 0.5);
   for (int frame = 0;; frame = (frame + 1) % session.frame_count()) {
@@ -113,7 +113,7 @@ TEST(AnnotationKillTest, KilledMidAnnotationLosesNoClick) {
   for (const auto& [frame, click] : last) {
     EXPECT_EQ(window.controller()->session().document().annotations.at(frame).points.at(0).u, click.u);
   }
-  EXPECT_TRUE(window.annotation_workspace()->isVisible());
+  EXPECT_TRUE(Find<AnnotationWorkspace>(window, "annotationWorkspace")->isVisible());
 }
 
 }  // namespace

@@ -43,10 +43,10 @@ TEST(AnnotationWorkflowTest, ClicksUndoSkipSuggestionsCalibrateAndMatchTheCli) {
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
   LoadCrossWire(window);
   const CalibrationSessionComponent& session = window.controller()->session();
-  AnnotationWorkspace* workspace = window.annotation_workspace();
+  AnnotationWorkspace* workspace = Find<AnnotationWorkspace>(window, "annotationWorkspace");
   AnnotationView* view = workspace->view();
   ASSERT_TRUE(view->isVisible()) << "a point-target phantom shows the annotation view";
-  EXPECT_FALSE(window.image_view()->isVisible());
+  EXPECT_FALSE(Find<ImageView>(window, "imageView")->isVisible());
 
   std::mt19937_64 random(11);
   std::normal_distribution<double> noise(0, 0.5);
@@ -102,10 +102,10 @@ TEST(AnnotationWorkflowTest, ClicksUndoSkipSuggestionsCalibrateAndMatchTheCli) {
     return !session.running_calibration_busy() && session.running_calibration().report.has_value() &&
            static_cast<int>(session.running_calibration().residuals.size()) == session.Progress().points;
   }, 60000)) << session.running_calibration().status;
-  ResidualListWidget* residuals = window.residual_list();
+  ResidualListWidget* residuals = Find<ResidualListWidget>(window, "residualList");
   EXPECT_EQ(residuals->table()->rowCount(), session.Progress().points);
   // "Worst" goes to the frame with the largest residual.
-  window.ShowTab("Residuals");
+  window.ShowTab(MainWindow::Tab::kFrames);
   QTest::mouseClick(Find<QPushButton>(window, "worstResidualButton"), Qt::LeftButton);
   EXPECT_EQ(workspace->current_frame(), residuals->WorstFrame());
   // The timeline jumps to the frame clicked.
@@ -117,7 +117,7 @@ TEST(AnnotationWorkflowTest, ClicksUndoSkipSuggestionsCalibrateAndMatchTheCli) {
   QTest::mouseClick(Find<QPushButton>(window, "calibrateButton"), Qt::LeftButton);
   ASSERT_TRUE(WaitForState(window, SessionState::kCalibrated)) << session.last_error();
   const QString csv = QString::fromStdString(dir + "/points.csv");
-  ASSERT_TRUE(window.annotation_panel()->ExportPointsTo(csv)) << session.last_error();
+  ASSERT_TRUE(Find<AnnotationPanel>(window, "annotationPanel")->ExportPointsTo(csv)) << session.last_error();
   const QString cli_xml = QString::fromStdString(dir + "/cli_probe_from_image.xml");
   RunUscal({"calibrate", "--phantom", "cross-wire", "--points", csv, "--out", cli_xml});
   const PrecomputedTransform cli = ReadPrecomputedTransformXml(cli_xml.toStdString());

@@ -24,20 +24,20 @@ class DetectorOverlayTest : public ::testing::Test {
   void SetUp() override {
     window_.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&window_));
-    window_.data_source()->LoadSimulated();
+    window_.LoadSimulatedScan();
     ASSERT_TRUE(WaitForState(window_, SessionState::kFramesLoaded));
   }
   MainWindow window_;
 };
 
 TEST_F(DetectorOverlayTest, ChangingNRedrawsTheOverlayWithThatManyScanLines) {
-  const auto& overlay = window_.image_view()->detection();
+  const auto& overlay = Find<ImageView>(window_, "imageView")->detection();
   ASSERT_TRUE(overlay.has_value());
   EXPECT_EQ(overlay->scan_lines.size(), 40u);
   Find<QSpinBox>(window_, "detectorN")->setValue(17);
   EXPECT_EQ(window_.controller()->session().document().line_detector.num_scan_lines, 17);
-  ASSERT_TRUE(window_.image_view()->detection().has_value());
-  EXPECT_EQ(window_.image_view()->detection()->scan_lines.size(), 17u);
+  ASSERT_TRUE(Find<ImageView>(window_, "imageView")->detection().has_value());
+  EXPECT_EQ(Find<ImageView>(window_, "imageView")->detection()->scan_lines.size(), 17u);
   EXPECT_NE(Find<QLabel>(window_, "previewVerdict")->text().indexOf("of m 17"), -1)
       << Find<QLabel>(window_, "previewVerdict")->text().toStdString();
 }
@@ -48,9 +48,9 @@ TEST_F(DetectorOverlayTest, AStrictFractionRejectsTheFrameAndSaysWhy) {
   // the rejection and its reason.
   Find<QDoubleSpinBox>(window_, "detectorDistance")->setValue(0.1);
   Find<QDoubleSpinBox>(window_, "detectorFraction")->setValue(1.0);
-  const auto& overlay = window_.image_view()->detection();
+  const auto& overlay = Find<ImageView>(window_, "imageView")->detection();
   for (int frame = 0; frame < 20 && overlay.has_value() && overlay->accepted; ++frame) {
-    window_.frame_browser()->SetCurrentFrame(frame);
+    Find<FrameBrowserWidget>(window_, "frameBrowser")->SetCurrentFrame(frame);
   }
   ASSERT_TRUE(overlay.has_value());
   ASSERT_FALSE(overlay->accepted) << "every one of the first 20 frames was accepted with p = 1, d = 0.1";
@@ -66,7 +66,7 @@ TEST_F(DetectorOverlayTest, AStrictFractionRejectsTheFrameAndSaysWhy) {
 
 TEST_F(DetectorOverlayTest, AStrictTiltLimitRejectsATiltedLineAndStillDrawsIt) {
   // A limit below the demo frame's own tilt rejects it as too steep; the line stays drawn.
-  const auto& overlay = window_.image_view()->detection();
+  const auto& overlay = Find<ImageView>(window_, "imageView")->detection();
   ASSERT_TRUE(overlay.has_value() && overlay->has_line);
   const double tilt = overlay->tilt_deg;
   ASSERT_GT(tilt, 1.5) << "the demo frame's line is level: no limit below its tilt to try";
@@ -79,20 +79,20 @@ TEST_F(DetectorOverlayTest, AStrictTiltLimitRejectsATiltedLineAndStillDrawsIt) {
   EXPECT_TRUE(overlay->has_line);
   EXPECT_NE(Find<QLabel>(window_, "previewVerdict")->text().indexOf("rejected (too_steep)"), -1);
   Find<QDoubleSpinBox>(window_, "detectorMaxTilt")->setValue(90);
-  EXPECT_TRUE(window_.image_view()->detection()->accepted);
+  EXPECT_TRUE(Find<ImageView>(window_, "imageView")->detection()->accepted);
 }
 
 TEST_F(DetectorOverlayTest, AnotherRandomFrameShowsThatFramesDetection) {
-  const int before = window_.frame_browser()->current_frame();
+  const int before = Find<FrameBrowserWidget>(window_, "frameBrowser")->current_frame();
   QTest::mouseClick(Find<QPushButton>(window_, "randomFrameButton"), Qt::LeftButton);
   const int frame = window_.controller()->session().document().sample_frame;
-  EXPECT_EQ(window_.frame_browser()->current_frame(), frame);
+  EXPECT_EQ(Find<FrameBrowserWidget>(window_, "frameBrowser")->current_frame(), frame);
   if (frame == before) GTEST_SKIP() << "the seeded choice picked the same frame";
   std::string why;
   const auto expected = window_.controller()->session().PreviewDetection(frame, &why);
   ASSERT_TRUE(expected.has_value()) << why;
-  ASSERT_TRUE(window_.image_view()->detection().has_value());
-  EXPECT_DOUBLE_EQ(window_.image_view()->detection()->end1.y(), expected->end1.y());
+  ASSERT_TRUE(Find<ImageView>(window_, "imageView")->detection().has_value());
+  EXPECT_DOUBLE_EQ(Find<ImageView>(window_, "imageView")->detection()->end1.y(), expected->end1.y());
 }
 
 }  // namespace

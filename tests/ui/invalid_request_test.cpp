@@ -22,7 +22,7 @@ TEST(InvalidRequestTest, CalibrateBeforeDetectionIsDisabledRefusedAndShown) {
   auto* detect = Find<QPushButton>(window, "detectAllButton");
   EXPECT_FALSE(calibrate->isEnabled());
   EXPECT_FALSE(detect->isEnabled());  // no data yet
-  window.data_source()->LoadSimulated();
+  window.LoadSimulatedScan();
   ASSERT_TRUE(WaitForState(window, SessionState::kFramesLoaded));
   EXPECT_TRUE(detect->isEnabled());
   EXPECT_FALSE(calibrate->isEnabled());
@@ -45,7 +45,7 @@ TEST(InvalidRequestTest, CalibrateBeforeDetectionIsDisabledRefusedAndShown) {
 TEST(InvalidRequestTest, ButtonsFollowTheStateWhileDetecting) {
   MainWindow window;
   window.show();
-  window.data_source()->LoadSimulated();
+  window.LoadSimulatedScan();
   ASSERT_TRUE(WaitForState(window, SessionState::kFramesLoaded));
   QTest::mouseClick(Find<QPushButton>(window, "detectAllButton"), Qt::LeftButton);
   // While the job runs (or as soon as it ended) the buttons say what is possible.

@@ -3,6 +3,7 @@
 // the buttons follow the acquisition machine, invalid requests are refused and shown.
 #include <gtest/gtest.h>
 
+#include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
 #include <QLineEdit>
@@ -28,10 +29,14 @@ bool Enabled(MainWindow& window, const char* name) {
   return Find<QPushButton>(window, name)->isEnabled();
 }
 
-// Waits until the view shows `state` (its buttons change with the label).
+// Waits until the view shows `state` (its buttons change with the label), with or without a
+// note ("Connected (the source has ended)").
 bool WaitForLiveState(MainWindow& window, AcquisitionState state) {
   const QString shown = QString("State: %1").arg(AcquisitionStateName(state));
-  return QTest::qWaitFor([&] { return Text(window, "liveStateLabel") == shown; }, kTimeoutMs);
+  return QTest::qWaitFor([&] {
+    const QString text = Text(window, "liveStateLabel");
+    return text == shown || text.startsWith(shown + " (");
+  }, kTimeoutMs);
 }
 
 // Shows the window on the Live tab with the simulated pair at 4 x real time, and connects.
@@ -39,7 +44,7 @@ void ConnectSimulated(MainWindow& window) {
   window.show();
   window.activateWindow();  // the space bar is a shortcut of the active window's Live tab
   ASSERT_TRUE(QTest::qWaitForWindowActive(&window));
-  window.ShowTab("Live");
+  window.ShowTab(MainWindow::Tab::kLive);
   Find<QDoubleSpinBox>(window, "liveSpeed")->setValue(4);
   QTest::mouseClick(Find<QPushButton>(window, "liveConnectButton"), Qt::LeftButton);
   ASSERT_TRUE(WaitForLiveState(window, AcquisitionState::kConnected)) << Text(window, "liveMessageLabel").toStdString();
@@ -100,13 +105,17 @@ TEST(LiveViewTest, RecordsTheSimulatedPairAndOpensTheRecordingForCalibration) {
     EXPECT_EQ(frame.image.height(), sequence.height);
   }
 
-  // From scanning to calibrating: the recording becomes the session's data.
+  // From scanning to calibrating: the recording becomes the session's data, with the
+  // phantom of the recording (the simulated source's), whatever step 1 shows (issue 18).
+  auto* phantom = Find<QComboBox>(window, "phantomChoice");
+  phantom->setCurrentIndex(phantom->findData(static_cast<int>(SimulatedPhantom::kWire)));
   auto* open = Find<QPushButton>(window, "liveOpenRecordingButton");
   ASSERT_TRUE(open->isVisible());
   QTest::mouseClick(open, Qt::LeftButton);
   ASSERT_TRUE(testing::WaitForState(window, SessionState::kFramesLoaded))
       << window.controller()->session().last_error();
   EXPECT_EQ(window.controller()->session().frame_count(), recorded);
+  EXPECT_EQ(window.controller()->session().document().phantom, SimulatedPhantom::kCambridge);
 
   QTest::mouseClick(Find<QPushButton>(window, "liveDisconnectButton"), Qt::LeftButton);
   ASSERT_TRUE(WaitForLiveState(window, AcquisitionState::kIdle));
@@ -129,6 +138,7 @@ TEST(LiveViewTest, RecordsAStylusPoseByPoseAndPivotCalibratesTheRecording) {
   // The simulated stylus makes 40 poses and ends: the recording stops by itself.
   ASSERT_TRUE(WaitForLiveState(window, AcquisitionState::kRecording));
   ASSERT_TRUE(WaitForLiveState(window, AcquisitionState::kConnected))
+      << Text(window, "liveStateLabel").toStdString() << ": "
       << Text(window, "liveMessageLabel").toStdString();
   EXPECT_TRUE(
       Text(window, "livePoseReadout").startsWith("tracker_from_stylus (StylusToTracker) at "))
@@ -168,18 +178,18 @@ TEST(LiveViewTest, InvalidRequestsAreRefusedAndShownAndTriggersCapture) {
   window.live_controller()->RequestStartRecording(QString::fromStdString(dir + "/no.igs.mha"));
   EXPECT_EQ(Text(window, "liveMessageLabel"), "Recording is not possible now (state Idle): connect first.");
   // A source that cannot be built: one line, still Idle.
-  window.live_view()->source_form()->SetKind(LiveSourceKind::kOpenIgtLink);
+  Find<LiveViewWidget>(window, "liveView")->source_form()->SetKind(LiveSourceKind::kOpenIgtLink);
   Find<QLineEdit>(window, "liveSourceAddress")->setText("localhost:notaport");
   QTest::mouseClick(Find<QPushButton>(window, "liveConnectButton"), Qt::LeftButton);
   EXPECT_TRUE(Text(window, "liveMessageLabel").startsWith("--igtl: ")) << Text(window, "liveMessageLabel").toStdString();
   EXPECT_EQ(window.live_controller()->state(), AcquisitionState::kIdle);
-  window.live_view()->source_form()->SetKind(LiveSourceKind::kSimulated);
+  Find<LiveViewWidget>(window, "liveView")->source_form()->SetKind(LiveSourceKind::kSimulated);
   ConnectSimulated(window);
 
   // The space bar while merely connected: a trigger (the indicator counts it) that the
   // machine refuses.
-  window.live_view()->setFocus();
-  QTest::keyClick(window.live_view(), Qt::Key_Space);
+  Find<LiveViewWidget>(window, "liveView")->setFocus();
+  QTest::keyClick(Find<LiveViewWidget>(window, "liveView"), Qt::Key_Space);
   ASSERT_TRUE(QTest::qWaitFor(
       [&] { return Text(window, "liveMessageLabel").startsWith("Capturing a frame is not possible now"); },
       kTimeoutMs))
@@ -198,8 +208,8 @@ TEST(LiveViewTest, InvalidRequestsAreRefusedAndShownAndTriggersCapture) {
   EXPECT_FALSE(Enabled(window, "liveRecordButton"));
   QTest::mouseClick(Find<QPushButton>(window, "liveCaptureButton"), Qt::LeftButton);
   ASSERT_TRUE(QTest::qWaitFor([&] { return window.live_controller()->stats().frames_recorded == 1; }, kTimeoutMs));
-  window.live_view()->setFocus();
-  QTest::keyClick(window.live_view(), Qt::Key_Space);
+  Find<LiveViewWidget>(window, "liveView")->setFocus();
+  QTest::keyClick(Find<LiveViewWidget>(window, "liveView"), Qt::Key_Space);
   ASSERT_TRUE(QTest::qWaitFor([&] { return window.live_controller()->stats().frames_recorded == 2; }, kTimeoutMs));
   // A second recording while capturing is refused.
   window.live_controller()->RequestStartRecording(QString::fromStdString(dir + "/second.igs.mha"));

@@ -14,6 +14,8 @@
 #include "tests/test_support.h"
 #include "tests/ui/gui_test_support.h"
 #include "ui/data_source_widget.h"
+#include "ui/elided_label.h"
+#include "ui/data_source_widget.h"
 
 namespace uscal::ui {
 namespace {
@@ -33,36 +35,36 @@ TEST(PhantomDefinitionTest, ARecordedWirePhantomTakesItsDefinitionInStepOne) {
   window.show();
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
   auto* button = Find<QPushButton>(window, "phantomDefinitionButton");
-  auto* label = Find<QLabel>(window, "phantomDefinitionLabel");
+  auto* label = Find<ElidedLabel>(window, "phantomDefinitionLabel");
   auto* phantom = Find<QComboBox>(window, "phantomChoice");
   EXPECT_FALSE(button->isEnabled()) << "a plane phantom (the default) has no wires";
-  EXPECT_EQ(label->text(), "only for wire phantoms");
+  EXPECT_EQ(label->full_text(), "only for wire phantoms");
 
   phantom->setCurrentIndex(phantom->findData(static_cast<int>(SimulatedPhantom::kWire)));
   EXPECT_TRUE(button->isEnabled()) << "before the data, as the stylus tip";
-  EXPECT_TRUE(label->text().startsWith("none yet")) << label->text().toStdString();
-  window.data_source()->OpenSequence(QString::fromStdString(sequence));
+  EXPECT_TRUE(label->full_text().startsWith("none yet")) << label->full_text().toStdString();
+  window.OpenSequence(QString::fromStdString(sequence));
   ASSERT_TRUE(WaitForState(window, SessionState::kFramesLoaded))
       << window.controller()->session().last_error();
   EXPECT_TRUE(Find<QComboBox>(window, "annotationWire")->isHidden()) << "no wires known yet";
 
-  ASSERT_TRUE(window.data_source()->SetPhantomDefinition(QString::fromStdString(definition)));
-  EXPECT_EQ(label->text(),
+  ASSERT_TRUE(Find<DataSourceWidget>(window, "dataSource")->SetPhantomDefinition(QString::fromStdString(definition)));
+  EXPECT_EQ(label->full_text(),
             QString("wire.json (%1 wires)").arg(options.phantom_definition.wires.size()));
-  window.ShowTab("Frames");
+  window.ShowTab(MainWindow::Tab::kFrames);
   auto* wires = Find<QComboBox>(window, "annotationWire");
   ASSERT_EQ(wires->count(), static_cast<int>(options.phantom_definition.wires.size()));
   EXPECT_EQ(wires->itemText(0).toStdString(), options.phantom_definition.wires[0].name);
 
   // A simulated scan brings its own phantom.
-  window.data_source()->LoadSimulated();
+  window.LoadSimulatedScan();
   const CalibrationSessionComponent& session = window.controller()->session();
   ASSERT_TRUE(QTest::qWaitFor([&] {
     return session.state() == SessionState::kFramesLoaded &&
            session.document().source.kind == DataSourceKind::kSimulated;
   }, 60000)) << session.last_error();
   EXPECT_FALSE(button->isEnabled());
-  EXPECT_EQ(label->text(), "the simulated scan's own");
+  EXPECT_EQ(label->full_text(), "the simulated scan's own");
 }
 
 }  // namespace

@@ -51,7 +51,7 @@ class PivotEvaluationTest : public ::testing::Test {
 TEST_F(PivotEvaluationTest, PivotOnARecordingShowsTheTipAndFeedsThePointer) {
   const std::string path = dir_ + "/stylus.igs.mha";
   const SimulationTruth truth = WritePivotDemoSequence(path, 5);
-  window_.ShowTab("Pivot");
+  window_.ShowTab(MainWindow::Tab::kPivot);
   auto* use_tip = Find<QPushButton>(window_, "useTipButton");
   EXPECT_FALSE(use_tip->isEnabled());  // no tip yet
   auto* field = Find<QLineEdit>(window_, "pivotPath");
@@ -84,7 +84,7 @@ TEST_F(PivotEvaluationTest, PivotOnARecordingShowsTheTipAndFeedsThePointer) {
 TEST_F(PivotEvaluationTest, APivotFileThatIsNotARecordingIsOneLineInThePanel) {
   const std::string path = dir_ + "/not_a_recording.igs.mha";
   WriteFileAtomically(path, "ObjectType = Image\nNDims = banana\n");
-  window_.pivot_panel()->CalibrateFile(QString::fromStdString(path));
+  Find<PivotPanel>(window_, "pivotPanel")->CalibrateFile(QString::fromStdString(path));
   const PivotCalibrationComponent& pivot = window_.evaluation_controller()->pivot();
   ASSERT_TRUE(WaitForJob(pivot.job().job(), JobState::kFailed));
   QTest::qWait(20);
@@ -97,8 +97,8 @@ TEST_F(PivotEvaluationTest, APivotFileThatIsNotARecordingIsOneLineInThePanel) {
 
 TEST_F(PivotEvaluationTest, EachMeasureGivesTheCoresNumbersAndTheReportExports) {
   const EvaluationDemoFiles files = WriteEvaluationDemoFiles(dir_, 3, 4);
-  window_.ShowTab("Evaluation");
-  EvaluationPanel* panel = window_.evaluation_panel();
+  window_.ShowTab(MainWindow::Tab::kEvaluation);
+  EvaluationPanel* panel = Find<EvaluationPanel>(window_, "evaluationPanel");
   auto* export_button = Find<QPushButton>(window_, "exportHtmlButton");
   EXPECT_FALSE(export_button->isEnabled());
   QStringList calibrations;
@@ -159,7 +159,7 @@ TEST_F(PivotEvaluationTest, AMalformedCalibrationIsOneLineAndNoCrash) {
   const EvaluationDemoFiles files = WriteEvaluationDemoFiles(dir_, 4, 2);
   const std::string broken = dir_ + "/broken.xml";
   WriteFileAtomically(broken, "<precomputed_transform><transformation>1 2 three</transformation>");
-  EvaluationPanel* panel = window_.evaluation_panel();
+  EvaluationPanel* panel = Find<EvaluationPanel>(window_, "evaluationPanel");
   panel->SetCalibrationFiles({QString::fromStdString(files.calibrations[0]),
                               QString::fromStdString(broken)});
   ClickEvaluate(JobState::kFailed);
@@ -188,7 +188,7 @@ TEST_F(PivotEvaluationTest, TheSessionsCalibrationIsOneOfTheEvaluated) {
   session.RequestCalibrate();
   ASSERT_TRUE(WaitForState(window_, SessionState::kCalibrated)) << session.last_error();
   const EvaluationDemoFiles files = WriteEvaluationDemoFiles(dir_, 5, 2);
-  EvaluationPanel* panel = window_.evaluation_panel();
+  EvaluationPanel* panel = Find<EvaluationPanel>(window_, "evaluationPanel");
   auto* include = Find<QCheckBox>(window_, "includeSessionCalibration");
   ASSERT_TRUE(include->isEnabled());
   QTest::mouseClick(include, Qt::LeftButton);

@@ -49,7 +49,7 @@ TEST(PlaneWorkflowTest, DemoToExportedXmlMatchesTheCommandLine) {
       << window.controller()->session().last_error();
   EXPECT_FALSE(window.controller()->session().Scene().scan_planes.empty());
   // 5. Export (the file dialog is the only part skipped).
-  ASSERT_TRUE(window.export_panel()->ExportTo(gui_xml));
+  ASSERT_TRUE(Find<ExportPanel>(window, "exportPanel")->ExportTo(gui_xml));
   EXPECT_EQ(window.controller()->session().state(), SessionState::kExported);
   EXPECT_EQ(ReadSessionFile(dir + "/session.json").state, "Exported");
 

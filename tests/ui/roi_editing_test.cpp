@@ -19,10 +19,10 @@ class RoiEditingTest : public ::testing::Test {
   void SetUp() override {
     window_.show();
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&window_));
-    window_.data_source()->LoadSimulated();
+    window_.LoadSimulatedScan();
     ASSERT_TRUE(WaitForState(window_, SessionState::kFramesLoaded))
         << window_.controller()->session().last_error();
-    view_ = window_.image_view();
+    view_ = Find<ImageView>(window_, "imageView");
   }
 
   const RoiShape& Roi() { return *window_.controller()->session().document().roi; }

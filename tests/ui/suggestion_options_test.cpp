@@ -38,7 +38,7 @@ TEST(SuggestionOptionsTest, TheBoxesTuneTheSuggestionsAndTheSessionKeepsThem) {
   ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
   auto* phantom = Find<QComboBox>(window, "phantomChoice");
   phantom->setCurrentIndex(phantom->findData(static_cast<int>(SimulatedPhantom::kCrossWire)));
-  window.data_source()->LoadSimulated();
+  window.LoadSimulatedScan();
   ASSERT_TRUE(WaitForState(window, SessionState::kFramesLoaded));
   const int by_default = SuggestedFrames(window);
   ASSERT_GT(by_default, 0);

@@ -1,4 +1,4 @@
-#include "ui/annotation_demo.h"
+#include "app/studio_demo/annotation_demo.h"
 
 #include <QApplication>
 #include <QMouseEvent>
@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "core/evaluation/sample_statistics.h"
+#include "app/studio_demo/window_parts.h"
 #include "core/simulation/demo_scans.h"
 #include "ui/annotation_workspace.h"
 #include "ui/residual_list_widget.h"
@@ -24,6 +25,10 @@ std::optional<Eigen::Vector2d> TrueTarget(const CalibrationSessionComponent& ses
 }
 
 }  // namespace
+
+AnnotationWorkspace* AnnotationDemo::Workspace() {
+  return WindowPart<AnnotationWorkspace>(window_, "annotationWorkspace");
+}
 
 AnnotationDemo::AnnotationDemo(MainWindow* window, Goal goal, QObject* parent)
     : QObject(parent), window_(window), goal_(goal) {
@@ -46,7 +51,7 @@ void AnnotationDemo::OnResults() {
     return;
   }
   annotating_ = true;
-  window_->annotation_workspace()->SetCurrentFrame(0);
+  Workspace()->SetCurrentFrame(0);
   if (goal_ == Goal::kWalkthrough) {
     // How good the suggestions are, whatever the simulated user does with them.
     std::vector<double> errors;
@@ -70,13 +75,13 @@ void AnnotationDemo::OnResults() {
 void AnnotationDemo::PressKey(int key) {
   QKeyEvent press(QEvent::KeyPress, key, Qt::NoModifier);
   QKeyEvent release(QEvent::KeyRelease, key, Qt::NoModifier);
-  QApplication::sendEvent(window_->annotation_workspace()->view(), &press);
-  QApplication::sendEvent(window_->annotation_workspace()->view(), &release);
+  QApplication::sendEvent(Workspace()->view(), &press);
+  QApplication::sendEvent(Workspace()->view(), &release);
   ++keys_;
 }
 
 void AnnotationDemo::ClickImagePoint(double u, double v) {
-  AnnotationView* view = window_->annotation_workspace()->view();
+  AnnotationView* view = Workspace()->view();
   const QPointF at = view->ImageToWidget().map(QPointF(u, v));
   QMouseEvent press(QEvent::MouseButtonPress, at, view->mapToGlobal(at), Qt::LeftButton,
                     Qt::LeftButton, Qt::NoModifier);
@@ -85,7 +90,7 @@ void AnnotationDemo::ClickImagePoint(double u, double v) {
 
 void AnnotationDemo::AnnotateByHand() {
   CalibrationSessionComponent& session = window_->controller()->session();
-  AnnotationWorkspace* workspace = window_->annotation_workspace();
+  AnnotationWorkspace* workspace = Workspace();
   std::normal_distribution<double> noise(0, 0.5);
   const int count = session.frame_count();
   int wrong_frame = -1;
@@ -120,16 +125,31 @@ void AnnotationDemo::AnnotateByHand() {
     if (const auto target = TrueTarget(session, shown)) {
       workspace->view()->ShowMagnifierAt(target->x() + 6, target->y() - 4);
     }
-    window_->ShowTab("Residuals");
+    window_->ShowTab(MainWindow::Tab::kFrames);
   }
   // Wait for the running calibration of the last click, then picture it.
   connect(window_->controller(), &SessionController::annotationResultsChanged, this, [this, shown] {
     const CalibrationSessionComponent& s = window_->controller()->session();
     if (s.running_calibration_busy() || !s.running_calibration().report) return;
+    if (goal_ == Goal::kResultsBefore) {
+      window_->ShowTab(MainWindow::Tab::kResults);
+    } else if (goal_ == Goal::kResultsAfter) {
+      if (!calibrate_requested_) {
+        calibrate_requested_ = true;
+        connect(window_->controller(), &SessionController::stateChanged, this,
+                [this](SessionState state) {
+                  if (state != SessionState::kCalibrated) return;
+                  window_->ShowTab(MainWindow::Tab::kResults);
+                  Finish(true, "cross-wire scan calibrated");
+                });
+        window_->controller()->session().RequestCalibrate();
+      }
+      return;
+    }
     if (goal_ == Goal::kResiduals) {
-      window_->ShowTab("Residuals");
-      window_->residual_list()->table()->sortByColumn(2, Qt::DescendingOrder);
-      window_->residual_list()->table()->selectRow(0);
+      window_->ShowTab(MainWindow::Tab::kFrames);
+      WindowPart<ResidualListWidget>(window_, "residualList")->table()->sortByColumn(2, Qt::DescendingOrder);
+      WindowPart<ResidualListWidget>(window_, "residualList")->table()->selectRow(0);
     }
     Finish(true, QString("annotated: %1; %2; frame %3 shown")
                      .arg(QString::fromStdString(s.Progress().Text()),
@@ -140,7 +160,7 @@ void AnnotationDemo::AnnotateByHand() {
 
 void AnnotationDemo::WalkthroughStep() {
   CalibrationSessionComponent& session = window_->controller()->session();
-  AnnotationWorkspace* workspace = window_->annotation_workspace();
+  AnnotationWorkspace* workspace = Workspace();
   const int frame = workspace->current_frame();
   if (session.Progress().left == 0) {
     const double elapsed_s = clock_.nsecsElapsed() * 1e-9;

@@ -16,10 +16,11 @@ namespace uscal::ui {
 // kLive: the Live tab connected to the simulated device pair, frames flowing. kPivot and
 // kEvaluate: the Pivot and Evaluation tabs on simulated files written by the core into a
 // temporary folder (core/evaluation/studio_demo_files.h).
-// kAnnotate, kResiduals, kWalkthrough: the simulated cross-wire scan annotated (AnnotationDemo).
+// kAnnotate, kResiduals, kWalkthrough, kCrossWireResults (Results before calibrating),
+// kCrossWireCalibrated (after): the simulated cross-wire scan annotated (AnnotationDemo).
 enum class DemoStep {
   kLoad, kRoi, kDetect, kCalibrate, kScene, kExport, kLive, kPivot, kEvaluate,
-  kAnnotate, kResiduals, kWalkthrough
+  kAnnotate, kResiduals, kWalkthrough, kCrossWireResults, kCrossWireCalibrated
 };
 
 // "load", "roi", "detect", "calibrate", "scene", "export", "live", "pivot", "evaluate";

@@ -1,11 +1,12 @@
-#include "ui/demo_workflow.h"
+#include "app/studio_demo/demo_workflow.h"
 
 #include <QSplitter>
 #include <QTimer>
 
 #include "core/evaluation/studio_demo_files.h"
 #include "core/simulation/demo_scans.h"
-#include "ui/annotation_demo.h"
+#include "app/studio_demo/annotation_demo.h"
+#include "app/studio_demo/window_parts.h"
 #include "ui/evaluation_panel.h"
 #include "ui/live_view_widget.h"
 #include "ui/pivot_panel.h"
@@ -20,10 +21,13 @@ const std::pair<DemoStep, const char*> kStepNames[] = {
     {DemoStep::kCalibrate, "calibrate"}, {DemoStep::kScene, "scene"}, {DemoStep::kExport, "export"},
     {DemoStep::kLive, "live"},           {DemoStep::kPivot, "pivot"}, {DemoStep::kEvaluate, "evaluate"},
     {DemoStep::kAnnotate, "annotate"},   {DemoStep::kResiduals, "residuals"},
-    {DemoStep::kWalkthrough, "walkthrough"}};
+    {DemoStep::kWalkthrough, "walkthrough"}, {DemoStep::kCrossWireResults, "crosswire-results"},
+    {DemoStep::kCrossWireCalibrated, "crosswire-calibrated"}};
 
 bool IsAnnotationStep(DemoStep step) {
-  return step == DemoStep::kAnnotate || step == DemoStep::kResiduals || step == DemoStep::kWalkthrough;
+  return step == DemoStep::kAnnotate || step == DemoStep::kResiduals ||
+         step == DemoStep::kWalkthrough || step == DemoStep::kCrossWireResults ||
+         step == DemoStep::kCrossWireCalibrated;
 }
 
 // 10 frames/s simulated: three seconds of them.
@@ -89,8 +93,8 @@ void DemoWorkflow::Advance(SessionState state) {
     case SessionState::kCalibrated:
       if (target_ == DemoStep::kCalibrate) return Finish(true, "calibrated");
       if (target_ == DemoStep::kScene) {
-        window_->ShowTab("3-D view");
-        window_->scene_view()->RotateCamera(35, 20);
+        window_->ShowTab(MainWindow::Tab::kScene);
+        WindowPart<Scene3DWidget>(window_, "sceneView")->RotateCamera(35, 20);
         return Finish(true, "3-D view");
       }
       session.RequestExport(export_path_.toStdString(), CalibrationFileFormat::kIgstkXml);
@@ -103,7 +107,7 @@ void DemoWorkflow::Advance(SessionState state) {
 }
 
 void DemoWorkflow::StartLive() {
-  window_->ShowTab("Live");
+  window_->ShowTab(MainWindow::Tab::kLive);
   LiveController* live = window_->live_controller();
   connect(live, &LiveController::errorOccurred, this,
           [this](const QString& message) { Finish(false, message); });
@@ -125,7 +129,7 @@ void DemoWorkflow::StartLive() {
 }
 
 void DemoWorkflow::StartPivot() {
-  window_->ShowTab("Pivot");
+  window_->ShowTab(MainWindow::Tab::kPivot);
   demo_files_ = std::make_unique<QTemporaryDir>();
   const QString path = demo_files_->filePath("stylus_pivot.igs.mha");
   WritePivotDemoSequence(path.toStdString(), 1);
@@ -134,20 +138,17 @@ void DemoWorkflow::StartPivot() {
     const bool ok = controller->pivot().report().has_value();
     Finish(ok, ok ? "pivot calibrated" : QString::fromStdString(controller->pivot().job().last_error()));
   });
-  if (!window_->pivot_panel()->CalibrateFile(path)) Finish(false, "the pivot calibration did not start");
+  if (!WindowPart<PivotPanel>(window_, "pivotPanel")->CalibrateFile(path)) Finish(false, "the pivot calibration did not start");
 }
 
 void DemoWorkflow::StartEvaluate() {
-  window_->ShowTab("Evaluation");
+  window_->ShowTab(MainWindow::Tab::kEvaluation);
   // The picture wants the tables and histograms wide: the divider dragged to the left, as a
   // user would.
-  if (auto* splitter = window_->centralWidget()->findChild<QSplitter*>(QString(),
-                                                                       Qt::FindDirectChildrenOnly)) {
-    splitter->setSizes({420, 330, 850});
-  }
+  WindowPart<QSplitter>(window_, "mainSplitter")->setSizes({420, 330, 850});
   demo_files_ = std::make_unique<QTemporaryDir>();
   const EvaluationDemoFiles files = WriteEvaluationDemoFiles(demo_files_->path().toStdString(), 1);
-  EvaluationPanel* panel = window_->evaluation_panel();
+  auto* panel = WindowPart<EvaluationPanel>(window_, "evaluationPanel");
   QStringList calibrations;
   for (const std::string& path : files.calibrations) calibrations << QString::fromStdString(path);
   panel->SetMeasure(EvaluationMeasure::kPrecision);
@@ -161,9 +162,12 @@ void DemoWorkflow::StartEvaluate() {
 }
 
 void DemoWorkflow::StartAnnotation() {
-  const AnnotationDemo::Goal goal = target_ == DemoStep::kAnnotate    ? AnnotationDemo::Goal::kAnnotate
-                                    : target_ == DemoStep::kResiduals ? AnnotationDemo::Goal::kResiduals
-                                                                      : AnnotationDemo::Goal::kWalkthrough;
+  using Goal = AnnotationDemo::Goal;
+  const Goal goal = target_ == DemoStep::kAnnotate              ? Goal::kAnnotate
+                    : target_ == DemoStep::kResiduals           ? Goal::kResiduals
+                    : target_ == DemoStep::kCrossWireResults    ? Goal::kResultsBefore
+                    : target_ == DemoStep::kCrossWireCalibrated ? Goal::kResultsAfter
+                                                                : Goal::kWalkthrough;
   auto* demo = new AnnotationDemo(window_, goal, this);
   connect(demo, &AnnotationDemo::finished, this, [this](bool ok, const QString& message) {
     done_ = true;
