@@ -123,8 +123,12 @@ TEST(AnnotationWorkflowTest, ClicksUndoSkipSuggestionsCalibrateAndMatchTheCli) {
   const PrecomputedTransform cli = ReadPrecomputedTransformXml(cli_xml.toStdString());
   EXPECT_MATRIX_NEAR(session.calibration().report()->probe_from_image.Affine(), cli.affine, 1e-9);
   EXPECT_NEAR(session.calibration().report()->rms_mm, cli.estimation_error, 1e-9);
-  // Every click is in the autosaved session.
-  EXPECT_EQ(ReadSessionFile(dir + "/session.json").annotations, session.document().annotations);
+  // Every click is in the autosaved session (written in the background, newest state last).
+  EXPECT_TRUE(QTest::qWaitFor(
+      [&] {
+        return ReadSessionFile(dir + "/session.json").annotations == session.document().annotations;
+      },
+      10000));
 }
 
 }  // namespace

@@ -51,7 +51,9 @@ TEST(PlaneWorkflowTest, DemoToExportedXmlMatchesTheCommandLine) {
   // 5. Export (the file dialog is the only part skipped).
   ASSERT_TRUE(window.export_panel()->ExportTo(gui_xml));
   EXPECT_EQ(window.controller()->session().state(), SessionState::kExported);
-  EXPECT_EQ(ReadSessionFile(dir + "/session.json").state, "Exported");
+  // The autosave writes in the background: the newest state lands shortly after.
+  EXPECT_TRUE(QTest::qWaitFor(
+      [&] { return ReadSessionFile(dir + "/session.json").state == "Exported"; }, 10000));
 
   // The same data through the command line.
   const CalibrationSessionComponent& session = window.controller()->session();

@@ -61,7 +61,8 @@ TEST(SuggestionOptionsTest, TheBoxesTuneTheSuggestionsAndTheSessionKeepsThem) {
   EXPECT_GT(SuggestedFrames(window), 0);
   const CalibrationSessionComponent& session = window.controller()->session();
   EXPECT_EQ(session.document().point_detector.sigma, 4.0);
-  EXPECT_EQ(ReadSessionFile(dir + "/session.json").point_detector.sigma, 4.0);
+  EXPECT_TRUE(QTest::qWaitFor(  // the autosave writes in the background
+      [&] { return ReadSessionFile(dir + "/session.json").point_detector.sigma == 4.0; }, 10000));
 }
 
 }  // namespace
