@@ -27,6 +27,12 @@ QString NextStepText(const CalibrationSessionComponent& session, bool calibratio
                        "options, then press Calibrate again (step 3).")
             .arg(points ? "annotations" : "frames or the detector");
       }
+      if (points) {
+        return QString("Ready to calibrate: press Calibrate (step 3). %1; running "
+                       "calibration: %2.")
+            .arg(QString::fromStdString(session.Progress().Text()),
+                 QString::fromStdString(session.running_calibration().status));
+      }
       return "Ready to calibrate: press Calibrate (step 3).";
     case SessionState::kCalibrated:
     case SessionState::kExported: return "Calibrated.";

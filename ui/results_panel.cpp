@@ -118,6 +118,8 @@ ResultsPanel::ResultsPanel(SessionController* controller, QWidget* parent)
 
   connect(controller_, &SessionController::documentChanged, this, &ResultsPanel::Refresh);
   connect(controller_, &SessionController::stateChanged, this, &ResultsPanel::Refresh);
+  // The running calibration of point targets is part of what is said before calibrating.
+  connect(controller_, &SessionController::annotationResultsChanged, this, &ResultsPanel::Refresh);
   connect(controller_, &SessionController::errorOccurred, this, &ResultsPanel::ShowFailure);
   Refresh();
 }
