@@ -30,8 +30,8 @@ QString NextStepText(const CalibrationSessionComponent& session, bool calibratio
       if (points) {
         return QString("Ready to calibrate: press Calibrate (step 3). %1; running "
                        "calibration: %2.")
-            .arg(QString::fromStdString(session.Progress().Text()),
-                 QString::fromStdString(session.running_calibration().status));
+            .arg(QString::fromStdString(session.points().Progress().Text()),
+                 QString::fromStdString(session.points().running_calibration().status));
       }
       return "Ready to calibrate: press Calibrate (step 3).";
     case SessionState::kCalibrated:
