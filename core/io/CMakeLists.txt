@@ -21,6 +21,7 @@ target_sources(uscal_core PRIVATE
   plus_transform.cpp
   itk_tfm.cpp
   calibration_file.cpp
+  value_checks.cpp
   sequence_summary.cpp
   file_description.cpp
 )
