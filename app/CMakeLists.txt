@@ -14,6 +14,7 @@ add_executable(uscal
   cli/calibrate_command.cpp
   cli/pivot_command.cpp
   cli/bench_calibrate.cpp
+  cli/bench_memory.cpp
   cli/evaluate_command.cpp
   cli/reproduce_command.cpp
   cli/record_command.cpp

@@ -124,35 +124,48 @@ std::string TemporalCalibrationReport::FullReport() const {
 TemporalCalibrationReport CalibrateVideoLatency(const TrackedSequence& sequence,
                                                 const TemporalCalibrationOptions& options,
                                                 const JobControl* control) {
+  size_t next = 0;
+  return CalibrateVideoLatency(
+      sequence.width, sequence.height, static_cast<int>(sequence.frames.size()),
+      [&](TrackedFrame* frame) {
+        if (next == sequence.frames.size()) return false;
+        *frame = sequence.frames[next++];  // a copy of the metadata; the pixels are shared
+        return true;
+      },
+      options, control);
+}
+
+TemporalCalibrationReport CalibrateVideoLatency(int width, int height, int frames, const NextFrame& next,
+                                                const TemporalCalibrationOptions& options,
+                                                const JobControl* control) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError("temporal calibration: " + why);
-  if (!sequence.has_images()) {
+  if (width <= 0 || height <= 0) {
     throw InputError("temporal calibration: the sequence has no images (tracker-only recording)");
   }
   LineDetectorOptions detector_options = options.line_detector;
   if (detector_options.roi.boundary().empty()) {
-    detector_options.roi = RegionOfInterest::Rectangle(0, 0, sequence.width, sequence.height);
+    detector_options.roi = RegionOfInterest::Rectangle(0, 0, width, height);
   }
   if (!detector_options.IsValid(&why)) throw InputError("temporal calibration: line detector: " + why);
-  if (!detector_options.roi.FitsInImage(sequence.width, sequence.height)) {
+  if (!detector_options.roi.FitsInImage(width, height)) {
     throw InputError("temporal calibration: the ROI " + detector_options.roi.description() +
-                     " does not fit the " + std::to_string(sequence.width) + " x " +
-                     std::to_string(sequence.height) + " images");
+                     " does not fit the " + std::to_string(width) + " x " +
+                     std::to_string(height) + " images");
   }
-  const LineDetector detector(detector_options, sequence.width, sequence.height);
+  const LineDetector detector(detector_options, width, height);
   const double centre_u =
       (detector_options.roi.min_corner().x() + detector_options.roi.max_corner().x()) / 2;
   TransformName probe;
   ParsePlusTransformName(options.probe_transform, &probe);
 
   TemporalCalibrationReport report;
-  report.frames = static_cast<int>(sequence.frames.size());
+  report.frames = frames;
   std::vector<Sample> video, tracker;
-  for (size_t i = 0; i < sequence.frames.size(); ++i) {
+  TrackedFrame frame;
+  for (int i = 0; next(&frame); ++i) {
     if (Cancelled(control)) return report;
-    ReportProgress(control, "detecting lines", static_cast<int64_t>(i),
-                   static_cast<int64_t>(sequence.frames.size()));
-    const TrackedFrame& frame = sequence.frames[i];
+    ReportProgress(control, "detecting lines", i, frames);
     if (const auto pose = frame.Pose(probe)) {
       tracker.push_back({frame.timestamp, 0, *pose});
     } else {

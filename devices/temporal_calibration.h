@@ -16,6 +16,7 @@
 // Sign: the result is the tracker lag L, meaning the tracker reading stamped t describes the
 // probe at t - L (the simulator's latency_s); set AcquisitionOptions::video_time_offset_s to
 // L to pair each image with the pose at the moment it shows.
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -57,6 +58,15 @@ struct TemporalCalibrationReport {
 // determine the lag (too few lines, the line barely moves, no lag fits), saying what to
 // record instead.
 TemporalCalibrationReport CalibrateVideoLatency(const TrackedSequence& sequence,
+                                                const TemporalCalibrationOptions& options,
+                                                const JobControl* control = nullptr);
+
+// The same with the frames given one at a time (a streaming reader): each image is used and
+// dropped, so a long recording needs the memory of one frame, not of all. `next` fills the
+// next frame and returns false after the last; `width`, `height` and `frames` are the
+// sequence's (0 x 0: tracker-only).
+using NextFrame = std::function<bool(TrackedFrame* frame)>;
+TemporalCalibrationReport CalibrateVideoLatency(int width, int height, int frames, const NextFrame& next,
                                                 const TemporalCalibrationOptions& options,
                                                 const JobControl* control = nullptr);
 

@@ -23,6 +23,16 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(devices)
+
+# Hostile inputs against the real executable (tests/hostile/hostile_inputs.py): every reader
+# refuses what it cannot handle in under 2 s, with exit code 2 and one line.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME hostile_inputs
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostile/hostile_inputs.py $<TARGET_FILE:uscal>)
+set_tests_properties(hostile_inputs PROPERTIES LABELS unit TIMEOUT 600)
+
+include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/parsers.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/short_runs.cmake)
 if(USCAL_BUILD_GUI)
   add_subdirectory(ui)
 endif()

@@ -21,5 +21,6 @@ void AddBenchIo(CLI::App& bench, int* exit_code);
 void AddBenchSimulate(CLI::App& bench, int* exit_code);
 void AddBenchDetectLines(CLI::App& bench, int* exit_code);
 void AddBenchCalibrate(CLI::App& bench, int* exit_code);
+void AddBenchMemory(CLI::App& bench, int* exit_code);
 
 }  // namespace uscal::cli

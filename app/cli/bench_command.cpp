@@ -32,6 +32,7 @@ void AddBenchCommand(CLI::App& app, int* exit_code) {
   AddBenchSimulate(*bench, exit_code);
   AddBenchDetectLines(*bench, exit_code);
   AddBenchCalibrate(*bench, exit_code);
+  AddBenchMemory(*bench, exit_code);
 }
 
 }  // namespace uscal::cli

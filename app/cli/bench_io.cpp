@@ -14,8 +14,8 @@
 #include "app/cli/bench.h"
 #include "app/cli/exit_codes.h"
 #include "core/io/sequence_metafile.h"
-#include "core/util/atomic_file.h"
 #include "core/util/errors.h"
+#include "core/util/input_file.h"
 
 namespace uscal::cli {
 namespace {
@@ -31,7 +31,7 @@ double Seconds(const std::chrono::steady_clock::time_point& start) {
 
 // The compressed pixel block of `info`'s file, read into memory.
 std::string CompressedBytes(const SequenceFileInfo& info) {
-  const std::string data = ReadWholeFile(info.data_path);
+  const std::string data = ReadInputFile(info.data_path);
   if (info.data_offset + info.compressed_data_size > static_cast<std::int64_t>(data.size())) {
     throw InputError(info.path + ": compressed data runs past the end of the file");
   }

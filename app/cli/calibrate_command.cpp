@@ -86,7 +86,8 @@ int RunCalibrate(const CalibrateArguments& args) {
     if (*method == CalibrationMethod::kPlane) data.planes = PlaneObservationsFromPoints(data.points, args.points);
   } else {
     options.source = args.lines;
-    const TrackedSequence sequence = ReadSequenceMetafile(args.sequence);
+    // The lines are detected already: the poses suffice, the pixels are not read.
+    const TrackedSequence sequence = ReadSequenceMetafileWithoutPixels(args.sequence);
     data.planes = PlaneObservationsFromLines(sequence, ReadLinesCsv(args.lines), args.lines);
     if (options.image_width == 0) options.image_width = sequence.width;
     if (options.image_height == 0) options.image_height = sequence.height;

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <string>
 #include <tuple>
+#include <utility>
 #include <vector>
 
 #include "app/cli/commands.h"
@@ -79,18 +80,18 @@ std::string JsonPathFor(const ReportFlags& flags) {
   return (has_extension ? flags.html.substr(0, dot) : flags.html) + ".json";
 }
 
-// Prints the report and writes the files the flags ask for (atomically).
+// Prints the report and writes the files the flags ask for, all or none: every text is made
+// (the HTML and the JSON, either may fail) before any file is written.
 int PrintAndWrite(const EvaluationReport& report, const ReportFlags& flags) {
-  std::printf("%s", report.FullReport().c_str());
-  if (!flags.html.empty()) {
-    WriteFileAtomically(flags.html, report.ToHtml());
-    std::printf("wrote %s\n", flags.html.c_str());
+  std::vector<std::pair<std::string, std::string>> files;
+  if (!flags.html.empty()) files.emplace_back(flags.html, report.ToHtml());
+  if (const std::string json_path = JsonPathFor(flags); !json_path.empty()) {
+    files.emplace_back(json_path, report.ToJson());
   }
-  const std::string json_path = JsonPathFor(flags);
-  if (!json_path.empty()) {
-    WriteFileAtomically(json_path, report.ToJson());
-    std::printf("wrote %s\n", json_path.c_str());
-  }
+  const std::string text = report.FullReport();
+  WriteFilesAtomically(files);
+  std::printf("%s", text.c_str());
+  for (const auto& file : files) std::printf("wrote %s\n", file.first.c_str());
   return kExitOk;
 }
 

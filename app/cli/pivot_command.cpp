@@ -10,7 +10,6 @@
 #include "app/cli/exit_codes.h"
 #include "core/calibration/pivot_calibration.h"
 #include "core/io/poses_csv.h"
-#include "core/io/sequence_metafile.h"
 #include "core/io/tool_poses.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
@@ -44,9 +43,7 @@ int RunPivot(const PivotArguments& args) {
   options.ransac.seed = args.seed;
   const std::string source = args.poses.empty() ? args.sequence : args.poses;
   const std::vector<Eigen::Matrix4d> poses =
-      args.poses.empty() ? ToolPosesFromSequence(ReadSequenceMetafile(args.sequence), args.tool,
-                                                 args.sequence)
-                         : ReadPosesCsv(args.poses);
+      args.poses.empty() ? ReadToolPoses(args.sequence, args.tool) : ReadPosesCsv(args.poses);
   const PivotReport report = CalibratePivot(poses, options, source);
   std::fputs(report.FullReport().c_str(), stdout);
   WriteFileAtomically(args.out, report.ToJson());

@@ -12,6 +12,7 @@
 #include "core/evaluation/prager_reproduction.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
+#include "core/util/input_file.h"
 
 namespace uscal::cli {
 namespace {
@@ -47,7 +48,10 @@ int RunReproduction(const ReproduceArguments& args) {
   std::printf("%s", report.TablesText().c_str());
   std::printf("elapsed_s: %.1f s\n", report.seconds);
   std::string existing;
-  if (std::filesystem::exists(args.markdown)) existing = ReadWholeFile(args.markdown);
+  if (std::filesystem::exists(args.markdown)) {
+    existing = ReadTextFile(args.markdown, InputKind::kText);
+    ForgetInput(args.markdown);  // updated in place: its generated block is replaced
+  }
   WriteFileAtomically(args.markdown, ReplaceGeneratedBlock(existing, report.Markdown()));
   std::printf("wrote %s\n", args.markdown.c_str());
   if (!args.json.empty()) {

@@ -69,7 +69,7 @@ int RunSimulate(SimulateArguments args) {
   std::string why;
   if (!o.IsValid(&why)) throw InputError("simulate: " + why);
 
-  const SimulatedScan scan = Simulate(o);
+  SimulatedScan scan = Simulate(o);
   int visible = 0;
   for (const FeatureTruth& f : scan.truth.features) visible += f.points.empty() ? 0 : 1;
   const CalibrationParameters p = scan.truth.probe_from_image.Parameters();
@@ -94,10 +94,8 @@ int RunSimulate(SimulateArguments args) {
                 Degrees(p.angles.gamma));
   }
   if (!args.out.empty()) {
-    WriteSequenceMetafile(scan.sequence, args.out);
-    const std::string truth_path = TruthPathForSequence(args.out);
-    WriteSimulationTruth(scan.truth, truth_path);
-    std::printf("wrote %s and %s\n", args.out.c_str(), truth_path.c_str());
+    WriteSimulatedScan(&scan, args.out);
+    std::printf("wrote %s and %s\n", args.out.c_str(), TruthPathForSequence(args.out).c_str());
   }
   if (!args.contact_sheet.empty()) {
     WritePng(MakeContactSheet(scan.sequence), args.contact_sheet);

@@ -58,8 +58,12 @@ void WriteCurve(const TemporalCalibrationReport& report, const std::string& path
 
 int RunTemporalCalibrate(TemporalCalibrateArguments args) {
   if (!args.roi.empty()) args.options.line_detector.roi = ParseRectangleFlag(args.roi);
-  const TrackedSequence sequence = ReadSequenceMetafile(args.sequence);
-  const TemporalCalibrationReport report = CalibrateVideoLatency(sequence, args.options);
+  // Streamed: one frame's pixels in memory at a time.
+  SequenceMetafileReader reader(args.sequence);
+  const SequenceFileInfo& info = reader.info();
+  const TemporalCalibrationReport report = CalibrateVideoLatency(
+      info.width, info.height, info.frames, [&](TrackedFrame* frame) { return reader.ReadNextFrame(frame); },
+      args.options);
   std::fputs(report.FullReport().c_str(), stdout);
   if (!args.curve.empty()) {
     WriteCurve(report, args.curve);

@@ -6,8 +6,9 @@
 #include <map>
 #include <sstream>
 
-#include "core/util/atomic_file.h"
+#include "core/io/value_checks.h"
 #include "core/util/errors.h"
+#include "core/util/input_file.h"
 
 namespace uscal {
 namespace {
@@ -85,9 +86,9 @@ std::vector<KnownDistance> ParseDistancesCsv(const std::string& text, const std:
     errno = 0;
     d.distance_mm = std::strtod(number.c_str(), &end);
     if (number.empty() || end != number.c_str() + number.size() || errno == ERANGE ||
-        !std::isfinite(d.distance_mm) || !(d.distance_mm > 0)) {
+        !(d.distance_mm > 0) || !PositionProblem(d.distance_mm).empty()) {
       ThrowInputError(source, line,
-                      "column distance_mm: '" + number + "' is not a positive number of mm");
+                      "column distance_mm: '" + number + "' is not a positive number of mm within 10 m");
     }
     const auto key = d.label_a < d.label_b ? std::make_pair(d.label_a, d.label_b)
                                            : std::make_pair(d.label_b, d.label_a);
@@ -105,7 +106,7 @@ std::vector<KnownDistance> ParseDistancesCsv(const std::string& text, const std:
 }
 
 std::vector<KnownDistance> ReadDistancesCsv(const std::string& path) {
-  return ParseDistancesCsv(ReadWholeFile(path), path);
+  return ParseDistancesCsv(ReadTextFile(path, InputKind::kCsv), path);
 }
 
 }  // namespace uscal

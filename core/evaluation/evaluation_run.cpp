@@ -199,7 +199,7 @@ std::string EvaluationReport::ToJson() const {
     j["calibrations"].push_back(CalibrationJson(c));
   }
   j["evaluation"] = tables.ToJson();
-  return j.dump(2) + "\n";
+  return j.dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
 }
 
 std::string EvaluationReport::ToHtml(const std::string& date) const {

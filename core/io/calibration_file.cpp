@@ -3,7 +3,7 @@
 #include "core/io/igstk_xml.h"
 #include "core/io/itk_tfm.h"
 #include "core/io/plus_transform.h"
-#include "core/util/atomic_file.h"
+#include "core/util/input_file.h"
 
 namespace uscal {
 
@@ -37,7 +37,7 @@ CalibrationRecord ReadCalibrationFile(const std::string& path) {
     calibration.probe_from_image = ReadItkTfm(path);
     return calibration;
   }
-  const std::string text = ReadWholeFile(path);
+  const std::string text = ReadTextFile(path);
   if (text.find("precomputed_transform") != std::string::npos ||
       text.find("PRECOMPUTED_TRANSFORM") != std::string::npos) {
     const PrecomputedTransform transform = ParsePrecomputedTransformXml(text, path);

@@ -4,6 +4,7 @@
 
 #include "core/io/text_fields.h"
 #include "core/util/errors.h"
+#include "core/util/input_file.h"
 
 namespace uscal {
 
@@ -47,44 +48,70 @@ bool SplitCsvLine(std::string_view line, std::vector<std::string>* cells) {
 
 CsvTable::CsvTable(std::string_view text, std::string path) : path_(std::move(path)) {
   int line_number = 0;
-  bool have_header = false;
   size_t start = 0;
+  CsvRow row;
   while (start < text.size()) {
     size_t end = text.find('\n', start);
     if (end == std::string_view::npos) end = text.size();
     const std::string_view line = text.substr(start, end - start);
     start = end + 1;
-    ++line_number;
-    const std::string_view trimmed = Trim(line);
-    if (trimmed.empty() || trimmed[0] == '#') continue;
-    if (line.find('\0') != std::string_view::npos) {
-      ThrowInputError(path_, line_number, "binary data in a CSV file");
-    }
-    CsvRow row{line_number, {}};
-    if (!SplitCsvLine(line, &row.cells)) {
-      ThrowInputError(path_, line_number, "unterminated quote (a cell may not span lines)");
-    }
-    if (!have_header) {
-      header_ = std::move(row.cells);
-      for (size_t i = 0; i < header_.size(); ++i) {
-        if (header_[i].empty()) {
-          ThrowInputError(path_, line_number, "header column " + std::to_string(i + 1) + " has no name");
-        }
-        if (std::find(header_.begin(), header_.begin() + i, header_[i]) != header_.begin() + i) {
-          ThrowInputError(path_, line_number, "column " + header_[i] + " appears twice in the header");
-        }
-      }
-      have_header = true;
-      continue;
-    }
-    if (row.cells.size() != header_.size()) {
-      ThrowInputError(path_, line_number,
-                      std::to_string(row.cells.size()) + " cells but the header has " +
-                          std::to_string(header_.size()) + " columns");
-    }
-    rows_.push_back(std::move(row));
+    if (TakeLine(line, ++line_number, &row)) rows_.push_back(std::move(row));
   }
-  if (!have_header) ThrowInputError(path_, 0, "no header line (empty file?)");
+  if (header_.empty()) ThrowInputError(path_, 0, "no header line (empty file?)");
+}
+
+CsvTable::CsvTable(std::string path) : path_(std::move(path)) {}
+
+void CsvTable::ForEachRow(const std::string& path,
+                          const std::function<void(const CsvTable& table, const CsvRow& row)>& visit) {
+  CsvTable table{std::string(path)};
+  TextLineReader reader(path);
+  std::string line;
+  CsvRow row;
+  while (reader.Next(&line)) {
+    if (table.TakeLine(line, reader.line_number(), &row)) visit(table, row);
+  }
+  if (table.header_.empty()) ThrowInputError(path, 0, "no header line (empty file?)");
+}
+
+CsvTable CsvTable::HeaderOf(const std::string& path) {
+  CsvTable table{std::string(path)};
+  TextLineReader reader(path);
+  std::string line;
+  CsvRow row;
+  while (table.header_.empty() && reader.Next(&line)) table.TakeLine(line, reader.line_number(), &row);
+  if (table.header_.empty()) ThrowInputError(path, 0, "no header line (empty file?)");
+  return table;
+}
+
+bool CsvTable::TakeLine(std::string_view line, int line_number, CsvRow* row) {
+  const std::string_view trimmed = Trim(line);
+  if (trimmed.empty() || trimmed[0] == '#') return false;
+  if (line.find('\0') != std::string_view::npos) {
+    ThrowInputError(path_, line_number, "binary data in a CSV file");
+  }
+  row->line = line_number;
+  if (!SplitCsvLine(line, &row->cells)) {
+    ThrowInputError(path_, line_number, "unterminated quote (a cell may not span lines)");
+  }
+  if (header_.empty()) {
+    header_ = std::move(row->cells);
+    for (size_t i = 0; i < header_.size(); ++i) {
+      if (header_[i].empty()) {
+        ThrowInputError(path_, line_number, "header column " + std::to_string(i + 1) + " has no name");
+      }
+      if (std::find(header_.begin(), header_.begin() + i, header_[i]) != header_.begin() + i) {
+        ThrowInputError(path_, line_number, "column " + header_[i] + " appears twice in the header");
+      }
+    }
+    return false;
+  }
+  if (row->cells.size() != header_.size()) {
+    ThrowInputError(path_, line_number,
+                    std::to_string(row->cells.size()) + " cells but the header has " +
+                        std::to_string(header_.size()) + " columns");
+  }
+  return true;
 }
 
 int CsvTable::OptionalColumn(const std::string& name) const {
@@ -123,6 +150,12 @@ double CsvTable::Number(const CsvRow& row, int column) const {
   const std::optional<double> number = ParseFiniteDouble(row.cells[column]);
   if (!number) Fail(row, column, "'" + row.cells[column] + "' is not a finite number");
   return *number;
+}
+
+double CsvTable::Number(const CsvRow& row, int column, std::string (*problem)(double)) const {
+  const double number = Number(row, column);
+  if (const std::string why = problem(number); !why.empty()) Fail(row, column, why);
+  return number;
 }
 
 long long CsvTable::Integer(const CsvRow& row, int column) const {

@@ -13,8 +13,8 @@
 #include "core/io/plus_transform.h"
 #include "core/io/points_csv.h"
 #include "core/io/sequence_summary.h"
-#include "core/util/atomic_file.h"
 #include "core/util/errors.h"
+#include "core/util/input_file.h"
 
 namespace uscal {
 
@@ -42,19 +42,21 @@ std::string CalibrationText(const Matrix34& affine) {
          probe_from_image.MatrixText(6);
 }
 
-std::string DescribePoints(const std::string& path, const std::string& text) {
-  const TrackedPoints points = ParsePointsCsv(text, path);
+// Streamed: a points CSV of millions of rows costs the counts, not the rows.
+std::string DescribePoints(const std::string& path) {
+  long long points = 0;
   std::set<int> frames;
-  std::map<std::string, int> labels;
-  int with_phantom = 0, with_tip = 0;
-  for (const TrackedPoint& point : points) {
+  std::map<std::string, long long> labels;
+  long long with_phantom = 0, with_tip = 0;
+  ForEachPointInCsv(path, [&](const TrackedPoint& point) {
+    ++points;
     if (point.frame >= 0) frames.insert(point.frame);
     ++labels[point.label];
     with_phantom += point.tracker_from_phantom ? 1 : 0;
     with_tip += point.tip_in_tracker ? 1 : 0;
-  }
+  });
   std::string out = "file: " + path + "\nformat: tracked points CSV (formats.md 2.1)\n";
-  out += "points: " + std::to_string(points.size()) + "\n";
+  out += "points: " + std::to_string(points) + "\n";
   out += "frames: " + std::to_string(frames.size()) + " distinct\n";
   out += "labels:";
   for (const auto& [label, count] : labels) out += " " + (label.empty() ? "(none)" : label) + " " + std::to_string(count);
@@ -126,14 +128,14 @@ std::string DescribeFile(const std::string& path) {
   if (!csv && !xml && !json) {
     ThrowInputError(path, 0, "unknown kind of file (uscal info reads .igs.mha, .igs.mhd, .csv, .xml, .tfm, .json)");
   }
-  const std::string text = ReadWholeFile(path);
-  if (xml) return DescribeXml(path, text);
-  if (json) return DescribePhantom(path, text);
-  // A lines CSV has the columns of formats.md 2.2; anything else must be a points CSV.
-  const CsvTable table(text, path);
-  return table.OptionalColumn("accepted") >= 0 && table.OptionalColumn("consensus") >= 0
-             ? DescribeLines(path, text)
-             : DescribePoints(path, text);
+  if (csv) {
+    // A lines CSV has the columns of formats.md 2.2; anything else must be a points CSV.
+    const CsvTable header = CsvTable::HeaderOf(path);
+    const bool lines = header.OptionalColumn("accepted") >= 0 && header.OptionalColumn("consensus") >= 0;
+    return lines ? DescribeLines(path, ReadTextFile(path, InputKind::kCsv)) : DescribePoints(path);
+  }
+  const std::string text = ReadTextFile(path);
+  return xml ? DescribeXml(path, text) : DescribePhantom(path, text);
 }
 
 }  // namespace uscal

@@ -8,9 +8,11 @@
 #include <strings.h>
 
 #include "core/io/text_fields.h"
+#include "core/io/value_checks.h"
 #include "core/io/xml_text.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
+#include "core/util/input_file.h"
 
 namespace uscal {
 
@@ -77,11 +79,14 @@ double EstimationError(const pugi::xml_node& transformation, const std::string& 
   ThrowInputError(path, 0, "<transformation> has no estimation_error attribute");
 }
 
-void SetTransformation(const std::vector<double>& numbers, const std::string& path,
+void SetTransformation(const std::vector<double>& numbers, const std::string& path, int line,
                        PrecomputedTransform* transform) {
   if (numbers.size() == 12) {
     transform->kind = PrecomputedTransform::kAffine;
     for (int i = 0; i < 12; ++i) transform->affine(i / 4, i % 4) = numbers[i];
+    Eigen::Matrix4d homogeneous = Eigen::Matrix4d::Identity();
+    homogeneous.topRows<3>() = transform->affine;
+    ThrowIfProblem(AffineProblem(homogeneous), path, line, "<transformation> affine");
     return;
   }
   if (numbers.size() == 7) {
@@ -94,6 +99,9 @@ void SetTransformation(const std::vector<double>& numbers, const std::string& pa
     }
     transform->rotation = q.normalized();
     transform->translation = Eigen::Vector3d(numbers[4], numbers[5], numbers[6]);
+    for (int i = 0; i < 3; ++i) {
+      ThrowIfProblem(PositionProblem(numbers[4 + i]), path, line, "<transformation> rigid t" + std::string(1, "xyz"[i]));
+    }
     transform->affine << transform->rotation.toRotationMatrix(), transform->translation;
     return;
   }
@@ -110,7 +118,8 @@ void SetTransformation(const std::vector<double>& numbers, const std::string& pa
 PrecomputedTransform ParsePrecomputedTransformXml(std::string_view text, const std::string& path) {
   pugi::xml_document document;
   const pugi::xml_parse_result result =
-      document.load_buffer(text.data(), text.size(), pugi::parse_default, pugi::encoding_auto);
+      // UTF-8 whatever the declaration says: ReadTextFile already turned Latin-1 into UTF-8.
+      document.load_buffer(text.data(), text.size(), pugi::parse_default, pugi::encoding_utf8);
   if (!result) {
     ThrowInputError(path, LineOfOffset(text, result.offset),
                     std::string("not well-formed XML: ") + result.description());
@@ -139,12 +148,12 @@ PrecomputedTransform ParsePrecomputedTransformXml(std::string_view text, const s
     }
     numbers.push_back(*number);
   }
-  SetTransformation(numbers, path, &transform);
+  SetTransformation(numbers, path, LineOfOffset(text, elements.transformation.offset_debug()), &transform);
   return transform;
 }
 
 PrecomputedTransform ReadPrecomputedTransformXml(const std::string& path) {
-  return ParsePrecomputedTransformXml(ReadWholeFile(path), path);
+  return ParsePrecomputedTransformXml(ReadTextFile(path, InputKind::kXml), path);
 }
 
 std::string PrecomputedTransformXmlText(const PrecomputedTransform& transform, const std::string& path) {

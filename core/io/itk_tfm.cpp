@@ -4,8 +4,10 @@
 #include <cmath>
 
 #include "core/io/text_fields.h"
+#include "core/io/value_checks.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
+#include "core/util/input_file.h"
 
 namespace uscal {
 
@@ -61,6 +63,7 @@ Matrix34 ParseItkTfm(std::string_view text, const std::string& path) {
   std::string type;
   std::vector<double> parameters, fixed;
   int transforms = 0;
+  int parameters_line = 0;
   int line_number = 0;
   bool first = true;
   for (size_t start = 0; start < text.size();) {
@@ -86,6 +89,7 @@ Matrix34 ParseItkTfm(std::string_view text, const std::string& path) {
       }
     } else if (key == "Parameters") {
       parameters = Numbers(value, 12, key, line_number, path);
+      parameters_line = line_number;
     } else if (key == "FixedParameters") {
       fixed = Numbers(value, 3, key, line_number, path);
     } else {
@@ -103,10 +107,13 @@ Matrix34 ParseItkTfm(std::string_view text, const std::string& path) {
   const Eigen::Vector3d t(parameters[9], parameters[10], parameters[11]);
   resampling.col(3) = t + centre - resampling.leftCols<3>() * centre;
   Matrix34 probe_from_image;
-  if (!Invert(resampling, &probe_from_image)) ThrowInputError(path, 0, "the transform is not invertible");
+  if (!Invert(resampling, &probe_from_image)) ThrowInputError(path, parameters_line, "the transform is not invertible");
+  for (int i = 0; i < 3; ++i) {
+    ThrowIfProblem(PositionProblem(probe_from_image(i, 3)), path, parameters_line, "Parameters: probe_from_image translation");
+  }
   return probe_from_image;
 }
 
-Matrix34 ReadItkTfm(const std::string& path) { return ParseItkTfm(ReadWholeFile(path), path); }
+Matrix34 ReadItkTfm(const std::string& path) { return ParseItkTfm(ReadTextFile(path, InputKind::kText), path); }
 
 }  // namespace uscal

@@ -2,8 +2,10 @@
 
 #include "core/io/csv_table.h"
 #include "core/io/text_fields.h"
+#include "core/io/value_checks.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
+#include "core/util/input_file.h"
 
 namespace uscal {
 
@@ -52,10 +54,10 @@ LineRecords ParseLinesCsv(std::string_view text, const std::string& path) {
     }
     record.has_line = empty_ends == 0;
     if (record.has_line) {
-      record.x1 = table.Number(row, ends[0]);
-      record.y1 = table.Number(row, ends[1]);
-      record.x2 = table.Number(row, ends[2]);
-      record.y2 = table.Number(row, ends[3]);
+      record.x1 = table.Number(row, ends[0], PixelCoordinateProblem);
+      record.y1 = table.Number(row, ends[1], PixelCoordinateProblem);
+      record.x2 = table.Number(row, ends[2], PixelCoordinateProblem);
+      record.y2 = table.Number(row, ends[3], PixelCoordinateProblem);
     }
     if (record.accepted && !record.has_line) {
       ThrowInputError(path, row.line, "accepted is 1 but the line's ends are empty");
@@ -65,10 +67,11 @@ LineRecords ParseLinesCsv(std::string_view text, const std::string& path) {
     record.reason = table.Text(row, reason);
     records.push_back(std::move(record));
   }
+  if (records.empty()) ThrowInputError(path, 0, "no lines: the file has a header but no rows");
   return records;
 }
 
-LineRecords ReadLinesCsv(const std::string& path) { return ParseLinesCsv(ReadWholeFile(path), path); }
+LineRecords ReadLinesCsv(const std::string& path) { return ParseLinesCsv(ReadTextFile(path, InputKind::kCsv), path); }
 
 std::string LinesCsvText(const LineRecords& lines, const std::string& path) {
   std::string text = "frame,accepted,x1,y1,x2,y2,consensus,m,reason\n";

@@ -4,6 +4,7 @@
 
 #include "core/io/text_fields.h"
 #include "core/util/errors.h"
+#include "core/util/input_file.h"
 
 namespace uscal {
 
@@ -47,11 +48,13 @@ MetafileHeader ReadMetafileHeader(std::FILE* file, const std::string& path) {
   MetafileHeader header;
   std::unordered_map<std::string, int> line_of_key;
   std::string line;
+  bool warned = false;
   for (int line_number = 1;; ++line_number) {
     if (!ReadHeaderLine(file, path, line_number, &line)) {
       ThrowInputError(path, line_number,
                       "header ends without an ElementDataFile line (truncated or not a metafile)");
     }
+    CleanInputLine(&line, path, line_number, &warned);  // a BOM, Latin-1 field values
     if (Trim(line).empty()) continue;
     const size_t equals = line.find('=');
     if (equals == std::string::npos) {

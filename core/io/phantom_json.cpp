@@ -6,8 +6,10 @@
 #include <set>
 
 #include "core/io/text_fields.h"
+#include "core/io/value_checks.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
+#include "core/util/input_file.h"
 
 namespace uscal {
 
@@ -35,7 +37,7 @@ Eigen::Vector3d Point(const Json& value, const std::string& key, const std::stri
   for (int i = 0; i < 3; ++i) {
     if (!value[i].is_number()) ThrowInputError(path, 0, key + ": expected 3 numbers [x, y, z]");
     point[i] = value[i].get<double>();
-    if (!std::isfinite(point[i])) ThrowInputError(path, 0, key + ": number is not finite");
+    ThrowIfProblem(PositionProblem(point[i]), path, 0, key + "[" + std::to_string(i) + "]");
   }
   return point;
 }
@@ -89,7 +91,7 @@ PhantomDefinition ParsePhantomDefinition(std::string_view text, const std::strin
 }
 
 PhantomDefinition ReadPhantomDefinition(const std::string& path) {
-  return ParsePhantomDefinition(ReadWholeFile(path), path);
+  return ParsePhantomDefinition(ReadTextFile(path, InputKind::kJson), path);
 }
 
 std::string PhantomDefinitionText(const PhantomDefinition& phantom, const std::string& path) {

@@ -6,9 +6,11 @@
 #include <cmath>
 
 #include "core/io/text_fields.h"
+#include "core/io/value_checks.h"
 #include "core/io/xml_text.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
+#include "core/util/input_file.h"
 
 namespace uscal {
 
@@ -64,7 +66,9 @@ void WritePlusTransformXml(const PlusTransformElement& transform, const std::str
 PlusTransformElement ParsePlusTransformXml(std::string_view text, const std::string& path,
                                            const std::string& from, const std::string& to) {
   pugi::xml_document document;
-  const pugi::xml_parse_result result = document.load_buffer(text.data(), text.size());
+  // UTF-8 whatever the declaration says: ReadTextFile already turned Latin-1 into UTF-8.
+  const pugi::xml_parse_result result =
+      document.load_buffer(text.data(), text.size(), pugi::parse_default, pugi::encoding_utf8);
   if (!result) {
     ThrowInputError(path, LineOfOffset(text, result.offset),
                     std::string("not well-formed XML: ") + result.description());
@@ -79,18 +83,20 @@ PlusTransformElement ParsePlusTransformXml(std::string_view text, const std::str
   PlusTransformElement transform;
   transform.from = from;
   transform.to = to;
+  const int line = LineOfOffset(text, element.offset_debug());
   const std::vector<std::string_view> tokens = SplitBlanks(element.attribute("Matrix").value());
   if (tokens.size() != 16) {
-    ThrowInputError(path, 0, "<Transform> Matrix: expected 16 numbers, found " + std::to_string(tokens.size()));
+    ThrowInputError(path, line, "<Transform> Matrix: expected 16 numbers, found " + std::to_string(tokens.size()));
   }
   for (int i = 0; i < 16; ++i) {
     const std::optional<double> number = ParseFiniteDouble(tokens[i]);
-    if (!number) ThrowInputError(path, 0, "<Transform> Matrix: '" + std::string(tokens[i]) + "' is not a number");
+    if (!number) ThrowInputError(path, line, "<Transform> Matrix: '" + std::string(tokens[i]) + "' is not a number");
     transform.matrix(i / 4, i % 4) = *number;
   }
+  ThrowIfProblem(AffineProblem(transform.matrix), path, line, "<Transform> Matrix");
   if (const pugi::xml_attribute error = element.attribute("Error")) {
     const std::optional<double> value = ParseFiniteDouble(Trim(error.value()));
-    if (!value) ThrowInputError(path, 0, std::string("<Transform> Error '") + error.value() + "' is not a number");
+    if (!value) ThrowInputError(path, line, std::string("<Transform> Error '") + error.value() + "' is not a number");
     transform.error_mm = *value;
   }
   transform.date = element.attribute("Date").value();
@@ -99,7 +105,7 @@ PlusTransformElement ParsePlusTransformXml(std::string_view text, const std::str
 
 PlusTransformElement ReadPlusTransformXml(const std::string& path, const std::string& from,
                                           const std::string& to) {
-  return ParsePlusTransformXml(ReadWholeFile(path), path, from, to);
+  return ParsePlusTransformXml(ReadTextFile(path, InputKind::kXml), path, from, to);
 }
 
 }  // namespace uscal

@@ -3,8 +3,10 @@
 #include "core/io/csv_table.h"
 #include "core/io/pose_columns.h"
 #include "core/io/text_fields.h"
+#include "core/io/value_checks.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
+#include "core/util/input_file.h"
 
 namespace uscal {
 
@@ -12,15 +14,12 @@ namespace {
 
 const std::vector<std::string> kTipColumns = {"TipInTracker_x", "TipInTracker_y", "TipInTracker_z"};
 
-// The numbers of a column group in one row: all empty (nullopt) or all numbers.
-std::optional<std::vector<double>> GroupNumbers(const CsvTable& table, const CsvRow& row,
-                                                const std::vector<int>& columns) {
-  int empty = 0;
-  for (const int column : columns) empty += table.IsEmpty(row, column) ? 1 : 0;
-  if (empty == static_cast<int>(columns.size())) return std::nullopt;
-  std::vector<double> numbers;
-  for (const int column : columns) numbers.push_back(table.Number(row, column));
-  return numbers;
+// True when every cell of a column group is empty in this row (the group is absent there).
+bool GroupEmpty(const CsvTable& table, const CsvRow& row, const std::vector<int>& columns) {
+  for (const int column : columns) {
+    if (!table.IsEmpty(row, column)) return false;
+  }
+  return true;
 }
 
 std::string Row(const std::vector<std::string>& cells) {
@@ -34,51 +33,80 @@ void AddPose(const Eigen::Matrix4d& pose, const std::string& what, const std::st
   for (int i = 0; i < 12; ++i) cells->push_back(FormatFinite(pose(i / 4, i % 4), path, what));
 }
 
+
+// The columns of a points CSV, found once from its header.
+struct PointsCsvColumns {
+  explicit PointsCsvColumns(const CsvTable& table)
+      : frame(table.OptionalColumn("frame")),
+        label(table.OptionalColumn("label")),
+        u(table.Column("u")),
+        v(table.Column("v")) {
+    if (!table.ColumnGroup(PoseColumnNames("ProbeToTracker"), &probe)) {
+      ThrowInputError(table.path(), 0, "missing columns ProbeToTracker_00 ... ProbeToTracker_23 (required)");
+    }
+    has_phantom = table.ColumnGroup(PoseColumnNames("PhantomToTracker"), &phantom);
+    has_tip = table.ColumnGroup(kTipColumns, &tip);
+  }
+  int frame, label, u, v;
+  std::vector<int> probe, phantom, tip;
+  bool has_phantom = false, has_tip = false;
+};
+
+TrackedPoint PointOfRow(const PointsCsvColumns& columns, const CsvTable& table, const CsvRow& row) {
+  TrackedPoint point;
+  if (columns.frame >= 0 && !table.IsEmpty(row, columns.frame)) {
+    const long long index = table.Integer(row, columns.frame);
+    if (index < 0 || index > 1'000'000'000) {
+      ThrowInputError(table.path(), row.line, "column frame: " + table.Text(row, columns.frame) + " is not a frame index");
+    }
+    point.frame = static_cast<int>(index);
+  }
+  if (columns.label >= 0) point.label = table.Text(row, columns.label);
+  point.u = table.Number(row, columns.u, PixelCoordinateProblem);
+  point.v = table.Number(row, columns.v, PixelCoordinateProblem);
+  if (GroupEmpty(table, row, columns.probe)) {
+    ThrowInputError(table.path(), row.line, "ProbeToTracker_00 ... _23 are empty");
+  }
+  point.tracker_from_probe = CheckedPose(table, row, columns.probe);
+  if (columns.has_phantom && !GroupEmpty(table, row, columns.phantom)) {
+    point.tracker_from_phantom = CheckedPose(table, row, columns.phantom);
+  }
+  if (columns.has_tip && !GroupEmpty(table, row, columns.tip)) {
+    Eigen::Vector3d tip_mm;
+    for (int k = 0; k < 3; ++k) tip_mm[k] = table.Number(row, columns.tip[k], PositionProblem);
+    point.tip_in_tracker = tip_mm;
+  }
+  return point;
+}
+
+[[noreturn]] void FailNoPoints(const std::string& path) {
+  ThrowInputError(path, 0, "no points: the file has a header but no rows");
+}
+
 }  // namespace
 
 TrackedPoints ParsePointsCsv(std::string_view text, const std::string& path) {
   const CsvTable table(text, path);
-  const int frame = table.OptionalColumn("frame");
-  const int label = table.OptionalColumn("label");
-  const int u = table.Column("u");
-  const int v = table.Column("v");
-  std::vector<int> probe, phantom, tip;
-  if (!table.ColumnGroup(PoseColumnNames("ProbeToTracker"), &probe)) {
-    ThrowInputError(path, 0, "missing columns ProbeToTracker_00 ... ProbeToTracker_23 (required)");
-  }
-  const bool has_phantom = table.ColumnGroup(PoseColumnNames("PhantomToTracker"), &phantom);
-  const bool has_tip = table.ColumnGroup(kTipColumns, &tip);
-
+  const PointsCsvColumns columns(table);
   TrackedPoints points;
-  for (const CsvRow& row : table.rows()) {
-    TrackedPoint point;
-    if (frame >= 0 && !table.IsEmpty(row, frame)) {
-      const long long index = table.Integer(row, frame);
-      if (index < 0 || index > 1'000'000'000) {
-        ThrowInputError(path, row.line, "column frame: " + table.Text(row, frame) + " is not a frame index");
-      }
-      point.frame = static_cast<int>(index);
-    }
-    if (label >= 0) point.label = table.Text(row, label);
-    point.u = table.Number(row, u);
-    point.v = table.Number(row, v);
-    const std::optional<std::vector<double>> probe_numbers = GroupNumbers(table, row, probe);
-    if (!probe_numbers) ThrowInputError(path, row.line, "ProbeToTracker_00 ... _23 are empty");
-    point.tracker_from_probe = PoseFromRows(*probe_numbers);
-    if (has_phantom) {
-      if (const auto numbers = GroupNumbers(table, row, phantom)) point.tracker_from_phantom = PoseFromRows(*numbers);
-    }
-    if (has_tip) {
-      if (const auto numbers = GroupNumbers(table, row, tip)) {
-        point.tip_in_tracker = Eigen::Vector3d((*numbers)[0], (*numbers)[1], (*numbers)[2]);
-      }
-    }
-    points.push_back(std::move(point));
-  }
+  for (const CsvRow& row : table.rows()) points.push_back(PointOfRow(columns, table, row));
+  if (points.empty()) FailNoPoints(path);
   return points;
 }
 
-TrackedPoints ReadPointsCsv(const std::string& path) { return ParsePointsCsv(ReadWholeFile(path), path); }
+void ForEachPointInCsv(const std::string& path, const std::function<void(const TrackedPoint& point)>& visit) {
+  std::optional<PointsCsvColumns> columns;
+  CsvTable::ForEachRow(path, [&](const CsvTable& table, const CsvRow& row) {
+    if (!columns) columns.emplace(table);
+    visit(PointOfRow(*columns, table, row));
+  });
+  if (!columns) {
+    PointsCsvColumns header_check(CsvTable::HeaderOf(path));  // a missing column first
+    FailNoPoints(path);
+  }
+}
+
+TrackedPoints ReadPointsCsv(const std::string& path) { return ParsePointsCsv(ReadTextFile(path, InputKind::kCsv), path); }
 
 std::string PointsCsvText(const TrackedPoints& points, const std::string& path) {
   bool any_phantom = false;

@@ -1,6 +1,7 @@
 #pragma once
 // The tracked points CSV (formats.md 2.1): one row per image point with the poses it was seen
 // with. Columns by name, order free, unknown columns ignored.
+#include <functional>
 #include <string>
 #include <string_view>
 
@@ -12,6 +13,9 @@ namespace uscal {
 TrackedPoints ReadPointsCsv(const std::string& path);
 // The same from text already in memory; `path` names it in messages.
 TrackedPoints ParsePointsCsv(std::string_view text, const std::string& path);
+// The same checks with the file streamed, one row in memory at a time and no size cap: for
+// files of millions of rows that need not be held (uscal info).
+void ForEachPointInCsv(const std::string& path, const std::function<void(const TrackedPoint& point)>& visit);
 
 // Columns frame, label, u, v, ProbeToTracker_00.._23, then PhantomToTracker_00.._23 and
 // TipInTracker_x,y,z when any point has them (cells empty for points without). Atomic.

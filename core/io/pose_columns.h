@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "core/io/csv_table.h"
+
 namespace uscal {
 
 // "ProbeToTracker_00", "ProbeToTracker_01", ... "ProbeToTracker_23".
@@ -12,5 +14,10 @@ std::vector<std::string> PoseColumnNames(const std::string& name);
 
 // A pose from the 12 numbers of rows 0-2, row-major; the last row is 0 0 0 1.
 Eigen::Matrix4d PoseFromRows(const std::vector<double>& twelve);
+
+// The rigid pose in one row's `columns` (in PoseColumnNames order), checked at read time:
+// each translation cell within 10 m (naming its column), then the rotation block orthonormal
+// (RigidPoseProblem, naming the 12 columns). Throws InputError "file:line: column ...".
+Eigen::Matrix4d CheckedPose(const CsvTable& table, const CsvRow& row, const std::vector<int>& columns);
 
 }  // namespace uscal

@@ -2,20 +2,22 @@
 
 #include "core/io/csv_table.h"
 #include "core/io/pose_columns.h"
-#include "core/util/atomic_file.h"
+#include "core/util/errors.h"
+#include "core/util/input_file.h"
 
 namespace uscal {
 
 std::vector<Eigen::Matrix4d> ReadPosesCsv(const std::string& path) {
-  const CsvTable table(ReadWholeFile(path), path);
+  return ParsePosesCsv(ReadTextFile(path, InputKind::kCsv), path);
+}
+
+std::vector<Eigen::Matrix4d> ParsePosesCsv(std::string_view text, const std::string& path) {
+  const CsvTable table(text, path);
   std::vector<int> columns;
   for (const std::string& name : PoseColumnNames("ToolToTracker")) columns.push_back(table.Column(name));
   std::vector<Eigen::Matrix4d> poses;
-  for (const CsvRow& row : table.rows()) {
-    std::vector<double> twelve;
-    for (int column : columns) twelve.push_back(table.Number(row, column));
-    poses.push_back(PoseFromRows(twelve));
-  }
+  for (const CsvRow& row : table.rows()) poses.push_back(CheckedPose(table, row, columns));
+  if (poses.empty()) ThrowInputError(path, 0, "no poses: the file has a header but no rows");
   return poses;
 }
 

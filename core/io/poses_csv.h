@@ -4,12 +4,15 @@
 // the tracked points CSV's pose columns (formats.md 2.1). Other columns are ignored.
 #include <Eigen/Core>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace uscal {
 
-// Throws InputError (file, line, column, what) on a missing column or a cell that is not a
-// number.
+// Throws InputError (file, line, column, what) on a missing column, a cell that is not a
+// number, a pose that is not rigid or beyond 10 m (CheckedPose), or no rows.
 std::vector<Eigen::Matrix4d> ReadPosesCsv(const std::string& path);
+// The same from text already in memory; `path` names it in messages.
+std::vector<Eigen::Matrix4d> ParsePosesCsv(std::string_view text, const std::string& path);
 
 }  // namespace uscal

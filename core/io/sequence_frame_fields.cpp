@@ -3,6 +3,7 @@
 #include <cstdio>
 
 #include "core/io/text_fields.h"
+#include "core/io/value_checks.h"
 #include "core/util/errors.h"
 
 namespace uscal {
@@ -131,6 +132,7 @@ void ApplyFrameField(const std::string& key, const std::string& name, const std:
   } else if (const std::string matrix = TransformKeyOf(name, kTransformSuffix); !matrix.empty()) {
     frame->transforms[matrix].matrix = ParseMatrix(value, key, path, line);
     seen->matrices.insert(matrix);
+    seen->matrix_lines[matrix] = line;
   } else if (name == "Timestamp") {
     frame->timestamp = ParseNumber(value, key, path, line);
   } else if (name == "UnfilteredTimestamp") {
@@ -152,6 +154,14 @@ void FinishFrameFields(const FrameFieldsSeen& seen, int index, const std::string
     const bool has_matrix = seen.matrices.count(name) > 0;
     const bool has_status = seen.statuses.count(name) > 0;
     if (has_matrix && !has_status) transform.status = TransformStatus::kOk;
+    // What an OK transform says is used: it must be a homogeneous matrix, and a rigid pose
+    // unless it comes from the image (which carries the pixel scales). An INVALID one's matrix
+    // means nothing (PLUS writes identity, others zeros) and is kept as it is.
+    if (has_matrix && transform.ok()) {
+      const bool from_image = name.rfind("Image", 0) == 0;
+      ThrowIfProblem(from_image ? HomogeneousProblem(transform.matrix) : RigidPoseProblem(transform.matrix), path,
+                     seen.matrix_lines.at(name), FramePrefix(index) + name + "Transform");
+    }
     if (!has_matrix && transform.ok()) {
       const std::string key = FramePrefix(index);
       ThrowInputError(path, seen.line,

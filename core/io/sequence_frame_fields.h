@@ -1,6 +1,7 @@
 #pragma once
 // The per-frame fields of a PLUS tracked sequence metafile (formats.md 1.1):
 // `Seq_Frame%04d_<Name> = value`, shared by the reader, the writer and the recorder.
+#include <map>
 #include <set>
 #include <string>
 
@@ -19,6 +20,7 @@ bool ParseFrameFieldKey(const std::string& key, const std::string& path, int lin
 struct FrameFieldsSeen {
   std::set<std::string> matrices;  // PLUS transform names ("ProbeToTracker")
   std::set<std::string> statuses;
+  std::map<std::string, int> matrix_lines;  // where each matrix is, for messages
   int line = 0;                    // a line of this frame, for messages
 };
 

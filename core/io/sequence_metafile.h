@@ -46,6 +46,7 @@ class SequenceMetafileReader {
 
  private:
   friend TrackedSequence ReadSequenceMetafile(const std::string& path);
+  friend TrackedSequence ReadSequenceMetafileWithoutPixels(const std::string& path);
   void ParseHeader();
   std::uint64_t frame_bytes() const;
 
@@ -61,6 +62,12 @@ class SequenceMetafileReader {
 // Whole file into memory: all pixels in ONE block; each frame's GrayImage points into it (no
 // per-frame copies).
 TrackedSequence ReadSequenceMetafile(const std::string& path);
+
+// Poses, timestamps and fields of every frame, no pixels (every image empty; width and
+// height are the file's): for commands that need only the tracking (pivot, calibration from
+// lines), so that a long recording costs kilobytes per frame, not its pixels. The header is
+// validated as by the full reader; the pixel data is not read.
+TrackedSequence ReadSequenceMetafileWithoutPixels(const std::string& path);
 
 struct SequenceWriteOptions {
   bool compress = true;        // one zlib stream for all pixels (.mha data or .zraw)

@@ -12,6 +12,7 @@
 #include "core/io/sequence_metafile.h"
 #include "core/io/text_fields.h"
 #include "core/util/errors.h"
+#include "core/util/input_file.h"
 
 namespace uscal {
 
@@ -26,8 +27,7 @@ constexpr long long kMaxImageSide = 1 << 16;
 using FilePtr = std::unique_ptr<std::FILE, int (*)(std::FILE*)>;
 
 FilePtr OpenForReading(const std::string& path) {
-  std::error_code error;
-  if (std::filesystem::is_directory(path, error)) ThrowInputError(path, 0, "is a folder, not a file");
+  CheckInputFile(path, InputKind::kBinary);
   FilePtr file(std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!file) ThrowInputError(path, 0, "cannot open file");
   return file;
@@ -201,11 +201,11 @@ void SequenceMetafileReader::ParseHeader() {
     const std::filesystem::path data_path =
         std::filesystem::path(path).parent_path() / std::filesystem::path(info_.data_file);
     info_.data_path = data_path.string();
-    data_file_.reset(std::fopen(info_.data_path.c_str(), "rb"));
-    if (!data_file_ || std::filesystem::is_directory(data_path)) {
-      ThrowInputError(path, data_entry.line, "ElementDataFile " + info_.data_file +
-                                                 ": cannot open " + info_.data_path);
+    if (const std::string problem = InputFileProblem(info_.data_path, InputKind::kBinary); !problem.empty()) {
+      ThrowInputError(path, data_entry.line, "ElementDataFile " + info_.data_file + ": cannot open " +
+                                                 info_.data_path + " (" + problem + ")");
     }
+    data_file_ = OpenForReading(info_.data_path);
     data = data_file_.get();
   }
   const std::int64_t available = FileSize(data, info_.data_path) - info_.data_offset;
@@ -249,6 +249,13 @@ bool SequenceMetafileReader::ReadNextFrame(TrackedFrame* frame) {
   ++next_frame_;
   if (next_frame_ == info_.frames) pixels_->ExpectEnd();
   return true;
+}
+
+TrackedSequence ReadSequenceMetafileWithoutPixels(const std::string& path) {
+  SequenceMetafileReader reader(path);
+  TrackedSequence sequence = reader.sequence_header();
+  sequence.frames = std::move(reader.frames_);
+  return sequence;
 }
 
 TrackedSequence ReadSequenceMetafile(const std::string& path) {

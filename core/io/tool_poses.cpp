@@ -26,7 +26,7 @@ std::vector<Eigen::Matrix4d> ToolPosesFromSequence(const TrackedSequence& sequen
 std::vector<Eigen::Matrix4d> ReadToolPoses(const std::string& path, const std::string& tool) {
   const bool is_csv = path.size() >= 4 && path.compare(path.size() - 4, 4, ".csv") == 0;
   if (is_csv) return ReadPosesCsv(path);
-  return ToolPosesFromSequence(ReadSequenceMetafile(path), tool, path);
+  return ToolPosesFromSequence(ReadSequenceMetafileWithoutPixels(path), tool, path);
 }
 
 }  // namespace uscal

@@ -10,7 +10,8 @@ namespace uscal {
 
 namespace {
 
-std::string BoundProblem(double value, double bound, const std::string& unit, const std::string& beyond) {
+std::string BoundProblem(double value, double bound, const std::string& unit,
+                         const std::string& beyond) {
   if (!std::isfinite(value)) return "is not finite";
   if (std::abs(value) > bound) return FormatShortest(value) + unit + " is beyond " + beyond;
   return "";
@@ -21,8 +22,9 @@ std::string BoundProblem(double value, double bound, const std::string& unit, co
 std::string HomogeneousProblem(const Eigen::Matrix4d& matrix) {
   if (!matrix.allFinite()) return "holds a number that is not finite";
   if (matrix.row(3) != Eigen::RowVector4d(0, 0, 0, 1)) {
-    return "bottom row is " + FormatShortest(matrix(3, 0)) + " " + FormatShortest(matrix(3, 1)) + " " +
-           FormatShortest(matrix(3, 2)) + " " + FormatShortest(matrix(3, 3)) + ", not 0 0 0 1";
+    return "bottom row is " + FormatShortest(matrix(3, 0)) + " " + FormatShortest(matrix(3, 1)) +
+           " " + FormatShortest(matrix(3, 2)) + " " + FormatShortest(matrix(3, 3)) +
+           ", not 0 0 0 1";
   }
   for (int i = 0; i < 3; ++i) {
     const std::string problem = PositionProblem(matrix(i, 3));
@@ -42,10 +44,11 @@ std::string PositionProblem(double value_mm) {
 std::string RigidPoseProblem(const Eigen::Matrix4d& pose) {
   if (std::string problem = HomogeneousProblem(pose); !problem.empty()) return problem;
   const Eigen::Matrix3d rotation = pose.topLeftCorner<3, 3>();
-  const double error = (rotation.transpose() * rotation - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
+  const double error =
+      (rotation.transpose() * rotation - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff();
   if (error > kRotationTolerance) {
-    return "rotation block is not orthonormal (|R^T R - I| = " + FormatShortest(error) + ", more than " +
-           FormatShortest(kRotationTolerance) + ")";
+    return "rotation block is not orthonormal (|R^T R - I| = " + FormatShortest(error) +
+           ", more than " + FormatShortest(kRotationTolerance) + ")";
   }
   if (rotation.determinant() < 0) return "rotation block is a reflection (determinant -1)";
   return "";
@@ -61,7 +64,8 @@ std::string AffineProblem(const Eigen::Matrix4d& matrix) {
   return "";
 }
 
-void ThrowIfProblem(const std::string& problem, const std::string& path, int line, const std::string& what) {
+void ThrowIfProblem(const std::string& problem, const std::string& path, int line,
+                    const std::string& what) {
   if (!problem.empty()) ThrowInputError(path, line, what + ": " + problem);
 }
 

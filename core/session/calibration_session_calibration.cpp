@@ -11,8 +11,8 @@
 #include "core/io/plus_transform.h"
 #include "core/session/calibration_session_component.h"
 #include "core/session/calibration_session_internal.h"
-#include "core/util/atomic_file.h"
 #include "core/util/errors.h"
+#include "core/util/input_file.h"
 
 namespace uscal {
 
@@ -151,7 +151,7 @@ SessionCalibration ReadCalibrationFile(const std::string& path) {
     calibration.probe_from_image.topRows<3>() = ReadItkTfm(path);
     return calibration;
   }
-  const std::string text = ReadWholeFile(path);
+  const std::string text = ReadTextFile(path);
   if (text.find("precomputed_transform") != std::string::npos ||
       text.find("PRECOMPUTED_TRANSFORM") != std::string::npos) {
     const PrecomputedTransform transform = ParsePrecomputedTransformXml(text, path);

@@ -7,6 +7,7 @@
 #include "core/io/phantom_json.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
+#include "core/util/input_file.h"
 
 namespace uscal {
 
@@ -475,7 +476,7 @@ void WriteSessionFile(const SessionDocument& document, const std::string& path) 
 }
 
 SessionDocument ReadSessionFile(const std::string& path) {
-  return SessionFromJson(ReadWholeFile(path), path);
+  return SessionFromJson(ReadTextFile(path, InputKind::kJson), path);
 }
 
 }  // namespace uscal

@@ -1,10 +1,14 @@
 #include "core/simulation/truth_json.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <nlohmann/json.hpp>
 
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
+#include "core/util/input_file.h"
 
 namespace uscal {
 namespace {
@@ -89,9 +93,9 @@ class TruthReader {
   const json& root_;
 };
 
-}  // namespace
 
-std::string SimulationTruthJson(const SimulationTruth& truth) {
+// The truth without its scan_id, the content the id is a hash of.
+json TruthJson(const SimulationTruth& truth) {
   const SimulationOptions& o = truth.options;
   json root;
   root["phantom"] = PhantomName(truth.phantom);
@@ -133,7 +137,60 @@ std::string SimulationTruthJson(const SimulationTruth& truth) {
   if (!truth.true_tracker_from_stylus.empty()) {
     root["true_tracker_from_stylus"] = MatricesJson(truth.true_tracker_from_stylus);
   }
+  return root;
+}
+
+// 64-bit FNV-1a (Fowler, Noll and Vo): a fingerprint of content, not a cryptographic hash.
+std::string Fingerprint(const std::string& text) {
+  std::uint64_t hash = 14695981039346656037ULL;
+  for (const char c : text) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ULL;
+  char hex[17];
+  std::snprintf(hex, sizeof(hex), "%016llx", static_cast<unsigned long long>(hash));
+  return hex;
+}
+
+}  // namespace
+
+std::string ScanIdOf(const SimulationTruth& truth) { return Fingerprint(TruthJson(truth).dump(1)); }
+
+std::string SimulationTruthJson(const SimulationTruth& truth) {
+  json root = TruthJson(truth);
+  root["scan_id"] = Fingerprint(root.dump(1));
   return root.dump(1) + "\n";
+}
+
+void WriteSimulatedScan(SimulatedScan* scan, const std::string& sequence_path,
+                        const SequenceWriteOptions& options) {
+  const std::string id = ScanIdOf(scan->truth);
+  auto& header = scan->sequence.extra_header;
+  header.erase(std::remove_if(header.begin(), header.end(),
+                              [](const auto& field) { return field.first == kScanIdHeaderKey; }),
+               header.end());
+  header.emplace_back(kScanIdHeaderKey, id);
+  AtomicFileWriter truth(TruthPathForSequence(sequence_path));
+  truth.Write(SimulationTruthJson(scan->truth));
+  WriteSequenceMetafile(scan->sequence, sequence_path, options);
+  truth.Commit();
+}
+
+SimulationTruth ReadSimulationTruthOf(const std::string& sequence_path) {
+  const TrackedSequence header = SequenceMetafileReader(sequence_path).sequence_header();
+  std::string sequence_id;
+  for (const auto& [key, value] : header.extra_header) {
+    if (key == kScanIdHeaderKey) sequence_id = value;
+  }
+  const std::string truth_path = TruthPathForSequence(sequence_path);
+  SimulationTruth truth = ReadSimulationTruth(truth_path);
+  // The id the truth carries; a truth without one (written before ids) cannot be checked.
+  const json root = json::parse(ReadTextFile(truth_path, InputKind::kJson));
+  const auto id = root.find("scan_id");
+  const std::string truth_id = id != root.end() && id->is_string() ? id->get<std::string>() : "";
+  if (truth_id != sequence_id) {
+    ThrowInputError(truth_path, 0,
+                    "scan_id '" + truth_id + "' is not the UscalScanId '" + sequence_id + "' of " +
+                        sequence_path + ": the two files are from different runs of uscal simulate");
+  }
+  return truth;
 }
 
 void WriteSimulationTruth(const SimulationTruth& truth, const std::string& path) {
@@ -141,7 +198,7 @@ void WriteSimulationTruth(const SimulationTruth& truth, const std::string& path)
 }
 
 SimulationTruth ReadSimulationTruth(const std::string& path) {
-  const std::string text = ReadWholeFile(path);
+  const std::string text = ReadTextFile(path, InputKind::kJson);
   json root;
   try {
     root = json::parse(text);

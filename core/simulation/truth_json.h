@@ -10,13 +10,32 @@
 // noise-free poses true_tracker_from_probe / _phantom / _stylus (16 numbers per frame).
 #include <string>
 
+#include "core/io/sequence_metafile.h"
 #include "core/simulation/simulator.h"
 
 namespace uscal {
 
 // Atomic: a failed write leaves no file. Throws InputError if the file cannot be written.
 void WriteSimulationTruth(const SimulationTruth& truth, const std::string& path);
-std::string SimulationTruthJson(const SimulationTruth& truth);
+std::string SimulationTruthJson(const SimulationTruth& truth);  // with its "scan_id"
+
+// The id that ties a simulated sequence to its truth: a hash of the truth's content (not a
+// random draw, so the same options still give the same bytes, and another run another id).
+// "scan_id" in the truth, the header key UscalScanId in the sequence.
+std::string ScanIdOf(const SimulationTruth& truth);
+inline constexpr const char* kScanIdHeaderKey = "UscalScanId";
+
+// S.igs.mha (or .mhd) and S.truth.json as a pair carrying one scan id. Both are made and
+// written to temporary files first; the truth is renamed right after the sequence, so only a
+// kill between two renames can leave a new sequence beside an old truth, and then the ids
+// differ and ReadSimulationTruthOf refuses the pair.
+void WriteSimulatedScan(SimulatedScan* scan, const std::string& sequence_path,
+                        const SequenceWriteOptions& options = {});
+
+// The truth beside `sequence_path` (TruthPathForSequence), checked to belong to it: throws
+// InputError naming the truth when its scan_id is not the sequence's UscalScanId (a sequence
+// and a truth both without an id, written before ids, pass).
+SimulationTruth ReadSimulationTruthOf(const std::string& sequence_path);
 
 // Throws InputError ("path: key 'x': what is wrong") on unreadable or malformed files.
 // options keeps the settings stored under "noise" (and phantom, seed, image size).

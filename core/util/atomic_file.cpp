@@ -1,18 +1,48 @@
 #include "core/util/atomic_file.h"
 
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
-#include <fstream>
+#include <filesystem>
 #include <memory>
-#include <sstream>
 
 #include "core/util/errors.h"
+#include "core/util/input_file.h"
 
 namespace uscal {
 
+namespace {
+
+// "<name>.tmp-<pid>" files beside `path` whose process is gone: what a killed writer left (a
+// kill -9 runs no destructor). A live process's temporary file is its own business.
+void RemoveStaleTemporaries(const std::string& path) {
+  const std::filesystem::path target(path);
+  const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : ".";
+  const std::string prefix = target.filename().string() + ".tmp-";
+  std::error_code error;
+  for (const auto& entry : std::filesystem::directory_iterator(folder, error)) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() <= prefix.size() || name.compare(0, prefix.size(), prefix) != 0) continue;
+    const std::string digits = name.substr(prefix.size());
+    if (digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos) continue;
+    const pid_t pid = static_cast<pid_t>(std::stol(digits));
+    if (pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH) {
+      std::filesystem::remove(entry.path(), error);
+    }
+  }
+}
+
+}  // namespace
+
+// Before the temporary file is opened: a target that is an input of this process (the CLI
+// remembers its inputs, input_file.h) is refused, and dead writers' temporaries are removed.
 AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)) {
+  if (const std::string input = InputAt(path_); !input.empty()) {
+    ThrowInputError(path_, 0, "is an input of this command (" + input + "); choose another output path");
+  }
+  RemoveStaleTemporaries(path_);
   temp_path_ = path_ + ".tmp-" + std::to_string(::getpid());
   file_ = std::fopen(temp_path_.c_str(), "wb");
   if (file_ == nullptr) {
@@ -60,13 +90,6 @@ void WriteFilesAtomically(const std::vector<std::pair<std::string, std::string>>
   for (auto& writer : writers) writer->Commit();
 }
 
-std::string ReadWholeFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) ThrowInputError(path, 0, "cannot open file");
-  std::ostringstream buffer;
-  buffer << in.rdbuf();
-  if (in.bad()) ThrowInputError(path, 0, "read error");
-  return buffer.str();
-}
+std::string ReadWholeFile(const std::string& path) { return ReadInputFile(path); }
 
 }  // namespace uscal

@@ -8,10 +8,12 @@
 #include <atomic>
 #include <cctype>
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <map>
 #include <mutex>
+#include <set>
 #include <utility>
 
 #include "core/util/errors.h"
@@ -22,7 +24,8 @@ namespace uscal {
 namespace {
 
 constexpr std::uint64_t kMegabyte = 1'000'000;
-constexpr const char* kLatin1Warning = "not UTF-8; read as Latin-1 (ISO 8859-1), check the accented letters";
+constexpr const char* kLatin1Warning =
+    "not UTF-8; read as Latin-1 (ISO 8859-1), check the accented letters";
 
 std::atomic<std::uint64_t>& LimitOverride() {
   static std::atomic<std::uint64_t> limit{[] {
@@ -52,11 +55,16 @@ void Remember(const struct stat& status, const std::string& path) {
 
 const char* KindName(InputKind kind) {
   switch (kind) {
-    case InputKind::kCsv: return "a CSV file";
-    case InputKind::kJson: return "a JSON file";
-    case InputKind::kXml: return "an XML file";
-    case InputKind::kText: return "a text file";
-    case InputKind::kBinary: return "a file";
+    case InputKind::kCsv:
+      return "a CSV file";
+    case InputKind::kJson:
+      return "a JSON file";
+    case InputKind::kXml:
+      return "an XML file";
+    case InputKind::kText:
+      return "a text file";
+    case InputKind::kBinary:
+      return "a file";
   }
   return "a file";
 }
@@ -73,14 +81,16 @@ std::string Megabytes(std::uint64_t bytes) {
   return std::to_string((bytes + kMegabyte - 1) / kMegabyte) + " MB";
 }
 
-void CheckStat(const struct stat& status, const std::string& path, InputKind kind) {
-  if (!S_ISREG(status.st_mode)) ThrowInputError(path, 0, WhatIsNotRegular(status.st_mode));
+// Empty when `status` is of a regular file within the cap of `kind`.
+std::string StatProblem(const struct stat& status, InputKind kind) {
+  if (!S_ISREG(status.st_mode)) return WhatIsNotRegular(status.st_mode);
   const std::uint64_t limit = InputSizeLimit(kind);
   const auto size = static_cast<std::uint64_t>(status.st_size);
   if (limit > 0 && size > limit) {
-    ThrowInputError(path, 0, "is " + Megabytes(size) + ", more than the " + Megabytes(limit) + " " +
-                                 KindName(kind) + " may have (raise it with --max-input-mb)");
+    return "is " + Megabytes(size) + ", more than the " + Megabytes(limit) + " " + KindName(kind) +
+           " may have (raise it with --max-input-mb)";
   }
+  return "";
 }
 
 bool EndsWithNoCase(const std::string& text, const std::string& suffix) {
@@ -128,19 +138,19 @@ void SetInputSizeLimitOverride(std::uint64_t bytes) { LimitOverride().store(byte
 std::string InputFileProblem(const std::string& path, InputKind kind) {
   struct stat status {};
   if (::stat(path.c_str(), &status) != 0) {
-    return errno == ENOENT ? "cannot open file: no such file" : std::string("cannot open file: ") + std::strerror(errno);
+    return std::string("cannot open file: ") +
+           (errno == ENOENT ? "no such file" : std::strerror(errno));
   }
-  try {
-    CheckStat(status, "", kind);
-  } catch (const InputError& error) {
-    return std::string(error.what()).substr(2);  // without the empty path's ": "
-  }
-  if (::access(path.c_str(), R_OK) != 0) return std::string("cannot open file: ") + std::strerror(errno);
+  if (std::string problem = StatProblem(status, kind); !problem.empty()) return problem;
+  if (::access(path.c_str(), R_OK) != 0)
+    return std::string("cannot open file: ") + std::strerror(errno);
   return "";
 }
 
 std::uint64_t CheckInputFile(const std::string& path, InputKind kind) {
-  if (const std::string problem = InputFileProblem(path, kind); !problem.empty()) ThrowInputError(path, 0, problem);
+  if (const std::string problem = InputFileProblem(path, kind); !problem.empty()) {
+    ThrowInputError(path, 0, problem);
+  }
   struct stat status {};
   ::stat(path.c_str(), &status);
   Remember(status, path);
@@ -180,7 +190,8 @@ std::string ReadInputFile(const std::string& path, InputKind kind) {
   std::string bytes;
   try {
     if (::fstat(descriptor, &status) != 0) ThrowInputError(path, 0, "cannot read: fstat failed");
-    CheckStat(status, path, kind);
+    if (const std::string problem = StatProblem(status, kind); !problem.empty())
+      ThrowInputError(path, 0, problem);
     // A file that grows while it is read is read up to its cap, then refused.
     const std::uint64_t limit = InputSizeLimit(kind);
     bytes.resize(static_cast<size_t>(status.st_size));
@@ -193,8 +204,9 @@ std::string ReadInputFile(const std::string& path, InputKind kind) {
       if (got == 0) break;
       have += static_cast<size_t>(got);
       if (limit > 0 && have > limit) {
-        ThrowInputError(path, 0, "grew past the " + Megabytes(limit) + " " + KindName(kind) +
-                                     " may have while it was read");
+        ThrowInputError(path, 0,
+                        "grew past the " + Megabytes(limit) + " " + KindName(kind) +
+                            " may have while it was read");
       }
     }
     bytes.resize(have);
@@ -240,21 +252,48 @@ size_t FirstInvalidUtf8(std::string_view text) {
   return std::string_view::npos;
 }
 
+namespace {
+
+// Text has no control bytes but tab, line feed, vertical tab, form feed and carriage return:
+// anything else (NUL, ESC, DEL, ...) means binary data, not text in some other encoding.
+void RefuseBinary(std::string_view text, const std::string& path, int first_line) {
+  const auto is_binary = [](char c) {
+    const auto byte = static_cast<unsigned char>(c);
+    return (byte < 0x20 && (byte < '\t' || byte > '\r')) || byte == 0x7F;
+  };
+  const auto at = std::find_if(text.begin(), text.end(), is_binary);
+  if (at == text.end()) return;
+  char what[48];
+  std::snprintf(what, sizeof(what), *at == '\0' ? "a NUL byte" : "control byte 0x%02X",
+                static_cast<unsigned char>(*at));
+  ThrowInputError(path, first_line - 1 + LineAt(text, static_cast<size_t>(at - text.begin())),
+                  std::string("binary data (") + what + ") in a text file");
+}
+
+// One warning per file and process, however often the file is read.
+void WarnLatin1(const std::string& path, int line) {
+  static std::mutex mutex;
+  static std::set<std::string> warned;
+  std::lock_guard<std::mutex> lock(mutex);
+  if (warned.insert(path).second) LogWarning(InputErrorText(path, line, kLatin1Warning));
+}
+
+}  // namespace
+
 std::string CleanInputText(std::string text, const std::string& path) {
   if (text.rfind("\xEF\xBB\xBF", 0) == 0) text.erase(0, 3);
-  if (const size_t nul = text.find('\0'); nul != std::string::npos) {
-    ThrowInputError(path, LineAt(text, nul), "binary data (a NUL byte) in a text file");
-  }
+  RefuseBinary(text, path, 1);
   const size_t invalid = FirstInvalidUtf8(text);
   if (invalid == std::string::npos) return text;
-  LogWarning(InputErrorText(path, LineAt(text, invalid), kLatin1Warning));
+  WarnLatin1(path, LineAt(text, invalid));
   return Latin1ToUtf8(text);
 }
 
 TextLineReader::TextLineReader(std::string path) : path_(std::move(path)) {
   CheckInputFile(path_, InputKind::kBinary);
   descriptor_ = ::open(path_.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (descriptor_ < 0) ThrowInputError(path_, 0, std::string("cannot open: ") + std::strerror(errno));
+  if (descriptor_ < 0)
+    ThrowInputError(path_, 0, std::string("cannot open: ") + std::strerror(errno));
   struct stat status {};
   if (::fstat(descriptor_, &status) != 0 || !S_ISREG(status.st_mode)) {
     ::close(descriptor_);
@@ -269,7 +308,8 @@ bool TextLineReader::Next(std::string* line) {
   constexpr size_t kBlock = 1 << 16;
   size_t end = buffer_.find('\n', start_);
   while (end == std::string::npos && !at_end_) {
-    if (buffer_.size() - start_ > kMaxLine) ThrowInputError(path_, line_number_ + 1, "a line longer than 1 MB");
+    if (buffer_.size() - start_ > kMaxLine)
+      ThrowInputError(path_, line_number_ + 1, "a line longer than 1 MB");
     buffer_.erase(0, start_);
     start_ = 0;
     const size_t have = buffer_.size();
@@ -287,19 +327,17 @@ bool TextLineReader::Next(std::string* line) {
   if (end == std::string::npos) end = buffer_.size();
   line->assign(buffer_, start_, end - start_);
   start_ = std::min(end + 1, buffer_.size());
-  ++line_number_;
-  if (line_number_ == 1 && line->rfind("\xEF\xBB\xBF", 0) == 0) line->erase(0, 3);
-  if (line->find('\0') != std::string::npos) {
-    ThrowInputError(path_, line_number_, "binary data (a NUL byte) in a text file");
-  }
-  if (FirstInvalidUtf8(*line) != std::string::npos) {
-    if (!warned_) {
-      LogWarning(InputErrorText(path_, line_number_, kLatin1Warning));
-      warned_ = true;
-    }
-    *line = Latin1ToUtf8(*line);
-  }
+  CleanInputLine(line, path_, ++line_number_, &warned_);
   return true;
+}
+
+void CleanInputLine(std::string* line, const std::string& path, int line_number, bool* warned) {
+  if (line_number == 1 && line->rfind("\xEF\xBB\xBF", 0) == 0) line->erase(0, 3);
+  RefuseBinary(*line, path, line_number);
+  if (FirstInvalidUtf8(*line) == std::string::npos) return;
+  if (!*warned) WarnLatin1(path, line_number);
+  *warned = true;
+  *line = Latin1ToUtf8(*line);
 }
 
 std::string ReadTextFile(const std::string& path, InputKind kind) {

@@ -82,6 +82,10 @@ std::string InputAt(const std::string& path);
 // For a file read in order to be updated in place (a report appended to).
 void ForgetInput(const std::string& path);
 
+// The same for one line of a text read line by line (line_number from 1: a BOM is dropped from
+// line 1); `warned` keeps the Latin-1 warning to one per file.
+void CleanInputLine(std::string* line, const std::string& path, int line_number, bool* warned);
+
 // Offset of the first byte that breaks UTF-8 (overlong forms, surrogates and values beyond
 // U+10FFFF included), or npos when all of `text` is valid.
 size_t FirstInvalidUtf8(std::string_view text);

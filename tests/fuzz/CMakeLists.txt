@@ -11,7 +11,8 @@ file(GLOB USCAL_FUZZ_SOURCES CONFIGURE_DEPENDS
   ${PROJECT_SOURCE_DIR}/core/io/*.cpp
   ${PROJECT_SOURCE_DIR}/core/util/*.cpp
   ${PROJECT_SOURCE_DIR}/core/data/*.cpp
-  ${PROJECT_SOURCE_DIR}/core/geometry/*.cpp)
+  ${PROJECT_SOURCE_DIR}/core/geometry/*.cpp
+  ${PROJECT_SOURCE_DIR}/core/evaluation/distances_csv.cpp)
 add_library(uscal_fuzz_parsers STATIC ${USCAL_FUZZ_SOURCES})
 target_include_directories(uscal_fuzz_parsers PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(uscal_fuzz_parsers SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
@@ -21,7 +22,8 @@ target_compile_options(uscal_fuzz_parsers PRIVATE -fsanitize=fuzzer-no-link,addr
 target_link_options(uscal_fuzz_parsers INTERFACE -fsanitize=address)
 uscal_target_warnings(uscal_fuzz_parsers)
 
-foreach(parser sequence_metafile points_csv lines_csv phantom_json igstk_xml)
+include(${CMAKE_CURRENT_LIST_DIR}/parsers.cmake)
+foreach(parser ${USCAL_FUZZ_PARSERS})
   add_executable(fuzz_${parser} fuzz_${parser}.cpp)
   target_compile_options(fuzz_${parser} PRIVATE -fsanitize=fuzzer,address -g)
   target_link_options(fuzz_${parser} PRIVATE -fsanitize=fuzzer,address)

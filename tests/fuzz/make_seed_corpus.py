@@ -35,13 +35,17 @@ def metafile(width, height, frames, compressed, orientation="MF", extra=""):
     return ("\n".join(header) + "\n").encode() + body
 
 
+IDENTITY = ["1", "0", "0", "0", "0", "1", "0", "0", "0", "0", "1", "0"]
+
+
 def pose_columns(name):
     return [name + "_%d%d" % (r, c) for r in range(3) for c in range(4)]
 
 
 def main():
     out = sys.argv[1]
-    for target in ["sequence_metafile", "points_csv", "lines_csv", "phantom_json", "igstk_xml"]:
+    for target in ["sequence_metafile", "points_csv", "lines_csv", "phantom_json", "igstk_xml",
+                   "plus_transform", "itk_tfm", "poses_csv", "distances_csv", "text_input"]:
         os.makedirs(os.path.join(out, target), exist_ok=True)
     d = os.path.join(out, "sequence_metafile")
     write(os.path.join(d, "raw.igs.mha"), metafile(4, 3, 2, False))
@@ -52,12 +56,12 @@ def main():
     d = os.path.join(out, "points_csv")
     header = ["frame", "label", "u", "v"] + pose_columns("ProbeToTracker")
     rows = [["0", "", "12.5", "40"] + ["1", "0", "0", "10", "0", "1", "0", "20", "0", "0", "1", "30"],
-            ["3", "\"x, left\"", "1e2", "-2"] + ["0.5"] * 12]
+            ["3", "\"x, left\"", "1e2", "-2"] + ["0", "-1", "0", "5", "1", "0", "0", "6", "0", "0", "1", "7"]]
     write(os.path.join(d, "points.csv"), "\n".join(",".join(r) for r in [header] + rows) + "\n")
     full = header + pose_columns("PhantomToTracker") + ["TipInTracker_x", "TipInTracker_y", "TipInTracker_z"]
     write(os.path.join(d, "points_all_columns.csv"), "# comment\n" + ",".join(full) + "\n" +
-          ",".join(["1", "y", "3", "4"] + ["0"] * 24 + ["1", "2", "3"]) + "\n" +
-          ",".join(["2", "", "3", "4"] + ["1"] * 12 + [""] * 15) + "\n")
+          ",".join(["1", "y", "3", "4"] + IDENTITY * 2 + ["1", "2", "3"]) + "\n" +
+          ",".join(["2", "", "3", "4"] + IDENTITY + [""] * 15) + "\n")
 
     d = os.path.join(out, "lines_csv")
     write(os.path.join(d, "lines.csv"), "frame,accepted,x1,y1,x2,y2,consensus,m,reason\n"
@@ -81,6 +85,28 @@ def main():
     write(os.path.join(d, "rigid.xml"), "<precomputed_transform><description>a &amp; b</description>"
           "<computation_date>today</computation_date><transformation estimation_error='0.1'>"
           "0 0 0.7071067812 0.7071067812 1 2 3</transformation></precomputed_transform>")
+
+    d = os.path.join(out, "plus_transform")
+    write(os.path.join(d, "image_to_probe.xml"), '<?xml version="1.0" encoding="UTF-8"?>\n<CoordinateDefinitions>\n'
+          '  <Transform From="Image" To="Probe"\n    Matrix="0.1 0 0 10\n 0 0.1 0 20\n 0 0 0.1 30\n 0 0 0 1"\n'
+          '    Error="0.5" Date="011611_154728" />\n</CoordinateDefinitions>\n')
+
+    d = os.path.join(out, "itk_tfm")
+    write(os.path.join(d, "affine.tfm"), "#Insight Transform File V1.0\n#Transform 0\n"
+          "Transform: AffineTransform_double_3_3\nParameters: 10 0 0 0 10 0 0 0 10 -5 -6 -7\n"
+          "FixedParameters: 1 2 3\n")
+
+    d = os.path.join(out, "poses_csv")
+    rotated = ["0", "-1", "0", "5", "1", "0", "0", "6", "0", "0", "1", "7"]
+    write(os.path.join(d, "poses.csv"), ",".join(pose_columns("ToolToTracker") + ["note"]) + "\n" +
+          ",".join(IDENTITY + ["a"]) + "\n" + ",".join(rotated + ["b"]) + "\n")
+
+    d = os.path.join(out, "distances_csv")
+    write(os.path.join(d, "distances.csv"), "# known distances\nlabel_a,label_b,distance_mm\nA,B,10\nB,C,25.5\n")
+
+    d = os.path.join(out, "text_input")
+    write(os.path.join(d, "bom.txt"), b"\xef\xbb\xbfframe,label\n1,caf\xc3\xa9\n")
+    write(os.path.join(d, "latin1.txt"), b"label\nZ\xfcrich\n")
 
 
 if __name__ == "__main__":

@@ -165,6 +165,14 @@ TEST(IgstkXmlTest, EveryMalformedFileIsOneClearLine) {
   rejected(good.substr(0, good.size() / 2), "not well-formed XML");
   rejected("<other/>", "root element is <other>");
   rejected("", "not well-formed XML");
+  // Before: an all-zero matrix was read, and convert then blamed its output path.
+  const std::string affine = "0.1538730166      -0.0058332995      0.0013026667      -92.1328221666\n"
+                             "    -0.0004171231      -0.0056774548      0.9993122957      -1.3737261672\n"
+                             "    -0.0058393730      -0.1533074177      -0.0370572362      -33.3226485357";
+  ASSERT_NE(good.find(affine), std::string::npos);
+  rejected(replaced(affine, "0 0 0 0 0 0 0 0 0 0 0 0"), "<transformation> affine: 3x3 block is singular (all zero)");
+  rejected(replaced("-92.1328221666", "1e300"), "<transformation> affine: translation 1e+300 mm is beyond 10 m");
+  rejected(replaced(affine, "0 0 0 1 1 2 2e4"), "<transformation> rigid tz: 20000 mm is beyond 10 m");
   // A failed write leaves nothing behind.
   PrecomputedTransform nan = Table1Transform();
   nan.affine(0, 0) = std::nan("");

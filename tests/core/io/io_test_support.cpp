@@ -1,5 +1,6 @@
 #include "tests/core/io/io_test_support.h"
 
+#include <Eigen/Geometry>
 #include <cstdio>
 #include <cstring>
 #include <random>
@@ -7,6 +8,17 @@
 #include "core/util/errors.h"
 
 namespace uscal::testing {
+
+Eigen::Matrix4d RandomRigidPose(std::mt19937_64& random, double max_translation_mm) {
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> offset(-max_translation_mm, max_translation_mm);
+  const Eigen::Quaterniond rotation =
+      Eigen::Quaterniond(normal(random), normal(random), normal(random), normal(random)).normalized();
+  Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
+  pose.topLeftCorner<3, 3>() = rotation.toRotationMatrix();
+  pose.col(3).head<3>() << offset(random), offset(random), offset(random);
+  return pose;
+}
 
 TrackedSequence MakeTestSequence(int width, int height, int frames, unsigned seed) {
   std::mt19937_64 random(seed);
@@ -27,10 +39,10 @@ TrackedSequence MakeTestSequence(int width, int height, int frames, unsigned see
             static_cast<std::uint8_t>(p % 97 < 50 ? (p / 97) % 256 : pixel(random));
       }
     }
-    Eigen::Matrix4d probe = Eigen::Matrix4d::Identity();
-    probe.topRows<3>() = Eigen::Matrix<double, 3, 4>::NullaryExpr([&] { return number(random); });
-    frame.SetTransform(kTrackerFromProbe, probe, TransformStatus::kOk);
-    frame.SetTransform(kTrackerFromStylus, Eigen::Matrix4d::Identity() * 0.5,
+    frame.SetTransform(kTrackerFromProbe, RandomRigidPose(random, 1000), TransformStatus::kOk);
+    Eigen::Matrix4d stylus = Eigen::Matrix4d::Identity();
+    stylus.col(3) << 0.5, -0.5, 0.5, 1;
+    frame.SetTransform(kTrackerFromStylus, stylus,
                        i % 2 == 1 ? TransformStatus::kInvalid : TransformStatus::kOk);
     frame.timestamp = 1000.0 + i / 11.5 + number(random) * 1e-9;
     frame.unfiltered_timestamp = frame.timestamp + 0.001;

@@ -3,7 +3,9 @@
 // failure is one clear line.
 #include <gtest/gtest.h>
 
+#include <Eigen/Core>
 #include <functional>
+#include <random>
 #include <string>
 
 #include "core/data/tracked_frame.h"
@@ -16,6 +18,9 @@ TrackedSequence MakeTestSequence(int width, int height, int frames, unsigned see
 
 // Expects every pixel, pose, status, timestamp and field of the two sequences to be equal.
 void ExpectSameSequence(const TrackedSequence& expected, const TrackedSequence& actual);
+
+// A rigid pose: a uniformly random rotation and a translation within +-`max_translation_mm`.
+Eigen::Matrix4d RandomRigidPose(std::mt19937_64& random, double max_translation_mm);
 
 // Writes `content` to `path` as it is (no atomic write: tests need broken files).
 void WriteBytes(const std::string& path, const std::string& content);

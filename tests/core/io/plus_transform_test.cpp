@@ -88,6 +88,13 @@ TEST(PlusTransformTest, BadInput) {
   rejected("<a><Transform From=\"Probe\" To=\"Tracker\" Matrix=\"\"/></a>",
            "no <Transform From=\"Image\" To=\"Probe\"> element");
   rejected("<a><Transform", "not well-formed XML");
+  // Before: a bottom row 5 5 5 5 was accepted. The line of the element is named.
+  rejected("<a>\n<Transform From=\"Image\" To=\"Probe\" Matrix=\"0.1 0 0 0 0 0.1 0 0 0 0 0.1 0 5 5 5 5\"/></a>",
+           ":2: <Transform> Matrix: bottom row is 5 5 5 5, not 0 0 0 1");
+  rejected("<a><Transform From=\"Image\" To=\"Probe\" Matrix=\"0 0 0 0 0 0 0 0 0 0 0 0 0 0 0 1\"/></a>",
+           "3x3 block is singular (all zero)");
+  rejected("<a><Transform From=\"Image\" To=\"Probe\" Matrix=\"1 0 0 1e300 0 1 0 0 0 0 1 0 0 0 0 1\"/></a>",
+           "translation 1e+300 mm is beyond 10 m");
 }
 
 }  // namespace

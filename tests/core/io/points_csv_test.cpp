@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <random>
 
 #include "core/util/atomic_file.h"
@@ -23,12 +24,8 @@ TrackedPoints RandomPoints(unsigned seed, bool phantom, bool tip) {
     point.label = i % 4 == 0 ? "" : i % 4 == 1 ? "x" : i % 4 == 2 ? "wire, \"left\"" : " padded ";
     point.u = number(random);
     point.v = number(random);
-    point.tracker_from_probe.topRows<3>() = Eigen::Matrix<double, 3, 4>::NullaryExpr([&] { return number(random); });
-    if (phantom && i % 2 == 0) {
-      Eigen::Matrix4d pose = Eigen::Matrix4d::Identity();
-      pose.topRows<3>() = Eigen::Matrix<double, 3, 4>::NullaryExpr([&] { return number(random); });
-      point.tracker_from_phantom = pose;
-    }
+    point.tracker_from_probe = testing::RandomRigidPose(random, 1000);
+    if (phantom && i % 2 == 0) point.tracker_from_phantom = testing::RandomRigidPose(random, 1000);
     if (tip && i % 3 != 1) point.tip_in_tracker = Eigen::Vector3d(number(random), number(random), number(random));
     points.push_back(point);
   }
@@ -70,8 +67,9 @@ TEST(PointsCsvTest, ColumnsByNameInAnyOrderWithCommentsAndUnknownColumns) {
     if (i % 10 < 4) text += ",ProbeToTracker_" + std::to_string(i / 10) + std::to_string(i % 10);
   }
   text += "\n2.5,hello,1.25";
+  // A rigid pose: identity rotation, translation (3, 13, 23).
   for (int i = 23; i >= 0; --i) {
-    if (i % 10 < 4) text += "," + std::to_string(i);
+    if (i % 10 < 4) text += "," + std::to_string(i % 10 == 3 ? i : i / 10 == i % 10 ? 1 : 0);
   }
   text += "\n# the end\n";
   const TrackedPoints points = ParsePointsCsv(text, "mem.csv");
@@ -80,7 +78,8 @@ TEST(PointsCsvTest, ColumnsByNameInAnyOrderWithCommentsAndUnknownColumns) {
   EXPECT_EQ(points[0].v, 2.5);
   EXPECT_EQ(points[0].frame, -1);
   EXPECT_EQ(points[0].label, "");
-  EXPECT_EQ(points[0].tracker_from_probe(1, 2), 12);
+  EXPECT_EQ(points[0].tracker_from_probe(1, 1), 1);
+  EXPECT_EQ(points[0].tracker_from_probe(1, 2), 0);
   EXPECT_EQ(points[0].tracker_from_probe(2, 3), 23);
   EXPECT_EQ(points[0].tracker_from_probe(3, 3), 1);
   EXPECT_FALSE(points[0].tracker_from_phantom);
@@ -141,6 +140,69 @@ TEST_F(PointsCsvBadInputTest, TruncatedOrEmptyFilesAndBrokenRows) {
   ExpectRejected("u,v,u\n", "column u appears twice");
   ExpectRejected("u,,v\n", "header column 2 has no name");
   ExpectInputError([&] { ReadPointsCsv(dir_ + "/absent.csv"); }, dir_ + "/absent.csv", "cannot open");
+}
+
+// Numbers that parse but mean nothing are refused where they are read, naming the file, the
+// line and the column (before: 1e300 printed a screen of inf/NaN, then blamed the output).
+TEST_F(PointsCsvBadInputTest, AbsurdNumbersNameFileLineAndColumn) {
+  const TrackedPoints points = RandomPoints(5, true, true);
+  auto with = [&](const std::function<void(TrackedPoint*)>& change) {
+    TrackedPoints changed = points;
+    change(&changed[0]);
+    return PointsCsvText(changed, "x.csv");
+  };
+  ExpectRejected(with([](TrackedPoint* p) { p->u = 1e300; }), ":2: column u: 1e+300 px is beyond 100,000 pixels");
+  ExpectRejected(with([](TrackedPoint* p) { p->v = -250000; }), ":2: column v: -250000 px is beyond");
+  ExpectRejected(with([](TrackedPoint* p) { p->tracker_from_probe(0, 3) = 1e300; }),
+                 ":2: column ProbeToTracker_03: 1e+300 mm is beyond 10 m");
+  ExpectRejected(with([](TrackedPoint* p) { p->tracker_from_probe.topLeftCorner<3, 3>().setZero(); }),
+                 ":2: columns ProbeToTracker_00 ... ProbeToTracker_23: rotation block is not orthonormal");
+  ExpectRejected(with([](TrackedPoint* p) { p->tracker_from_probe.topLeftCorner<3, 3>() *= 2; }),
+                 "rotation block is not orthonormal");
+  ExpectRejected(with([](TrackedPoint* p) { p->tracker_from_probe.row(2) *= -1; }), "is a reflection");
+  ExpectRejected(with([](TrackedPoint* p) { (*p->tracker_from_phantom)(2, 3) = -11000; }),
+                 ":2: column PhantomToTracker_23: -11000 mm is beyond 10 m");
+  ExpectRejected(with([](TrackedPoint* p) { (*p->tip_in_tracker)[1] = 2e4; }),
+                 ":2: column TipInTracker_y: 20000 mm is beyond 10 m");
+}
+
+// Before: a header-only file reached the calibration and gave exit 3 without naming the file.
+TEST_F(PointsCsvBadInputTest, HeaderOnlyIsRefusedNamingTheFile) {
+  ExpectRejected(Header() + "\n", "no points: the file has a header but no rows");
+  ExpectRejected("\xEF\xBB\xBF" + Header() + "\n# nothing\n", "no points");
+}
+
+// Before: a BOM glued itself to the first column's name, so "frame" was lost ("frames: 0
+// distinct") and every point counted as a frame of its own.
+TEST(PointsCsvTextTest, ByteOrderMarkKeepsTheFirstColumn) {
+  const std::string dir = testing::TempDir("PointsCsvBom");
+  const TrackedPoints points = RandomPoints(2, false, false);
+  testing::WriteBytes(dir + "/bom.csv", "\xEF\xBB\xBF" + PointsCsvText(points, "bom.csv"));
+  ExpectSamePoints(points, ReadPointsCsv(dir + "/bom.csv"));
+}
+
+// Before: a Latin-1 label went on as invalid UTF-8 and the JSON writer of evaluate failed
+// with "internal error: incomplete UTF-8 string". Now it is read as Latin-1, in UTF-8.
+TEST(PointsCsvTextTest, Latin1LabelIsReadAsUtf8) {
+  const std::string dir = testing::TempDir("PointsCsvLatin1");
+  TrackedPoints points = RandomPoints(4, false, false);
+  points[0].label = "Z\xFCrich";
+  testing::WriteBytes(dir + "/latin1.csv", PointsCsvText(points, "latin1.csv"));
+  const TrackedPoints read = ReadPointsCsv(dir + "/latin1.csv");
+  EXPECT_EQ(read[0].label, "Z\xC3\xBCrich");
+}
+
+TEST(PointsCsvTextTest, StreamedReadGivesThePointsOfTheWholeRead) {
+  const std::string dir = testing::TempDir("PointsCsvStream");
+  const TrackedPoints points = RandomPoints(6, true, true);
+  WritePointsCsv(points, dir + "/p.csv");
+  TrackedPoints streamed;
+  ForEachPointInCsv(dir + "/p.csv", [&](const TrackedPoint& point) { streamed.push_back(point); });
+  ExpectSamePoints(points, streamed);
+  const std::string text = PointsCsvText(points, "h.csv");
+  testing::WriteBytes(dir + "/h.csv", text.substr(0, text.find('\n') + 1));
+  ExpectInputError([&] { ForEachPointInCsv(dir + "/h.csv", [](const TrackedPoint&) {}); }, dir + "/h.csv",
+                   "no points");
 }
 
 TEST(PointsCsvWriteTest, RefusesWhatCannotBeReadBack) {

@@ -2,6 +2,9 @@
 // any memory the header asks for is allocated (issue 2, "Reliability").
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <vector>
+
 #include "core/io/sequence_metafile.h"
 #include "core/util/atomic_file.h"
 #include "tests/core/io/io_test_support.h"
@@ -119,6 +122,39 @@ TEST_F(SequenceMetafileBadInputTest, NonNumericMatricesAndWrongCounts) {
                  "expected OK or INVALID, found 'MAYBE'");
 }
 
+// Before: a translation of 1e300 went through (pivot printed a tip of 2e298 mm and exit 0),
+// and a bottom row 5 5 5 5 was accepted. Now an OK pose must be rigid and within 10 m.
+TEST_F(SequenceMetafileBadInputTest, AbsurdPosesNameTheLineAndTheKey) {
+  const std::string key = "Seq_Frame0001_ProbeToTrackerTransform = ";
+  const size_t at = raw_.find(key) + key.size();
+  const std::string matrix = raw_.substr(at, raw_.find('\n', at) - at);
+  std::vector<std::string> numbers;
+  for (size_t start = 0; start < matrix.size();) {
+    const size_t end = std::min(matrix.find(' ', start), matrix.size());
+    numbers.push_back(matrix.substr(start, end - start));
+    start = end + 1;
+  }
+  ASSERT_EQ(numbers.size(), 16u);
+  auto with = [&](int index, const std::string& value) {
+    std::vector<std::string> changed = numbers;
+    changed[index] = value;
+    std::string text;
+    for (const std::string& number : changed) text += (text.empty() ? "" : " ") + number;
+    return Replace(raw_, matrix, text);
+  };
+  const int line = 1 + static_cast<int>(std::count(raw_.begin(), raw_.begin() + at, '\n'));
+  const std::string where = ":" + std::to_string(line) + ": Seq_Frame0001_ProbeToTrackerTransform: ";
+  ExpectRejected(with(3, "1e300"), where + "translation 1e+300 mm is beyond 10 m");
+  ExpectRejected(with(15, "5"), where + "bottom row is 0 0 0 5, not 0 0 0 1");
+  ExpectRejected(with(0, "3"), where + "rotation block is not orthonormal");
+  // An INVALID pose means nothing and is kept as written (PLUS writes identity, some zeros).
+  const std::string status = "Seq_Frame0001_ProbeToTrackerTransformStatus = OK";
+  ASSERT_NE(raw_.find(status), std::string::npos);
+  const std::string invalid = Replace(with(0, "0"), status, "Seq_Frame0001_ProbeToTrackerTransformStatus = INVALID");
+  testing::WriteBytes(dir_ + "/invalid_zero.igs.mha", invalid);
+  EXPECT_NO_THROW(ReadSequenceMetafile(dir_ + "/invalid_zero.igs.mha"));
+}
+
 TEST_F(SequenceMetafileBadInputTest, MissingKeys) {
   ExpectRejected(Replace(raw_, "DimSize = 8 6 3\n", ""), "missing key DimSize");
   ExpectRejected(Replace(raw_, "ElementType = MET_UCHAR\n", ""), "missing key ElementType");
@@ -176,7 +212,7 @@ TEST_F(SequenceMetafileBadInputTest, MalformedHeaderLines) {
 TEST_F(SequenceMetafileBadInputTest, NotAFileAtAll) {
   ExpectInputError([&] { ReadSequenceMetafile(dir_ + "/absent.igs.mha"); }, dir_ + "/absent.igs.mha",
                    "cannot open file");
-  ExpectInputError([&] { ReadSequenceMetafile(dir_); }, dir_, "is a folder");
+  ExpectInputError([&] { ReadSequenceMetafile(dir_); }, dir_, "is a directory");
   ExpectRejected("\x89PNG\r\n\x1a\n", "expected 'Key = Value'");
 }
 

@@ -125,6 +125,38 @@ TEST(TruthJson, MalformedFilesGiveOneClearLine) {
   }
 }
 
+// Before: a kill between simulate's two renames left a new sequence beside an old truth, and
+// nothing told them apart. Now both carry one scan id, checked when read together.
+TEST(TruthJson, SequenceAndTruthCarryOneScanIdCheckedWhenReadTogether) {
+  const std::string dir = testing::TempDir("TruthJson_ScanId");
+  SimulationOptions o;
+  o.phantom = SimulatedPhantom::kPivot;
+  o.frames = 20;
+  SimulatedScan scan = Simulate(o);
+  WriteSimulatedScan(&scan, dir + "/s.igs.mha");
+  EXPECT_EQ(ReadSimulationTruthOf(dir + "/s.igs.mha").seed, scan.truth.seed);
+  const std::string id = ScanIdOf(scan.truth);
+  EXPECT_EQ(id.size(), 16u);
+  const nlohmann::json truth = nlohmann::json::parse(ReadWholeFile(TruthPathForSequence(dir + "/s.igs.mha")));
+  EXPECT_EQ(truth["scan_id"], id);
+  EXPECT_NE(ReadWholeFile(dir + "/s.igs.mha").find("UscalScanId = " + id + "\n"), std::string::npos);
+  // Same options, same id (same bytes); another seed, another id.
+  EXPECT_EQ(ScanIdOf(Simulate(o).truth), id);
+  o.seed = 2;
+  const SimulatedScan other = Simulate(o);
+  EXPECT_NE(ScanIdOf(other.truth), id);
+  // The truth of another run beside this sequence: refused, naming the truth.
+  WriteSimulationTruth(other.truth, TruthPathForSequence(dir + "/s.igs.mha"));
+  try {
+    ReadSimulationTruthOf(dir + "/s.igs.mha");
+    ADD_FAILURE() << "a truth of another run was accepted";
+  } catch (const InputError& e) {
+    const std::string message = e.what();
+    EXPECT_EQ(message.rfind(dir + "/s.truth.json: scan_id '", 0), 0u) << message;
+    EXPECT_NE(message.find("from different runs of uscal simulate"), std::string::npos) << message;
+  }
+}
+
 TEST(TruthJson, PathBesideTheSequence) {
   EXPECT_EQ(TruthPathForSequence("out/S.igs.mha"), "out/S.truth.json");
   EXPECT_EQ(TruthPathForSequence("S.igs.mhd"), "S.truth.json");

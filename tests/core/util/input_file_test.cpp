@@ -33,8 +33,10 @@ TEST(InputFileTest, RefusesWhatIsNotARegularFileAndSaysWhy) {
   // A FIFO would block a plain open() forever; the check must refuse it without opening it.
   EXPECT_EQ(ErrorOf([&] { ReadTextFile(fifo); }), fifo + ": is a FIFO (pipe), not a file");
   EXPECT_EQ(ErrorOf([&] { ReadTextFile(dir); }), dir + ": is a directory, not a file");
-  EXPECT_EQ(ErrorOf([&] { ReadTextFile("/dev/zero", InputKind::kCsv); }), "/dev/zero: is a device, not a file");
-  EXPECT_EQ(ErrorOf([&] { ReadInputFile("/dev/urandom"); }), "/dev/urandom: is a device, not a file");
+  EXPECT_EQ(ErrorOf([&] { ReadTextFile("/dev/zero", InputKind::kCsv); }),
+            "/dev/zero: is a device, not a file");
+  EXPECT_EQ(ErrorOf([&] { ReadInputFile("/dev/urandom"); }),
+            "/dev/urandom: is a device, not a file");
   EXPECT_EQ(ErrorOf([&] { ReadTextFile(dir + "/absent.json"); }),
             dir + "/absent.json: cannot open file: no such file");
 }
@@ -43,8 +45,9 @@ TEST(InputFileTest, SizeCapIsCheckedBeforeReadingAndCanBeRaised) {
   const std::string path = testing::TempDir("InputFileTest_Cap") + "/big.json";
   Write(path, std::string(2'000'001, ' '));
   SetInputSizeLimitOverride(1'000'000);
-  EXPECT_EQ(ErrorOf([&] { ReadTextFile(path); }),
-            path + ": is 3 MB, more than the 1 MB a JSON file may have (raise it with --max-input-mb)");
+  EXPECT_EQ(
+      ErrorOf([&] { ReadTextFile(path); }),
+      path + ": is 3 MB, more than the 1 MB a JSON file may have (raise it with --max-input-mb)");
   SetInputSizeLimitOverride(3'000'000);
   EXPECT_EQ(ReadTextFile(path).size(), 2'000'001u);
   SetInputSizeLimitOverride(0);
@@ -55,7 +58,9 @@ TEST(InputFileTest, SizeCapIsCheckedBeforeReadingAndCanBeRaised) {
 
 TEST(InputFileTest, ByteOrderMarkIsDroppedAndNulIsRefusedWithItsLine) {
   const std::string dir = testing::TempDir("InputFileTest_Bom");
-  Write(dir + "/bom.csv", "\xEF\xBB\xBF" "frame,u\n1,2\n");
+  Write(dir + "/bom.csv",
+        "\xEF\xBB\xBF"
+        "frame,u\n1,2\n");
   EXPECT_EQ(ReadTextFile(dir + "/bom.csv"), "frame,u\n1,2\n");
   Write(dir + "/nul.csv", std::string("a\nb\nc\0d\n", 8));
   EXPECT_EQ(ErrorOf([&] { ReadTextFile(dir + "/nul.csv"); }),
@@ -79,10 +84,10 @@ TEST(InputFileTest, Latin1IsConvertedToUtf8WithOneWarningNamingTheLine) {
 
 TEST(InputFileTest, Utf8ValidatorRefusesOverlongSurrogatesAndTruncation) {
   EXPECT_EQ(FirstInvalidUtf8("plain \xC3\xA9\xE2\x82\xAC\xF0\x9F\x98\x80"), std::string::npos);
-  EXPECT_EQ(FirstInvalidUtf8("ab\xC0\xAF"), 2u);          // overlong '/'
-  EXPECT_EQ(FirstInvalidUtf8("a\xED\xA0\x80"), 1u);       // surrogate U+D800
-  EXPECT_EQ(FirstInvalidUtf8("a\xF4\x90\x80\x80"), 1u);   // beyond U+10FFFF
-  EXPECT_EQ(FirstInvalidUtf8("abc\xE2\x82"), 3u);         // cut in the middle
+  EXPECT_EQ(FirstInvalidUtf8("ab\xC0\xAF"), 2u);         // overlong '/'
+  EXPECT_EQ(FirstInvalidUtf8("a\xED\xA0\x80"), 1u);      // surrogate U+D800
+  EXPECT_EQ(FirstInvalidUtf8("a\xF4\x90\x80\x80"), 1u);  // beyond U+10FFFF
+  EXPECT_EQ(FirstInvalidUtf8("abc\xE2\x82"), 3u);        // cut in the middle
   EXPECT_EQ(FirstInvalidUtf8("\xFF"), 0u);
 }
 
