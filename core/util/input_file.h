@@ -25,7 +25,8 @@ std::uint64_t InputSizeLimit(InputKind kind);
 void SetInputSizeLimitOverride(std::uint64_t bytes);
 
 // Throws InputError naming the file unless it exists, is a regular file (or a symbolic link to
-// one), can be read, and is within the cap of its kind. The message says why: "cannot open file: no such file",
+// one), can be read, and is within the cap of its kind. The message says why:
+// "cannot open file: no such file",
 // "is a directory, not a file", "is a FIFO (pipe), not a file", "is a device, not a file",
 // "is 300 MB, more than the 256 MB a CSV file may have (--max-input-mb)". Returns the size.
 std::uint64_t CheckInputFile(const std::string& path, InputKind kind);
@@ -36,20 +37,21 @@ std::string InputFileProblem(const std::string& path, InputKind kind);
 // The bytes of a checked file (CheckInputFile first).
 std::string ReadInputFile(const std::string& path, InputKind kind = InputKind::kBinary);
 
-// The text of a checked file of a text kind: a UTF-8 byte order mark is dropped; a NUL byte is
-// refused ("file:line: binary data (a NUL byte) in a text file"); text that is not valid UTF-8
+// The text of a checked file of a text kind: a UTF-8 byte order mark is dropped; binary bytes
+// (NUL and the control bytes other than tab, line and page breaks) are refused with the line
+// ("file:3: binary data (a NUL byte) in a text file"); text that is not valid UTF-8
 // is read as Latin-1 (converted to UTF-8) with one warning that names the file and the line of
 // the first such byte, so no reader and no JSON writer ever sees invalid UTF-8.
 std::string ReadTextFile(const std::string& path, InputKind kind);
 std::string ReadTextFile(const std::string& path);  // kind by extension (InputKindOf)
 
-// The same for text already in memory (a parser given a buffer, a fuzzer): BOM dropped, NUL
-// refused, Latin-1 converted with a warning naming `path`.
+// The same for text already in memory (a parser given a buffer, a fuzzer): BOM dropped, binary
+// bytes refused, Latin-1 converted with a warning naming `path` (once per path and process).
 std::string CleanInputText(std::string text, const std::string& path);
 
 // A checked text file read line by line in bounded memory, for files larger than the caps
 // (uscal info on a points CSV of millions of rows): no size cap, a line of at most 1 MB; the
-// same BOM, NUL and Latin-1 rules as ReadTextFile, applied line by line.
+// same BOM, binary-byte and Latin-1 rules as ReadTextFile, applied line by line.
 class TextLineReader {
  public:
   explicit TextLineReader(std::string path);

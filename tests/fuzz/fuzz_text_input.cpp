@@ -1,6 +1,7 @@
 // libFuzzer target: the text clean-up every text reader applies (core/util/input_file.h): a
-// BOM dropped, NUL refused with a line, anything else turned into valid UTF-8 (Latin-1), so
-// that no reader and no JSON writer ever sees invalid UTF-8.
+// BOM dropped, binary bytes refused with a line, anything else turned into valid UTF-8 (read as
+// Latin-1), so that no reader and no JSON writer ever sees invalid UTF-8.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -21,7 +22,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   try {
     clean = uscal::CleanInputText(text, "fuzz.txt");
   } catch (const uscal::InputError&) {
-    USCAL_FUZZ_CHECK(text.find('\0') != std::string::npos);
+    // Refused only for binary bytes: a C0 control other than tab, line and page breaks, or DEL.
+    const bool binary = std::any_of(text.begin(), text.end(), [](char c) {
+      const auto byte = static_cast<unsigned char>(c);
+      return (byte < 0x20 && (byte < '\t' || byte > '\r')) || byte == 0x7F;
+    });
+    USCAL_FUZZ_CHECK(binary);
     return 0;
   }
   USCAL_FUZZ_CHECK(uscal::FirstInvalidUtf8(clean) == std::string::npos);

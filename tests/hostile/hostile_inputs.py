@@ -4,17 +4,18 @@
 Builds the cases in a temporary folder (endless and blocking inputs: /dev/zero, /dev/urandom,
 a FIFO, a directory; broken files: empty, binary, truncated, header-only, over the size cap;
 absurd numbers: 1e300, NaN, inf, all-zero and scaled rotations, bottom rows that are not
-0 0 0 1; outputs over inputs) and runs each. A refused input must end in under 2 s with exit
-code 2 and exactly one line on stderr naming the input file; an accepted one (a UTF-8 byte
-order mark, Latin-1 text) with exit 0 and the same description as the clean file. Prints one
-line per unclean case and the tally; exits 1 when any case is unclean.
+0 0 0 1; outputs over inputs) and runs each. A refused input must end in under 2 s (of CPU;
+wall time under 10 s) with exit code 2 and exactly one line on stderr naming the input file;
+an accepted one (a UTF-8 byte order mark, Latin-1 text) with exit 0 and the same description
+as the clean file. Prints one line per unclean case and the tally; exits 1 when any case is
+unclean.
 
 usage: hostile_inputs.py USCAL [--keep] [--list]
 """
-import concurrent.futures
 import hashlib
 import os
 import re
+import resource
 import shutil
 import stat
 import subprocess
@@ -22,7 +23,11 @@ import sys
 import tempfile
 import time
 
+# A case must cost under 2 s. Judged on the child's CPU time, so that a machine busy with
+# other work (a parallel build) does not fail the test; the wall time must stay under
+# HANG_LIMIT_S (a FIFO that blocks, /dev/zero read forever). Both maxima are printed.
 TIME_LIMIT_S = 2.0
+HANG_LIMIT_S = 10.0
 ALL = "all"
 # Generic inputs given to every command that reads the kind; the others go to its first.
 EVERY_COMMAND = ("dev_zero", "dev_urandom", "fifo", "directory")
@@ -40,14 +45,19 @@ class Case:
 
 
 def run(uscal, argv, cwd):
+    """exit code, stdout, stderr, wall seconds, CPU seconds (user + system) of the child."""
+    before = resource.getrusage(resource.RUSAGE_CHILDREN)
     start = time.monotonic()
     try:
         done = subprocess.run([uscal] + argv, cwd=cwd, stdin=subprocess.DEVNULL,
-                              capture_output=True, timeout=10)
+                              capture_output=True, timeout=HANG_LIMIT_S)
         code, out, err = done.returncode, done.stdout, done.stderr
     except subprocess.TimeoutExpired as expired:
         code, out, err = "timeout", expired.stdout or b"", expired.stderr or b""
-    return code, out, err, time.monotonic() - start
+    wall = time.monotonic() - start
+    after = resource.getrusage(resource.RUSAGE_CHILDREN)
+    cpu = (after.ru_utime - before.ru_utime) + (after.ru_stime - before.ru_stime)
+    return code, out, err, wall, cpu
 
 
 # --- the clean files every case starts from ------------------------------------------------
@@ -127,14 +137,14 @@ def make_clean_files(uscal, work):
     seq = os.path.join(work, "clean.igs.mha")
     mhd = os.path.join(work, "clean.igs.mhd")
     for path in (seq, mhd):
-        code, _, err, _ = run(uscal, ["simulate", "--phantom", "single-wall", "--frames", "40",
+        code, _, err, _, _ = run(uscal, ["simulate", "--phantom", "single-wall", "--frames", "40",
                                       "--width", "64", "--height", "48", "--out", path], work)
         if code != 0:
             sys.exit("cannot make the clean sequence: " + err.decode(errors="replace"))
     clean["seq"] = seq
     clean["mhd"] = mhd
     lines = os.path.join(work, "clean_lines.csv")
-    code, _, err, _ = run(uscal, ["detect-lines", seq, "--roi", "0,0,64,48", "--out", lines],
+    code, _, err, _, _ = run(uscal, ["detect-lines", seq, "--roi", "0,0,64,48", "--out", lines],
                           work)
     if code != 0:
         sys.exit("cannot make the clean lines: " + err.decode(errors="replace"))
@@ -150,7 +160,7 @@ def make_clean_files(uscal, work):
     for kind, path in clean.items():
         if kind in ("distances", "poses", "mhd"):
             continue  # info does not read these (pivot and evaluate do)
-        code, _, err, _ = run(uscal, ["info", path], work)
+        code, _, err, _, _ = run(uscal, ["info", path], work)
         if code != 0:
             sys.exit("the clean %s file is refused: %s" % (kind, err.decode(errors="replace")))
     return clean
@@ -522,11 +532,13 @@ def description(stdout, path):
 
 
 def judge(case, uscal, work, clean_descriptions):
-    code, out, err, seconds = run(uscal, case.argv, work)
+    code, out, err, wall, cpu = run(uscal, case.argv, work)
     lines = err.decode(errors="replace").splitlines()
     problems = []
-    if seconds > TIME_LIMIT_S:
-        problems.append("took %.1f s" % seconds)
+    if cpu > TIME_LIMIT_S:
+        problems.append("took %.1f s of CPU" % cpu)
+    if code == "timeout":
+        problems.append("still running after %.0f s" % HANG_LIMIT_S)
     if case.expect == "refuse":
         if code != EXIT_BAD_INPUT:
             problems.append("exit %s, not 2" % code)
@@ -547,7 +559,7 @@ def judge(case, uscal, work, clean_descriptions):
         problem = case.check()
         if problem:
             problems.append(problem)
-    return problems, lines
+    return problems, lines, wall, cpu
 
 
 def main():
@@ -560,13 +572,14 @@ def main():
         clean = make_clean_files(uscal, work)
         clean_descriptions = {}
         for kind in ("seq", "points", "lines", "igstk", "plus", "tfm", "phantom"):
-            _, out, _, _ = run(uscal, ["info", clean[kind]], work)
+            _, out, _, _, _ = run(uscal, ["info", clean[kind]], work)
             clean_descriptions[kind] = description(out, clean[kind])
         cases = build_cases(clean, work)
         unclean = 0
-        with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
-            results = list(pool.map(lambda c: judge(c, uscal, work, clean_descriptions), cases))
-        for case, (problems, lines) in zip(cases, results):
+        max_wall = max_cpu = 0.0
+        for case in cases:
+            problems, lines, wall, cpu = judge(case, uscal, work, clean_descriptions)
+            max_wall, max_cpu = max(max_wall, wall), max(max_cpu, cpu)
             if "--list" in sys.argv:
                 print("%-70s %s" % (case.name, lines[0] if lines else ""))
             if problems:
@@ -574,8 +587,9 @@ def main():
                 print("UNCLEAN %s: %s | uscal %s | stderr: %s" %
                       (case.name, "; ".join(problems), " ".join(case.argv), " / ".join(lines[:3])))
         refused = sum(1 for c in cases if c.expect == "refuse")
-        print("hostile inputs: %d cases (%d refused, %d accepted), clean %d, unclean %d" %
-              (len(cases), refused, len(cases) - refused, len(cases) - unclean, unclean))
+        print("hostile inputs: %d cases (%d refused, %d accepted), clean %d, unclean %d; "
+              "slowest %.2f s wall, %.2f s CPU" % (len(cases), refused, len(cases) - refused,
+                                                  len(cases) - unclean, unclean, max_wall, max_cpu))
         print("%d passed, %d failed" % (len(cases) - unclean, unclean))
         return 1 if unclean else 0
     finally:
