@@ -85,7 +85,8 @@ int RunCalibrate(const CalibrateArguments& args) {
     features.points = &points;
   } else {
     options.source = args.lines;
-    sequence = ReadSequenceMetafile(args.sequence);
+    // The lines are detected already: the poses suffice, the pixels are not read.
+    sequence = ReadSequenceMetafileWithoutPixels(args.sequence);
     lines = ReadLinesCsv(args.lines);
     features.sequence = &sequence;
     features.lines = &lines;

@@ -14,6 +14,7 @@
 #include "core/session/annotated_points.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
+#include "core/util/input_file.h"
 
 namespace uscal {
 
@@ -169,7 +170,7 @@ SessionCalibration ReadCalibrationFile(const std::string& path) {
     calibration.probe_from_image.topRows<3>() = ReadItkTfm(path);
     return calibration;
   }
-  const std::string text = ReadWholeFile(path);
+  const std::string text = ReadTextFile(path);
   if (text.find("precomputed_transform") != std::string::npos ||
       text.find("PRECOMPUTED_TRANSFORM") != std::string::npos) {
     const PrecomputedTransform transform = ParsePrecomputedTransformXml(text, path);

@@ -8,6 +8,7 @@
 #include "core/session/session_json_parts.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
+#include "core/util/input_file.h"
 
 namespace uscal {
 
@@ -192,7 +193,7 @@ void WriteSessionFile(const SessionDocument& document, const std::string& path) 
 }
 
 SessionDocument ReadSessionFile(const std::string& path) {
-  return SessionFromJson(ReadWholeFile(path), path);
+  return SessionFromJson(ReadTextFile(path, InputKind::kJson), path);
 }
 
 }  // namespace uscal
