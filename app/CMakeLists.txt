@@ -19,6 +19,7 @@ add_executable(uscal
   cli/record_command.cpp
   cli/temporal_calibrate_command.cpp
   cli/diagrams_command.cpp
+  cli/serve_calibration_command.cpp
 )
 target_link_libraries(uscal PRIVATE uscal_core uscal_devices CLI11::CLI11)
 uscal_target_warnings(uscal)

@@ -22,6 +22,7 @@ int main(int argc, char** argv) {
   uscal::cli::AddTemporalCalibrateCommand(app, &exit_code);
   uscal::cli::AddBenchCommand(app, &exit_code);
   uscal::cli::AddDiagramsCommand(app, &exit_code);
+  uscal::cli::AddServeCalibrationCommand(app, &exit_code);
 
   try {
     app.parse(argc, argv);

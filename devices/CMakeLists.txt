@@ -25,7 +25,9 @@ add_library(uscal_devices STATIC
   opencv_frame_grabber.cpp
   tcp_connection.cpp
   igtl_messages.cpp
+  igtl_framer.cpp
   igtl_client.cpp
+  igtl_transform_server.cpp
   pedal_report.cpp
   hid_foot_pedal.cpp
   manual_trigger.cpp

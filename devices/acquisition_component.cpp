@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <climits>
+#include <cstdio>
 #include <stdexcept>
 
 #include "core/io/sequence_recorder.h"
@@ -38,6 +39,9 @@ class AcquisitionComponent::QueueSink : public DeviceSink {
   void OnTrigger(TriggerEvent event) override { owner_->Enqueue(generation_, std::move(event)); }
   void OnDeviceStatus(DeviceStatusEvent event) override {
     owner_->Enqueue(generation_, std::move(event));
+  }
+  void OnMessageSkipped(SkippedMessage skipped) override {
+    owner_->Enqueue(generation_, std::move(skipped));
   }
 
  private:
@@ -184,6 +188,9 @@ void AcquisitionComponent::Run() {
       Handle(item);
     }
     PairPendingImages(false);
+    const double now = DeviceClockSeconds();
+    ExpireRates(now);
+    CheckWallLimit(now);
     CheckStopFinished();
     Publish();
   }
@@ -214,6 +221,8 @@ void AcquisitionComponent::Handle(Item& item) {
           Process(AcquisitionInput::kRequestCapture);
         } else if constexpr (std::is_same_v<T, DeviceStatusEvent>) {
           HandleStatus(payload);
+        } else if constexpr (std::is_same_v<T, SkippedMessage>) {
+          working_stats_.CountSkipped(payload.reason);
         }
       },
       item.payload);
@@ -236,13 +245,14 @@ void AcquisitionComponent::HandleRequest(const Request& request) {
 
 void AcquisitionComponent::HandleVideoFrame(const Item& item, VideoFrame frame) {
   if (!options_.poses_only_tool.empty()) return;  // the tracker sets the pace
-  CountReceivedFrame(frame.timestamp);
+  CountReceivedFrame(frame.timestamp, item.arrival_s);
   const double pose_time = frame.timestamp + options_.video_time_offset_s;
   pending_.push_back(PendingImage{item.sequence, item.arrival_s, std::move(frame), pose_time});
 }
 
-void AcquisitionComponent::CountReceivedFrame(double timestamp) {
+void AcquisitionComponent::CountReceivedFrame(double timestamp, double arrival_s) {
   ++working_stats_.frames_received;
+  last_frame_arrival_s_ = arrival_s;
   working_stats_.last_frame_timestamp = timestamp;
   PushTime(&frame_times_, timestamp);
   working_stats_.video_rate_hz = RateOver(frame_times_);
@@ -253,11 +263,12 @@ void AcquisitionComponent::HandleToolPose(const Item& item, const ToolPose& pose
   if (!poses_.tools().empty() && pose.transform == poses_.tools().front()) {
     PushTime(&tracker_times_, pose.timestamp);
     working_stats_.tracker_rate_hz = RateOver(tracker_times_);
+    last_tracker_arrival_s_ = item.arrival_s;
   }
   if (pose.transform != options_.poses_only_tool) return;
   // Poses only: this sample is a frame without an image, paired, shown and recorded as an
   // image would be (the other tools interpolated at its time).
-  CountReceivedFrame(pose.timestamp);
+  CountReceivedFrame(pose.timestamp, item.arrival_s);
   VideoFrame frame;
   frame.timestamp = pose.timestamp;
   frame.frame_number = poses_only_frames_++;
@@ -420,6 +431,32 @@ void AcquisitionComponent::CheckLimits(const TrackedFrame& frame) {
   }
 }
 
+void AcquisitionComponent::ExpireRates(double now) {
+  // The rates are measured over the timestamps of what arrived; without this, the last
+  // rate would stay on show through any silence.
+  if (last_frame_arrival_s_ && now - *last_frame_arrival_s_ > kRateWindowS) {
+    frame_times_.clear();
+    working_stats_.video_rate_hz = 0;
+  }
+  if (last_tracker_arrival_s_ && now - *last_tracker_arrival_s_ > kRateWindowS) {
+    tracker_times_.clear();
+    working_stats_.tracker_rate_hz = 0;
+  }
+}
+
+void AcquisitionComponent::CheckWallLimit(double now) {
+  const AcquisitionState state = machine_->state();
+  if (recording_.max_wall_s <= 0 || now - recording_started_s_ < recording_.max_wall_s ||
+      (state != AcquisitionState::kRecording && state != AcquisitionState::kCapturing)) {
+    return;
+  }
+  char line[128];
+  std::snprintf(line, sizeof(line), "%g s since the start: stopping whatever the devices deliver",
+                recording_.max_wall_s);
+  Message(line);
+  Process(AcquisitionInput::kRequestStop);
+}
+
 void AcquisitionComponent::CheckStopFinished() {
   if (machine_->state() != AcquisitionState::kStopping) return;
   for (const PendingImage& pending : pending_) {
@@ -479,6 +516,7 @@ void AcquisitionComponent::StartRecording(bool on_trigger) {
   write_until_sequence_ = LLONG_MAX;
   capture_after_sequence_ = -1;
   first_recorded_time_.reset();
+  recording_started_s_ = DeviceClockSeconds();
   working_stats_.frames_recorded = 0;
   Message((on_trigger ? "capturing one frame per trigger to " : "recording to ") + recording_.path);
   if (source_ended_) {

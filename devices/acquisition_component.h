@@ -89,8 +89,8 @@ class AcquisitionComponent {
     RecordingOptions recording;  // for the two start requests
   };
   struct Quit {};
-  using Payload =
-      std::variant<Request, VideoFrame, ToolPose, TriggerEvent, DeviceStatusEvent, Quit>;
+  using Payload = std::variant<Request, VideoFrame, ToolPose, TriggerEvent, DeviceStatusEvent,
+                               SkippedMessage, Quit>;
   struct Item {
     long long sequence = 0;  // arrival order
     int generation = 0;      // which connection the device event belongs to; 0: a request
@@ -110,7 +110,10 @@ class AcquisitionComponent {
   void Handle(Item& item);
   void HandleRequest(const Request& request);
   void HandleVideoFrame(const Item& item, VideoFrame frame);
-  void CountReceivedFrame(double timestamp);
+  void CountReceivedFrame(double timestamp, double arrival_s);
+  // Rates fall to 0 when nothing arrived for the rate window (a silent peer).
+  void ExpireRates(double now);
+  void CheckWallLimit(double now);
   void HandleToolPose(const Item& item, const ToolPose& pose);
   void HandleStatus(const DeviceStatusEvent& event);
   void Process(AcquisitionInput input);
@@ -167,6 +170,8 @@ class AcquisitionComponent {
   PoseHistory poses_;
   std::deque<PendingImage> pending_;
   std::deque<double> frame_times_;
+  std::optional<double> last_frame_arrival_s_, last_tracker_arrival_s_;
+  double recording_started_s_ = 0;   // DeviceClockSeconds() at the start
   long long poses_only_frames_ = 0;  // frames numbered from the poses (poses only)
   long long last_item_sequence_ = 0;
   int process_depth_ = 0;

@@ -38,6 +38,7 @@ bool RecordingOptions::IsValid(std::string* why) const {
   if (!(max_duration_s >= 0) || !std::isfinite(max_duration_s)) {
     return Fail(why, "max_duration_s must be >= 0");
   }
+  if (!(max_wall_s >= 0) || !std::isfinite(max_wall_s)) return Fail(why, "max_wall_s must be >= 0");
   return true;
 }
 

@@ -38,6 +38,9 @@ struct RecordingOptions {
   std::string path;            // the .igs.mha written incrementally
   int max_frames = 0;          // stop after this many recorded frames; 0: until stopped
   double max_duration_s = 0;   // stop after this span of frame timestamps; 0: until stopped
+  // Stop (as RequestStop does) this many wall-clock seconds after the start, whatever the
+  // devices deliver: bounds a recording whose peer stalls. 0: no bound.
+  double max_wall_s = 0;
 
   bool IsValid(std::string* why) const;
 };

@@ -13,7 +13,30 @@ std::string AcquisitionStats::BriefReport() const {
                 "%lld without pose, %lld triggers",
                 AcquisitionStateName(state), video_rate_hz, tracker_rate_hz, frames_received,
                 frames_recorded, frames_dropped, frames_without_pose, triggers);
-  return line;
+  std::string text = line;
+  if (skipped.empty()) return text;
+  const long long total = MessagesSkipped();
+  text += ", " + std::to_string(total) + (total == 1 ? " message" : " messages") + " skipped (";
+  for (size_t i = 0; i < skipped.size(); ++i) {
+    text += (i == 0 ? "" : ", ") + std::to_string(skipped[i].second) + " " + skipped[i].first;
+  }
+  return text + ")";
+}
+
+long long AcquisitionStats::MessagesSkipped() const {
+  long long total = 0;
+  for (const auto& reason : skipped) total += reason.second;
+  return total;
+}
+
+void AcquisitionStats::CountSkipped(const std::string& reason) {
+  for (auto& counted : skipped) {
+    if (counted.first == reason) {
+      ++counted.second;
+      return;
+    }
+  }
+  skipped.emplace_back(reason, 1);
 }
 
 std::string AcquisitionStats::FullReport() const {

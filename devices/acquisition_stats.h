@@ -3,6 +3,7 @@
 // tool with its frames named, each device's health, recording progress and the trigger
 // counter (the pedal indicator flashes when it changes). A snapshot, copied out under a lock.
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "devices/acquisition_machine.h"
@@ -25,6 +26,9 @@ struct AcquisitionStats {
   // Paired frames whose pose of a required tool is INVALID (missing or too far in time).
   long long frames_without_pose = 0;
   long long frames_recorded = 0;
+  // Messages the devices received and could not use (a corrupt header, a failed CRC, an
+  // image of another device, ...), counted by reason in the order the reasons appeared.
+  std::vector<std::pair<std::string, long long>> skipped;
   long long triggers = 0;
   double video_rate_hz = 0;    // over the last two seconds of frame timestamps
   double tracker_rate_hz = 0;  // samples of the first required tool, same window
@@ -36,7 +40,11 @@ struct AcquisitionStats {
   // kept when stopping the other devices reports more statuses.
   std::string failure;
 
-  // One line: "Recording: 24.9 frames/s, tracker 25.0 Hz, 120 recorded, 0 dropped, ...".
+  long long MessagesSkipped() const;
+  void CountSkipped(const std::string& reason);
+
+  // One line: "Recording: 24.9 frames/s, tracker 25.0 Hz, 120 recorded, 0 dropped, ...",
+  // ending with the skipped messages and their reasons when there are any.
   std::string BriefReport() const;
   // The brief line, each device's health, and each tool's pose as tracker_from_<tool>.
   std::string FullReport() const;

@@ -53,6 +53,13 @@ enum class DeviceStatus {
 
 const char* DeviceStatusName(DeviceStatus status);
 
+// A message from the device that carried no usable data: counted by reason (the stats and
+// the final summary of a recording say how many and why).
+struct SkippedMessage {
+  std::string device;
+  std::string reason;  // a short category: "bad header", "CRC failure", "unusable IMAGE", ...
+};
+
 struct DeviceStatusEvent {
   std::string device;
   DeviceStatus status = DeviceStatus::kConnected;
@@ -68,6 +75,8 @@ class DeviceSink {
   virtual void OnToolPose(ToolPose pose) = 0;
   virtual void OnTrigger(TriggerEvent event) = 0;
   virtual void OnDeviceStatus(DeviceStatusEvent event) = 0;
+  // Only devices that parse a stream skip messages: others never call it.
+  virtual void OnMessageSkipped(SkippedMessage /*skipped*/) {}
 };
 
 class Device {

@@ -124,6 +124,13 @@ std::vector<std::shared_ptr<Device>> MakeDeviceSet(const DeviceSetOptions& optio
 }
 
 AcquisitionOptions ForDeviceSet(const DeviceSetOptions& source, AcquisitionOptions acquisition) {
+  const bool igtl_tracker = !source.igtl.empty() || source.tracker.rfind("igtl:", 0) == 0;
+  if (igtl_tracker && source.poses_only.empty()) {
+    // The probe keeps the sender's frame names: --probe-device ProbeToReference is the
+    // tool every frame carries, recorded under that name.
+    const std::string& probe = source.igtl_options.probe_device;
+    acquisition.required_tools = {IgtlTransformName(probe, probe)};
+  }
   if (source.poses_only.empty()) return acquisition;
   acquisition.poses_only_tool = source.poses_only;
   acquisition.required_tools = {source.poses_only};

@@ -42,7 +42,8 @@ struct DeviceSetOptions {
 std::vector<std::shared_ptr<Device>> MakeDeviceSet(const DeviceSetOptions& options);
 
 // The acquisition settings that go with the source: with `poses_only`, a frame for every
-// sample of that tool, which is then the one tool every frame must carry.
+// sample of that tool, which is then the one tool every frame must carry; with an
+// OpenIGTLink tracker, the probe's transform under the sender's name.
 AcquisitionOptions ForDeviceSet(const DeviceSetOptions& source, AcquisitionOptions acquisition);
 
 }  // namespace uscal

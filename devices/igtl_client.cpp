@@ -1,13 +1,19 @@
 #include "devices/igtl_client.h"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
+#include <functional>
+#include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 
 #include "core/geometry/frames.h"
 #include "core/util/log.h"
+#include "core/util/printable.h"
 #include "devices/device_clock.h"
+#include "devices/igtl_framer.h"
 #include "devices/igtl_messages.h"
 #include "devices/tcp_connection.h"
 
@@ -24,6 +30,7 @@ bool IgtlClientOptions::IsValid(std::string* why) const {
   if (!(connect_timeout_s > 0)) return fail("connect_timeout_s must be > 0");
   if (!(reconnect_timeout_s >= 0)) return fail("reconnect_timeout_s must be >= 0");
   if (!(retry_interval_s > 0)) return fail("retry_interval_s must be > 0");
+  if (!(read_timeout_s > 0)) return fail("the read timeout must be > 0 s");
   if (max_message_bytes < 1024) return fail("max_message_bytes must be at least 1024");
   return true;
 }
@@ -76,62 +83,137 @@ std::string Seconds(double s) {
 
 }  // namespace
 
-// One connection's receive loop; returns why it ended (the peer closed, a corrupt stream).
+// One connection's receive loop; returns why it ended (the peer closed, went silent).
 class IgtlClient::Session {
  public:
   Session(IgtlClient* client, DeviceSink* sink, const DeviceThread& thread, long long* frames)
       : client_(client), sink_(sink), thread_(thread), frames_(frames) {}
 
-  std::string Receive(TcpConnection* connection) {
-    const IgtlClientOptions& options = client_->options_;
-    unsigned char header_bytes[kIgtlHeaderSize];
-    std::vector<unsigned char> body;
+  // `on_message` is called on the first valid message of the connection. Ends when no
+  // valid message came for read_timeout_s: a peer silent, stalled inside a message, or
+  // sending only what the framer rejects.
+  std::string Receive(TcpConnection* connection, double read_timeout_s,
+                      const std::function<void()>& on_message) {
+    using Clock = std::chrono::steady_clock;
+    IgtlFramer framer(client_->options_.max_message_bytes);
+    std::vector<unsigned char> chunk(size_t{1} << 18);
+    bool first = true;
+    Clock::time_point last_message = Clock::now();
     std::string error;
+    // Delivers what the framer has; true when a message came.
+    const auto drain = [&] {
+      bool any = false;
+      while (std::optional<IgtlFramerEvent> event = framer.Next()) {
+        if (auto* skip = std::get_if<IgtlSkip>(&*event)) {
+          Skip(IgtlSkipReasonName(skip->reason), skip->detail);
+          continue;
+        }
+        any = true;
+        auto& message = std::get<IgtlFramedMessage>(*event);
+        if (first) {
+          first = false;
+          if (on_message) on_message();
+        }
+        Deliver(message.header, DecodeIgtlMessage(message.header, message.body));
+      }
+      return any;
+    };
     while (true) {
-      if (connection->ReadExactly(header_bytes, kIgtlHeaderSize, thread_, &error) !=
-          TcpConnection::ReadResult::kOk) {
-        return error;
+      const double left =
+          read_timeout_s - std::chrono::duration<double>(Clock::now() - last_message).count();
+      size_t received = 0;
+      const TcpConnection::ReadResult result =
+          left <= 0
+              ? TcpConnection::ReadResult::kTimedOut
+              : connection->ReadSome(chunk.data(), chunk.size(), left, thread_, &received, &error);
+      if (result == TcpConnection::ReadResult::kTimedOut) {
+        // A header whose body never completes may have swallowed good messages: look
+        // inside what came before giving the connection up.
+        const size_t pending = framer.pending_bytes();
+        if (std::optional<IgtlSkip> skip = framer.AbandonPending()) {
+          Skip(IgtlSkipReasonName(skip->reason), skip->detail);
+        }
+        if (drain()) {
+          last_message = Clock::now();
+          continue;
+        }
+        return "no message for " + Seconds(read_timeout_s) +
+               (pending > 0
+                    ? " (stalled with " + std::to_string(pending) + " bytes of a message received)"
+                    : "") +
+               ": the peer is silent";
       }
-      const IgtlHeader header = ParseIgtlHeader(header_bytes);
-      if (header.body_size > options.max_message_bytes) {
-        return "a " + header.type + " message claims " + std::to_string(header.body_size) +
-               " bytes, over the " + std::to_string(options.max_message_bytes) +
-               "-byte limit: the stream is corrupt";
-      }
-      body.resize(header.body_size);
-      if (connection->ReadExactly(body.data(), body.size(), thread_, &error) !=
-          TcpConnection::ReadResult::kOk) {
-        return error;
-      }
-      Deliver(header, DecodeIgtlMessage(header, body));
+      if (result != TcpConnection::ReadResult::kOk) return error;
+      framer.Append(chunk.data(), received);
+      if (drain()) last_message = Clock::now();
     }
   }
 
  private:
+  // Counted every time; told once per reason, so a peer sending 30 bad images a second
+  // does not flood the log (the stats count them all).
+  void Skip(const std::string& reason, const std::string& detail) {
+    sink_->OnMessageSkipped({client_->name(), reason});
+    if (reported_.insert(reason).second) {
+      LogWarning(client_->name() + ": " + detail + " (skipped: " + reason + ")");
+    }
+  }
+
   void Deliver(const IgtlHeader& header, IgtlContent content) {
     const IgtlClientOptions& options = client_->options_;
+    const std::string device = EscapeUnprintable(content.device);
     if (!content.problem.empty()) {
-      // Once per kind of problem: a peer sending 30 bad images a second must not flood the log.
-      if (reported_.insert(header.device + content.problem).second) {
-        LogWarning(client_->name() + ": " + header.device + ": " + content.problem + " (skipped)");
-      }
+      Skip("unusable " + EscapeUnprintable(header.type), device + ": " + content.problem);
       return;
     }
     const double timestamp = options.use_arrival_time || header.timestamp == 0
                                  ? DeviceClockSeconds()
                                  : header.timestamp;
     if (auto* transform = std::get_if<IgtlTransform>(&content.value)) {
-      const std::string tool = client_->TransformNameFor(header.device);
-      {
-        std::lock_guard<std::mutex> lock(client_->tools_mutex_);
-        auto& tools = client_->tools_;
-        if (std::find(tools.begin(), tools.end(), tool) == tools.end()) tools.push_back(tool);
-      }
-      sink_->OnToolPose({tool, transform->matrix, transform->status, timestamp});
+      Pose(content.device, transform->matrix, transform->status, timestamp);
+    } else if (auto* data = std::get_if<IgtlTrackingData>(&content.value)) {
+      DeliverTrackingData(content.device, *data, timestamp);
     } else if (auto* image = std::get_if<IgtlImage>(&content.value)) {
-      if (!options.image_device.empty() && header.device != options.image_device) return;
+      if (!options.image_device.empty() && content.device != options.image_device &&
+          header.device != options.image_device) {
+        Skip("another IMAGE device", device + " is not --image-device " + options.image_device);
+        return;
+      }
       sink_->OnVideoFrame({image->image, timestamp, (*frames_)++, true});
+    } else {
+      Skip("type " + EscapeUnprintable(header.type) + " not used", device + ": not recorded");
     }
+  }
+
+  // PLUS sends the tools in view; a tool of this stream missing from a message is INVALID.
+  void DeliverTrackingData(const std::string& device, const IgtlTrackingData& data,
+                           double timestamp) {
+    std::set<std::string>& known = tracking_tools_[device];
+    std::set<std::string> seen;
+    for (const auto& [tool, matrix] : data.tools) {
+      if (tool.empty()) {
+        Skip("unnamed TDATA tool", EscapeUnprintable(device) + ": a tool without a name");
+        continue;
+      }
+      Pose(tool, matrix, TransformStatus::kOk, timestamp);
+      seen.insert(tool);
+      known.insert(tool);
+    }
+    for (const std::string& tool : known) {
+      if (seen.count(tool) == 0)
+        Pose(tool, Eigen::Matrix4d::Identity(), TransformStatus::kInvalid, timestamp);
+    }
+  }
+
+  void Pose(const std::string& device, const Eigen::Matrix4d& matrix, TransformStatus status,
+            double timestamp) {
+    const std::string tool = client_->TransformNameFor(device);
+    {
+      std::lock_guard<std::mutex> lock(client_->tools_mutex_);
+      auto& tools = client_->tools_;
+      if (std::find(tools.begin(), tools.end(), tool) == tools.end()) tools.push_back(tool);
+    }
+    sink_->OnToolPose({tool, matrix, status, timestamp});
   }
 
   IgtlClient* client_;
@@ -139,7 +221,19 @@ class IgtlClient::Session {
   const DeviceThread& thread_;
   long long* frames_;
   std::set<std::string> reported_;
+  std::map<std::string, std::set<std::string>> tracking_tools_;  // TDATA device -> its tools
 };
+
+std::string IgtlTransformName(const std::string& device, const std::string& probe_device) {
+  std::string name = device;
+  for (char& c : name) {
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_') c = '_';
+  }
+  TransformName parsed;
+  if (ParsePlusTransformName(name, &parsed)) return parsed.PlusName();
+  if (device == probe_device) return kTrackerFromProbe.PlusName();
+  return name + "ToTracker";
+}
 
 IgtlClient::IgtlClient(IgtlClientOptions options) : options_(std::move(options)) {
   std::string why;
@@ -153,12 +247,6 @@ std::string IgtlClient::name() const { return "OpenIGTLink " + Address(options_)
 std::vector<std::string> IgtlClient::ToolNames() const {
   std::lock_guard<std::mutex> lock(tools_mutex_);
   return tools_;
-}
-
-std::string IgtlClient::TransformNameFor(const std::string& device) const {
-  if (device == options_.probe_device) return kTrackerFromProbe.PlusName();
-  TransformName parsed;
-  return ParsePlusTransformName(device, &parsed) ? parsed.PlusName() : device + "ToTracker";
 }
 
 void IgtlClient::Start(DeviceSink* sink) {
@@ -182,26 +270,47 @@ void IgtlClient::Run(DeviceSink* sink, const DeviceThread& thread) {
   sink->OnDeviceStatus({name(), DeviceStatus::kConnected, ""});
   long long frames = 0;
   Session session(this, sink, thread, &frames);
+  // After a loss: restored once a message arrives on a new connection before `deadline`
+  // (a server that accepts and dies at once is not back).
+  bool restoring = false;
+  std::string lost_why;
+  std::chrono::steady_clock::time_point deadline;
+  const auto remaining_s = [&] {
+    return std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+  };
   while (true) {
-    const std::string why = session.Receive(connection.get());
+    const double timeout_s = restoring
+                                 ? std::min(std::max(remaining_s(), 0.05), options_.read_timeout_s)
+                                 : options_.read_timeout_s;
+    const std::string why = session.Receive(connection.get(), timeout_s, [&] {
+      if (!restoring) return;
+      restoring = false;
+      sink->OnDeviceStatus({name(), DeviceStatus::kReconnected, ""});
+    });
     connection.reset();
     if (thread.stop_requested()) return;
-    if (options_.reconnect_timeout_s <= 0) {
-      sink->OnDeviceStatus({name(), DeviceStatus::kFailed, "connection lost: " + why});
-      return;
+    if (!restoring) {
+      if (options_.reconnect_timeout_s <= 0) {
+        sink->OnDeviceStatus({name(), DeviceStatus::kFailed, "connection lost: " + why});
+        return;
+      }
+      sink->OnDeviceStatus({name(), DeviceStatus::kConnectionLost,
+                            why + "; reconnecting for " + Seconds(options_.reconnect_timeout_s)});
+      restoring = true;
+      lost_why = why;
+      deadline = std::chrono::steady_clock::now() +
+                 std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                     std::chrono::duration<double>(options_.reconnect_timeout_s));
     }
-    sink->OnDeviceStatus({name(), DeviceStatus::kConnectionLost,
-                          why + "; reconnecting for " + Seconds(options_.reconnect_timeout_s)});
-    connection = ConnectWithin(options_, options_.reconnect_timeout_s, thread, &error);
+    if (remaining_s() > 0) connection = ConnectWithin(options_, remaining_s(), thread, &error);
     if (connection == nullptr) {
       if (!thread.stop_requested()) {
         sink->OnDeviceStatus({name(), DeviceStatus::kFailed,
-                              "connection lost (" + why + ") and not restored within " +
+                              "connection lost (" + lost_why + ") and not restored within " +
                                   Seconds(options_.reconnect_timeout_s)});
       }
       return;
     }
-    sink->OnDeviceStatus({name(), DeviceStatus::kReconnected, ""});
   }
 }
 

@@ -6,6 +6,7 @@
 #include <igtlTransformMessage.h>
 #include <igtl_header.h>
 #include <igtl_image.h>
+#include <igtl_tdata.h>
 #include <igtl_util.h>
 
 #include <algorithm>
@@ -121,6 +122,39 @@ IgtlContent DecodeTransform(const IgtlHeader& header, const unsigned char* conte
   return result;
 }
 
+// Unpacked here, not by the library: its element keeps no name of the full 20 characters
+// ("StylusTipToReference"), which PLUS sends.
+IgtlContent DecodeTrackingData(const unsigned char* content, size_t size, IgtlContent result) {
+  if (size % IGTL_TDATA_ELEMENT_SIZE != 0) {
+    result.problem =
+        "TDATA body of " + std::to_string(size) + " bytes is not a whole number of tools";
+    return result;
+  }
+  constexpr size_t kMatrixOffset = IGTL_TDATA_LEN_NAME + 2;  // after the name, type, reserved
+  IgtlTrackingData data;
+  for (size_t at = 0; at < size; at += IGTL_TDATA_ELEMENT_SIZE) {
+    const unsigned char* element = content + at;
+    float values[12];
+    for (int i = 0; i < 12; ++i) {
+      const uint32_t bits = BigEndian32(element + kMatrixOffset + 4 * i);
+      std::memcpy(&values[i], &bits, sizeof(bits));
+    }
+    // By columns, as in TRANSFORM: the rotation's three columns, then the translation.
+    Eigen::Matrix4d matrix = Eigen::Matrix4d::Identity();
+    for (int c = 0; c < 4; ++c) {
+      for (int r = 0; r < 3; ++r) matrix(r, c) = values[3 * c + r];
+    }
+    if (!matrix.allFinite()) {
+      result.problem = "TDATA holds a non-finite number";
+      return result;
+    }
+    data.tools.emplace_back(
+        FixedString(reinterpret_cast<const char*>(element), IGTL_TDATA_LEN_NAME), matrix);
+  }
+  result.value = std::move(data);
+  return result;
+}
+
 IgtlContent DecodeImage(const IgtlHeader& header, const unsigned char* content, size_t size,
                         IgtlContent result) {
   if (size < IGTL_IMAGE_HEADER_SIZE) {
@@ -197,19 +231,38 @@ IgtlHeader ParseIgtlHeader(const unsigned char* bytes) {
 
 IgtlContent DecodeIgtlMessage(const IgtlHeader& header, const std::vector<unsigned char>& body) {
   IgtlContent result;
-  if (header.type != "TRANSFORM" && header.type != "IMAGE") return result;
-  if (crc64(const_cast<unsigned char*>(body.data()), body.size(), 0) != header.crc) {
-    result.problem = header.type + " failed its CRC check";
-    return result;
-  }
+  result.device = header.device;
+  if (header.type != "TRANSFORM" && header.type != "IMAGE" && header.type != "TDATA") return result;
   size_t offset = 0, size = body.size();
   if (header.version >= 2 && !UnwrapVersion2(body, &offset, &size, &result.metadata)) {
     result.problem = header.type + " has an extended header or metadata that does not fit its body";
     return result;
   }
+  const auto long_name = result.metadata.find("IGTL_DEVICE_NAME");
+  if (long_name != result.metadata.end() && !long_name->second.empty()) {
+    result.device = long_name->second;
+  }
   const unsigned char* content = body.data() + offset;
-  return header.type == "TRANSFORM" ? DecodeTransform(header, content, size, std::move(result))
-                                    : DecodeImage(header, content, size, std::move(result));
+  if (header.type == "TRANSFORM") return DecodeTransform(header, content, size, std::move(result));
+  if (header.type == "TDATA") return DecodeTrackingData(content, size, std::move(result));
+  return DecodeImage(header, content, size, std::move(result));
+}
+
+std::vector<unsigned char> EncodeIgtlTransform(const std::string& device,
+                                               const Eigen::Matrix4d& matrix, double timestamp) {
+  igtl::TransformMessage::Pointer message = igtl::TransformMessage::New();
+  message->SetDeviceName(device.c_str());
+  igtl::Matrix4x4 m;
+  for (int r = 0; r < 4; ++r) {
+    for (int c = 0; c < 4; ++c) m[r][c] = static_cast<float>(matrix(r, c));
+  }
+  message->SetMatrix(m);
+  igtl::TimeStamp::Pointer stamp = igtl::TimeStamp::New();
+  stamp->SetTime(timestamp);
+  message->SetTimeStamp(stamp);
+  message->Pack();
+  const auto* bytes = static_cast<const unsigned char*>(message->GetPackPointer());
+  return std::vector<unsigned char>(bytes, bytes + message->GetPackSize());
 }
 
 std::vector<unsigned char> EncodeIgtlHello() {

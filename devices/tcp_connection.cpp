@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 
 namespace uscal {
@@ -82,13 +83,16 @@ std::unique_ptr<TcpConnection> TcpConnection::Connect(const std::string& host, i
 
 TcpConnection::~TcpConnection() { ::close(fd_); }
 
-TcpConnection::ReadResult TcpConnection::ReadExactly(void* data, size_t size,
-                                                     const DeviceThread& thread,
-                                                     std::string* error) {
-  auto* bytes = static_cast<unsigned char*>(data);
-  size_t done = 0;
-  while (done < size) {
+TcpConnection::ReadResult TcpConnection::ReadSome(void* data, size_t size, double timeout_s,
+                                                  const DeviceThread& thread, size_t* received,
+                                                  std::string* error) {
+  *received = 0;
+  const auto deadline = std::chrono::steady_clock::now() +
+                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(timeout_s));
+  while (true) {
     if (thread.stop_requested()) return ReadResult::kStopped;
+    if (std::chrono::steady_clock::now() >= deadline) return ReadResult::kTimedOut;
     pollfd p{fd_, POLLIN, 0};
     const int ready = ::poll(&p, 1, kReadSliceMs);
     if (ready == 0 || (ready < 0 && errno == EINTR)) continue;
@@ -96,7 +100,7 @@ TcpConnection::ReadResult TcpConnection::ReadExactly(void* data, size_t size,
       *error = ErrnoText(errno);
       return ReadResult::kClosed;
     }
-    const ssize_t n = ::recv(fd_, bytes + done, size - done, 0);
+    const ssize_t n = ::recv(fd_, data, size, 0);
     if (n == 0) {
       *error = "the peer closed the connection";
       return ReadResult::kClosed;
@@ -106,9 +110,9 @@ TcpConnection::ReadResult TcpConnection::ReadExactly(void* data, size_t size,
       *error = ErrnoText(errno);
       return ReadResult::kClosed;
     }
-    done += static_cast<size_t>(n);
+    *received = static_cast<size_t>(n);
+    return ReadResult::kOk;
   }
-  return ReadResult::kOk;
 }
 
 bool TcpConnection::WriteAll(const void* data, size_t size, std::string* error) {

@@ -34,6 +34,7 @@ add_library(uscal_ui STATIC
   results_panel.cpp
   roi_editor.cpp
   scene3d_widget.cpp
+  send_to_slicer_widget.cpp
   session_controller.cpp
   surface_format.cpp
 )

@@ -23,6 +23,7 @@ ExportPanel::ExportPanel(SessionController* controller, QWidget* parent)
   exported_ = new QLabel(this);
   exported_->setObjectName("exportedPath");
   exported_->setWordWrap(true);
+  send_to_slicer_ = new SendToSlicerWidget(controller_, this);
   auto* buttons = new QHBoxLayout;
   buttons->addWidget(export_);
   buttons->addWidget(import_);
@@ -31,6 +32,7 @@ ExportPanel::ExportPanel(SessionController* controller, QWidget* parent)
   layout->addWidget(format_);
   layout->addLayout(buttons);
   layout->addWidget(exported_);
+  layout->addWidget(send_to_slicer_);
 
   connect(export_, &QPushButton::clicked, this, [this] {
     const bool tfm = format_->currentData().toInt() == static_cast<int>(CalibrationFileFormat::kItkTfm);

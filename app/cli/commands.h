@@ -19,5 +19,6 @@ void AddRecordCommand(CLI::App& app, int* exit_code);
 void AddTemporalCalibrateCommand(CLI::App& app, int* exit_code);
 void AddBenchCommand(CLI::App& app, int* exit_code);
 void AddDiagramsCommand(CLI::App& app, int* exit_code);
+void AddServeCalibrationCommand(CLI::App& app, int* exit_code);
 
 }  // namespace uscal::cli

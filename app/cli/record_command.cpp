@@ -6,6 +6,7 @@
 #include <poll.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -147,6 +148,12 @@ int RunRecord(const RecordArguments& args) {
   recording.path = args.out;
   recording.max_frames = args.frames;
   recording.max_duration_s = args.duration;
+  // The duration bounds the run in wall-clock time too, whatever the source does (a peer
+  // that stalls sends no frame to measure it by); a replay slower than real time needs
+  // proportionally longer, and a second more lets the last frames through.
+  if (args.duration > 0 && args.devices.speed > 0) {
+    recording.max_wall_s = args.duration / std::min(1.0, args.devices.speed) + 1;
+  }
   std::string why;
   if (args.out.empty()) throw InputError("--out: give the sequence to write (S.igs.mha)");
   if (!recording.IsValid(&why)) throw InputError("--out: " + why);
@@ -193,10 +200,18 @@ int RunRecord(const RecordArguments& args) {
 
   const AcquisitionStats stats = component.stats();
   const long long recorded = stats.frames_recorded;
-  const std::string holds = args.out + " holds " + std::to_string(recorded) + " frame" +
-                            (recorded == 1 ? "" : "s") +
-                            (args.frames > 0 ? " (" + std::to_string(args.frames) + " requested)" : "");
+  const std::string requested =
+      args.frames > 0 ? " (" + std::to_string(args.frames) + " requested)" : "";
+  const std::string holds = recorded == 0
+                                ? "no frame recorded, " + args.out + " not written" + requested
+                                : args.out + " holds " + std::to_string(recorded) + " frame" +
+                                      (recorded == 1 ? "" : "s") + requested;
   if (watch.refused_) throw InputError("uscal record: the recording could not start");
+  // What came and what was kept (received, recorded, skipped with reasons), also when the
+  // recording failed: then on stderr, before the one line saying why.
+  if (watch.failed_ || watch.recorder_failed_ || recorded == 0) {
+    std::fprintf(stderr, "record: %s\n", stats.BriefReport().c_str());
+  }
   if (watch.failed_) throw InputError(FailureOf(stats) + "; " + holds);
   if (watch.recorder_failed_) throw InputError("uscal record: writing failed; " + holds);
   if (recorded == 0) throw InputError("uscal record: no frame arrived; nothing recorded");
@@ -224,6 +239,10 @@ void AddRecordCommand(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   cmd->add_option("--reconnect-timeout", igtl.reconnect_timeout_s,
                   "seconds to get a dropped connection back before giving up")
+      ->capture_default_str();
+  cmd->add_option(
+         "--read-timeout", igtl.read_timeout_s,
+         "seconds without a message before the server is taken for stalled and reconnected")
       ->capture_default_str();
   cmd->add_option("--video", source.video, "frame grabber: capture device INDEX, or a video FILE/URL");
   cmd->add_option("--tracker", source.tracker, "with --video: igtl:HOST:PORT or none");

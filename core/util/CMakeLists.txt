@@ -1,1 +1,1 @@
-target_sources(uscal_core PRIVATE errors.cpp atomic_file.cpp log.cpp)
+target_sources(uscal_core PRIVATE errors.cpp atomic_file.cpp log.cpp printable.cpp)

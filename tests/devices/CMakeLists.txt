@@ -9,6 +9,7 @@ uscal_add_gtest(devices_tests LABELS unit SOURCES
   sequence_playback_test.cpp
   opencv_frame_grabber_test.cpp
   igtl_messages_test.cpp
+  igtl_framer_test.cpp
   igtl_client_test.cpp
   pedal_report_test.cpp
   hid_foot_pedal_test.cpp

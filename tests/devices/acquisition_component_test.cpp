@@ -10,6 +10,7 @@
 
 #include "core/io/sequence_metafile.h"
 #include "devices/igtl_client.h"
+#include "devices/igtl_messages.h"
 #include "devices/manual_trigger.h"
 #include "devices/sequence_playback.h"
 #include "tests/devices/igtl_test_server.h"
@@ -406,6 +407,65 @@ TEST(AcquisitionComponentTest, StatsNameTheFrames) {
   EXPECT_THROW(AcquisitionComponent(AcquisitionOptions{},
                                     {Play("a", VideoSequence(1, 1), 1, true), Play("b", VideoSequence(1, 1), 1, true)}),
                std::invalid_argument);
+}
+
+TEST(AcquisitionComponentTest, TheRatesFallToZeroWhenTheSourceFallsSilent) {
+  AcquisitionComponent component(AcquisitionOptions{},
+                                 {Play("video", VideoSequence(20, 20), 1, true),
+                                  Play("tracker", TrackerSequence(0, 1.0, 20), 1, false)});
+  component.RequestConnect();
+  ASSERT_TRUE(Eventually([&] { return component.stats().frames_received == 20; }));
+  EXPECT_NEAR(component.stats().video_rate_hz, 20, 2);
+  // Nothing more arrives: after the rate window the rate says so (not the last 20 frames/s).
+  ASSERT_TRUE(Eventually([&] {
+    const AcquisitionStats s = component.stats();
+    return s.video_rate_hz == 0 && s.tracker_rate_hz == 0;
+  }));
+}
+
+TEST(AcquisitionComponentTest, TheWallClockLimitStopsARecordingWhoseSourceSendsNothing) {
+  testing::IgtlTestServer server;  // accepts, then stays silent
+  IgtlClientOptions igtl;
+  igtl.port = server.port();
+  igtl.read_timeout_s = 60;
+  Seen seen;
+  AcquisitionComponent component(AcquisitionOptions{}, {std::make_shared<IgtlClient>(igtl)},
+                                 seen.Observer());
+  component.RequestConnect();
+  ASSERT_TRUE(server.Accept(5));
+  ASSERT_EQ(component.WaitForState({S::kConnected, S::kConnectionFailed}, 10), S::kConnected);
+  RecordingOptions recording = Recording("acquisition_wall_limit", 100);
+  recording.max_duration_s = 0.5;
+  recording.max_wall_s = 0.8;
+  const auto start = std::chrono::steady_clock::now();
+  component.RequestStartRecording(recording);
+  ASSERT_TRUE(Eventually([&] { return component.state() == S::kRecording; }));
+  ASSERT_EQ(component.WaitForState({S::kConnected}, 5), S::kConnected);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 2.0);
+  EXPECT_TRUE(seen.SaidSomethingWith("0.8 s since the start: stopping"));
+  EXPECT_TRUE(seen.SaidSomethingWith("nothing recorded (no frame arrived)"));
+}
+
+TEST(AcquisitionComponentTest, SkippedMessagesAreCountedByReasonInTheStats) {
+  testing::IgtlTestServer server;
+  IgtlClientOptions igtl;
+  igtl.port = server.port();
+  AcquisitionComponent component(AcquisitionOptions{}, {std::make_shared<IgtlClient>(igtl)});
+  component.RequestConnect();
+  ASSERT_TRUE(server.Accept(5));
+  ASSERT_EQ(component.WaitForState({S::kConnected, S::kConnectionFailed}, 10), S::kConnected);
+  testing::Bytes corrupt = testing::PackImage("Image", testing::PatternImage(16, 12, 0), 1);
+  corrupt[kIgtlHeaderSize + 100] ^= 1;  // its CRC fails
+  for (int i = 0; i < 3; ++i) ASSERT_TRUE(server.Send(corrupt));
+  ASSERT_TRUE(server.Send(EncodeIgtlHello()));  // a STATUS: not used
+  ASSERT_TRUE(server.Send(testing::PackImage("Image", testing::PatternImage(16, 12, 1), 2)));
+  ASSERT_TRUE(Eventually([&] { return component.stats().frames_received == 1; }));
+  const AcquisitionStats stats = component.stats();
+  EXPECT_EQ(stats.skipped, (std::vector<std::pair<std::string, long long>>{
+                               {"CRC failure", 3}, {"type STATUS not used", 1}}));
+  EXPECT_NE(stats.BriefReport().find("4 messages skipped (3 CRC failure, 1 type STATUS not used)"),
+            std::string::npos)
+      << stats.BriefReport();
 }
 
 }  // namespace

@@ -21,6 +21,9 @@ class CollectingSink : public DeviceSink {
   void OnDeviceStatus(DeviceStatusEvent event) override {
     Add([&] { statuses.push_back(std::move(event)); });
   }
+  void OnMessageSkipped(SkippedMessage skipped) override {
+    Add([&] { skips.push_back(std::move(skipped)); });
+  }
 
   // Waits up to timeout_s for `done` (called under the lock) to be true.
   bool WaitFor(const std::function<bool()>& done, double timeout_s) {
@@ -50,6 +53,7 @@ class CollectingSink : public DeviceSink {
   std::vector<ToolPose> poses;
   std::vector<TriggerEvent> triggers;
   std::vector<DeviceStatusEvent> statuses;
+  std::vector<SkippedMessage> skips;
 
  private:
   void Add(const std::function<void()>& add) {

@@ -84,8 +84,10 @@ TEST(IgtlClientTest, ReconnectsAfterADropAndGivesUpWhenThePeerStaysAway) {
   server.CloseClient();  // the drop
   ASSERT_TRUE(sink.WaitForStatus(DeviceStatus::kConnectionLost, 5));
   ASSERT_TRUE(server.Accept(5)) << "the client should come back";
-  ASSERT_TRUE(sink.WaitForStatus(DeviceStatus::kReconnected, 5));
+  // Back only once a message arrives: a server that accepts and dies is not back.
+  EXPECT_FALSE(sink.WaitForStatus(DeviceStatus::kReconnected, 0.3));
   ASSERT_TRUE(server.Send(testing::PackTransform("ProbeToTracker", testing::PatternPose(2), 2.0)));
+  ASSERT_TRUE(sink.WaitForStatus(DeviceStatus::kReconnected, 5));
   ASSERT_TRUE(sink.WaitFor([&] { return sink.poses.size() == 2; }, 5));
 
   server.CloseClient();
@@ -96,7 +98,7 @@ TEST(IgtlClientTest, ReconnectsAfterADropAndGivesUpWhenThePeerStaysAway) {
       << sink.statuses.back().message;
 }
 
-TEST(IgtlClientTest, ABodyOverTheLimitDropsTheConnectionWithoutAllocatingIt) {
+TEST(IgtlClientTest, AHeaderOverTheLimitIsSkippedAndTheStreamResynchronised) {
   IgtlTestServer server;
   IgtlClientOptions options = LoopbackOptions(server.port());
   options.max_message_bytes = 1 << 20;
@@ -104,15 +106,69 @@ TEST(IgtlClientTest, ABodyOverTheLimitDropsTheConnectionWithoutAllocatingIt) {
   IgtlClient client(options);
   client.Start(&sink);
   ASSERT_TRUE(server.Accept(5));
-  // A header claiming an exabyte body.
+  // A header claiming an exabyte body, then a good message.
   testing::Bytes lie = testing::PackTransform("ProbeToTracker", Eigen::Matrix4d::Identity(), 0);
   lie.resize(kIgtlHeaderSize);
   for (int i = 42; i < 50; ++i) lie[i] = 0x0f;  // body_size, big-endian, bytes 42-49
   ASSERT_TRUE(server.Send(lie));
-  ASSERT_TRUE(sink.WaitForStatus(DeviceStatus::kConnectionLost, 5));
+  ASSERT_TRUE(server.Send(testing::PackTransform("ProbeToTracker", testing::PatternPose(3), 1.0)));
+  ASSERT_TRUE(sink.WaitFor([&] { return sink.poses.size() == 1; }, 5));
   std::lock_guard<std::mutex> lock(sink.mutex);
-  const std::string message = sink.MessageOf(DeviceStatus::kConnectionLost);
-  EXPECT_NE(message.find("over the 1048576-byte limit"), std::string::npos) << message;
+  EXPECT_MATRIX_NEAR(sink.poses[0].matrix, testing::PatternPose(3), 1e-4);
+  ASSERT_EQ(sink.skips.size(), 1u);
+  EXPECT_EQ(sink.skips[0].reason, "bad header");
+  EXPECT_FALSE(sink.HasStatus(DeviceStatus::kConnectionLost));
+}
+
+TEST(IgtlClientTest, APeerStalledInsideAMessageIsLostAfterTheReadTimeoutNotWaitedForForever) {
+  IgtlTestServer server;
+  IgtlClientOptions options = LoopbackOptions(server.port());
+  options.read_timeout_s = 0.4;
+  options.reconnect_timeout_s = 1;
+  CollectingSink sink;
+  IgtlClient client(options);
+  client.Start(&sink);
+  ASSERT_TRUE(server.Accept(5));
+  const testing::Bytes image = testing::PackImage("Image", testing::PatternImage(32, 32, 1), 1.0);
+  ASSERT_TRUE(server.Send(testing::Bytes(image.begin(), image.begin() + 500)));
+  ASSERT_TRUE(sink.WaitForStatus(DeviceStatus::kConnectionLost, 3));
+  {
+    std::lock_guard<std::mutex> lock(sink.mutex);
+    const std::string message = sink.MessageOf(DeviceStatus::kConnectionLost);
+    EXPECT_NE(message.find("no message for 0.4 s (stalled with 500 bytes"), std::string::npos)
+        << message;
+  }
+  // The client reconnects; a server that accepts and stays silent is not "reconnected".
+  ASSERT_TRUE(server.Accept(3));
+  ASSERT_TRUE(sink.WaitForStatus(DeviceStatus::kFailed, 5));
+  std::lock_guard<std::mutex> lock(sink.mutex);
+  EXPECT_FALSE(sink.HasStatus(DeviceStatus::kReconnected));
+  EXPECT_NE(sink.statuses.back().message.find("not restored within 1 s"), std::string::npos)
+      << sink.statuses.back().message;
+}
+
+TEST(IgtlClientTest, TrackingDataKeepsTheSendersNamesAndMarksMissingToolsInvalid) {
+  IgtlTestServer server;
+  IgtlClientOptions options = LoopbackOptions(server.port());
+  options.probe_device = "ProbeToReference";
+  CollectingSink sink;
+  IgtlClient client(options);
+  client.Start(&sink);
+  ASSERT_TRUE(server.Accept(5));
+  const Eigen::Matrix4d probe = testing::PatternPose(1), stylus = testing::PatternPose(2);
+  ASSERT_TRUE(server.Send(testing::PackTrackingData(
+      "TrackerDevice", {{"ProbeToReference", probe}, {"StylusToReference", stylus}}, 1.0)));
+  ASSERT_TRUE(
+      server.Send(testing::PackTrackingData("TrackerDevice", {{"ProbeToReference", probe}}, 2.0)));
+  ASSERT_TRUE(sink.WaitFor([&] { return sink.poses.size() == 4; }, 5));
+  std::lock_guard<std::mutex> lock(sink.mutex);
+  EXPECT_EQ(sink.poses[0].transform, "ProbeToReference");
+  EXPECT_MATRIX_NEAR(sink.poses[0].matrix, probe, 1e-4);
+  EXPECT_EQ(sink.poses[1].transform, "StylusToReference");
+  EXPECT_EQ(sink.poses[2].transform, "ProbeToReference");
+  EXPECT_EQ(sink.poses[3].transform, "StylusToReference");  // out of view in the second
+  EXPECT_EQ(sink.poses[3].status, TransformStatus::kInvalid);
+  EXPECT_NEAR(sink.poses[3].timestamp, 2.0, 1e-6);
 }
 
 TEST(IgtlClientTest, NoServerIsAFailureWithAMessageNotAHang) {
@@ -162,6 +218,14 @@ TEST(IgtlClientTest, OptionsAndAddresses) {
   EXPECT_EQ(client.TransformNameFor("ProbeToTracker"), "ProbeToTracker");
   EXPECT_EQ(client.TransformNameFor("ReferenceToTracker"), "ReferenceToTracker");
   EXPECT_EQ(client.TransformNameFor("Needle"), "NeedleToTracker");
+  EXPECT_EQ(client.TransformNameFor("ProbeToReference"), "ProbeToReference");
+  // Bytes that could break the recorded file or a terminal never reach a name.
+  EXPECT_EQ(client.TransformNameFor("Pro\x1b]0;x\x07"), "Pro__0_x_ToTracker");
+  EXPECT_EQ(IgtlTransformName("Probe", "Probe"), "ProbeToTracker");
+  EXPECT_EQ(IgtlTransformName("ProbeToReference", "ProbeToReference"), "ProbeToReference");
+  options = IgtlClientOptions{};
+  options.read_timeout_s = 0;
+  EXPECT_FALSE(options.IsValid(&why));
 }
 
 }  // namespace

@@ -67,14 +67,9 @@ TEST(IgtlMessagesTest, Version2BodiesAreUnwrappedAndTheirStatusRead) {
 }
 
 TEST(IgtlMessagesTest, CorruptOrUnsupportedMessagesAreReportedNotDecoded) {
-  Bytes transform = testing::PackTransform("ProbeToTracker", Eigen::Matrix4d::Identity(), 0);
-  transform.back() ^= 0x40;  // a flipped bit in the body
-  IgtlContent content = Decode(transform);
-  EXPECT_NE(content.problem.find("CRC"), std::string::npos) << content.problem;
-  EXPECT_TRUE(std::holds_alternative<std::monostate>(content.value));
-
+  // (A failed CRC never gets here: the framer skips it, IgtlFramerTest.)
   const GrayImage image = testing::PatternImage(16, 16, 0);
-  content = Decode(testing::PackImage("Image", image, 0, 1, 5 /* uint16 */));
+  IgtlContent content = Decode(testing::PackImage("Image", image, 0, 1, 5 /* uint16 */));
   EXPECT_NE(content.problem.find("8-bit"), std::string::npos) << content.problem;
 
   // An image header that claims more pixels than the body holds: cut the pixels short and
@@ -96,6 +91,50 @@ TEST(IgtlMessagesTest, CorruptOrUnsupportedMessagesAreReportedNotDecoded) {
   header.crc = crc64(body.data(), body.size(), 0);
   content = DecodeIgtlMessage(header, body);
   EXPECT_NE(content.problem.find("does not fit"), std::string::npos) << content.problem;
+}
+
+TEST(IgtlMessagesTest, LongDeviceNamesComeFromTheMetadataAsPlusSendsThem) {
+  // PLUS cuts the header's name to 20 characters and sends the whole one as metadata.
+  const Bytes v1 =
+      testing::PackTransform("NeedleTipCalibratedToReference", Eigen::Matrix4d::Identity(), 0);
+  IgtlHeader header;
+  IgtlContent content = Decode(v1, &header);
+  EXPECT_EQ(header.device, "NeedleTipCalibratedT");
+  EXPECT_EQ(content.device, "NeedleTipCalibratedT");
+  content =
+      Decode(testing::ToVersion2(v1, {{"IGTL_DEVICE_NAME", "NeedleTipCalibratedToReference"}}));
+  EXPECT_EQ(content.device, "NeedleTipCalibratedToReference");
+  EXPECT_TRUE(std::holds_alternative<IgtlTransform>(content.value)) << content.problem;
+}
+
+TEST(IgtlMessagesTest, TrackingDataDecodesToOnePosePerTool) {
+  const Eigen::Matrix4d probe = testing::PatternPose(3), stylus = testing::PatternPose(-4);
+  Bytes message = testing::PackTrackingData(
+      "Tracker", {{"ProbeToReference", probe}, {"StylusTipToRef", stylus}}, 5.0);
+  // The library packs no name of the full 20 characters; PLUS sends them: write one in.
+  std::memcpy(&message[kIgtlHeaderSize + 70], "StylusTipToReference", 20);
+  const IgtlContent content = Decode(message);
+  ASSERT_TRUE(content.problem.empty()) << content.problem;
+  const auto& tools = std::get<IgtlTrackingData>(content.value).tools;
+  ASSERT_EQ(tools.size(), 2u);
+  EXPECT_EQ(tools[0].first, "ProbeToReference");
+  EXPECT_MATRIX_NEAR(tools[0].second, probe, 1e-4);
+  EXPECT_EQ(tools[1].first, "StylusTipToReference");  // 20 characters: the whole field
+  EXPECT_MATRIX_NEAR(tools[1].second, stylus, 1e-4);
+}
+
+TEST(IgtlMessagesTest, AnEncodedTransformDecodesToItsNameAndMatrix) {
+  Eigen::Matrix4d image_to_probe = Eigen::Matrix4d::Identity();
+  image_to_probe.topLeftCorner<3, 3>() =
+      testing::PatternPose(7).topLeftCorner<3, 3>() * Eigen::Vector3d(0.12, 0.13, 1).asDiagonal();
+  image_to_probe.topRightCorner<3, 1>() = Eigen::Vector3d(-15.5, 42.25, 3);
+  IgtlHeader header;
+  const IgtlContent content =
+      Decode(EncodeIgtlTransform("ImageToProbe", image_to_probe, 12.5), &header);
+  EXPECT_EQ(header.version, 1);
+  EXPECT_EQ(header.device, "ImageToProbe");
+  EXPECT_NEAR(header.timestamp, 12.5, 1e-6);
+  EXPECT_MATRIX_NEAR(std::get<IgtlTransform>(content.value).matrix, image_to_probe, 1e-5);
 }
 
 TEST(IgtlMessagesTest, OtherMessageTypesAreIgnoredQuietly) {

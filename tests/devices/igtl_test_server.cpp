@@ -2,7 +2,7 @@
 
 #include <arpa/inet.h>
 #include <igtlImageMessage.h>
-#include <igtlTransformMessage.h>
+#include <igtlTrackingDataMessage.h>
 #include <igtl_header.h>
 #include <igtl_util.h>
 #include <netinet/in.h>
@@ -14,6 +14,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cstring>
+
+#include "devices/igtl_messages.h"
 
 namespace uscal::testing {
 
@@ -99,13 +101,25 @@ void PutBigEndian(Bytes* out, uint64_t value, int bytes) {
 }  // namespace
 
 Bytes PackTransform(const std::string& device, const Eigen::Matrix4d& matrix, double timestamp) {
-  igtl::TransformMessage::Pointer message = igtl::TransformMessage::New();
+  return EncodeIgtlTransform(device, matrix, timestamp);  // the library packs it (pyigtl checks)
+}
+
+Bytes PackTrackingData(const std::string& device,
+                       const std::vector<std::pair<std::string, Eigen::Matrix4d>>& tools,
+                       double timestamp) {
+  igtl::TrackingDataMessage::Pointer message = igtl::TrackingDataMessage::New();
   message->SetDeviceName(device.c_str());
-  igtl::Matrix4x4 m;
-  for (int r = 0; r < 4; ++r) {
-    for (int c = 0; c < 4; ++c) m[r][c] = static_cast<float>(matrix(r, c));
+  for (const auto& [name, matrix] : tools) {
+    igtl::TrackingDataElement::Pointer element = igtl::TrackingDataElement::New();
+    element->SetName(name.c_str());
+    element->SetType(igtl::TrackingDataElement::TYPE_6D);
+    igtl::Matrix4x4 m;
+    for (int r = 0; r < 4; ++r) {
+      for (int c = 0; c < 4; ++c) m[r][c] = static_cast<float>(matrix(r, c));
+    }
+    element->SetMatrix(m);
+    message->AddTrackingDataElement(element);
   }
-  message->SetMatrix(m);
   SetTime(message.GetPointer(), timestamp);
   return Packed(message.GetPointer());
 }

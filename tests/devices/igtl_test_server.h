@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/data/gray_image.h"
@@ -36,6 +37,10 @@ class IgtlTestServer {
 };
 
 Bytes PackTransform(const std::string& device, const Eigen::Matrix4d& matrix, double timestamp);
+// TDATA as PLUS sends a tool list: one element per tool, named by its transform name.
+Bytes PackTrackingData(const std::string& device,
+                       const std::vector<std::pair<std::string, Eigen::Matrix4d>>& tools,
+                       double timestamp);
 Bytes PackImage(const std::string& device, const GrayImage& image, double timestamp,
                 int components = 1, int scalar_type = 3 /* uint8 */);
 // The same message in header version 2: extended header, content, metadata; CRC and size

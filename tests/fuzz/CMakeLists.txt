@@ -28,3 +28,19 @@ foreach(parser sequence_metafile points_csv lines_csv phantom_json igstk_xml)
   target_link_libraries(fuzz_${parser} PRIVATE uscal_fuzz_parsers)
   uscal_target_warnings(fuzz_${parser})
 endforeach()
+
+# The OpenIGTLink stream (devices/igtl_framer.cpp, devices/igtl_messages.cpp) and the two
+# core files they stand on, instrumented the same way; libopenigtlink and OpenCV as they are.
+add_executable(fuzz_igtl_stream fuzz_igtl_stream.cpp
+  ${PROJECT_SOURCE_DIR}/devices/igtl_framer.cpp
+  ${PROJECT_SOURCE_DIR}/devices/igtl_messages.cpp
+  ${PROJECT_SOURCE_DIR}/core/util/printable.cpp
+  ${PROJECT_SOURCE_DIR}/core/data/gray_image.cpp)
+target_include_directories(fuzz_igtl_stream PRIVATE ${PROJECT_SOURCE_DIR})
+target_include_directories(fuzz_igtl_stream SYSTEM PRIVATE ${OpenCV_INCLUDE_DIRS})
+target_compile_options(fuzz_igtl_stream PRIVATE
+  -fsanitize=fuzzer,address -fno-omit-frame-pointer -g)
+target_link_options(fuzz_igtl_stream PRIVATE -fsanitize=fuzzer,address)
+target_link_libraries(fuzz_igtl_stream PRIVATE
+  uscal_openigtlink Eigen3::Eigen opencv_core opencv_imgproc)
+uscal_target_warnings(fuzz_igtl_stream)

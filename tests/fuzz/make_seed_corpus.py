@@ -6,6 +6,7 @@ Deterministic: the same files every run (no randomness), each a few hundred byte
 libFuzzer mutates structure rather than bulk pixels.
 """
 import os
+import struct
 import sys
 import zlib
 
@@ -35,14 +36,64 @@ def metafile(width, height, frames, compressed, orientation="MF", extra=""):
     return ("\n".join(header) + "\n").encode() + body
 
 
+def crc64(data):
+    """OpenIGTLink's CRC (ECMA-182 polynomial, not reflected, no final xor)."""
+    crc = 0
+    for byte in data:
+        crc ^= byte << 56
+        for _ in range(8):
+            crc = ((crc << 1) ^ 0x42F0E1EBA9EA3693) if crc & (1 << 63) else crc << 1
+            crc &= (1 << 64) - 1
+    return crc
+
+
+def igtl(kind, device, content, version=1, metadata=None):
+    """One OpenIGTLink message; version 2 wraps the content in an extended header and
+    metadata."""
+    body = content
+    if version >= 2:
+        keys = b"".join(struct.pack(">HHI", len(k), 3, len(v)) for k, v in (metadata or {}).items())
+        meta_header = struct.pack(">H", len(metadata or {})) + keys
+        meta_body = b"".join(k + v for k, v in (metadata or {}).items())
+        extended = struct.pack(">HHII", 12, len(meta_header), len(meta_body), 1)
+        body = extended + content + meta_header + meta_body
+    stamp = (1000 << 32) | 1 << 31  # 1000.5 s
+    return struct.pack(">H12s20sQQQ", version, kind, device, stamp, len(body), crc64(body)) + body
+
+
+def igtl_matrix(tx):
+    return struct.pack(">12f", 1, 0, 0, 0, 1, 0, 0, 0, 1, tx, 2, 3)
+
+
+def igtl_seeds():
+    transform = igtl(b"TRANSFORM", b"ProbeToTracker", igtl_matrix(10))
+    # Version 1, grey, uint8, big-endian, RAS; 4 x 3 x 1; a matrix; the whole image.
+    image_header = struct.pack(">HBBBB3H12f3H3H", 1, 1, 3, 1, 1, 4, 3, 1, *([0.1] * 12),
+                               0, 0, 0, 4, 3, 1)
+    image = igtl(b"IMAGE", b"Image_Reference", image_header + bytes(range(12)))
+    status = igtl(b"STATUS", b"uscal", struct.pack(">HQ20s", 1, 0, b"") + b"hello\0")
+    v2 = igtl(b"TRANSFORM", b"NeedleTipCalibratedT", igtl_matrix(-4), 2,
+              {b"IGTL_DEVICE_NAME": b"NeedleTipCalibratedToReference", b"TransformStatus": b"OK"})
+    tools = [b"ProbeToReference", b"StylusToReference"]
+    tdata = igtl(b"TDATA", b"Tracker", b"".join(struct.pack(">20sBB", name, 2, 0) + igtl_matrix(i)
+                                              for i, name in enumerate(tools)))
+    return {"transform": transform, "image": image, "status": status, "v2_metadata": v2,
+            "tdata": tdata, "stream": transform + image + status + v2 + tdata + image}
+
+
 def pose_columns(name):
     return [name + "_%d%d" % (r, c) for r in range(3) for c in range(4)]
 
 
 def main():
     out = sys.argv[1]
-    for target in ["sequence_metafile", "points_csv", "lines_csv", "phantom_json", "igstk_xml"]:
+    for target in ["sequence_metafile", "points_csv", "lines_csv", "phantom_json", "igstk_xml",
+                   "igtl_stream"]:
         os.makedirs(os.path.join(out, target), exist_ok=True)
+    for name, message in igtl_seeds().items():
+        # The first byte sets the chunk size the target feeds the rest in.
+        write(os.path.join(out, "igtl_stream", name + ".bin"), b"\x07" + message)
+
     d = os.path.join(out, "sequence_metafile")
     write(os.path.join(d, "raw.igs.mha"), metafile(4, 3, 2, False))
     write(os.path.join(d, "compressed.igs.mha"), metafile(5, 4, 3, True, "MFA", "Kinds = domain domain list"))

@@ -7,7 +7,8 @@ build=$1
 seconds=${2:-600}
 shift $(( $# >= 2 ? 2 : 1 ))
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(sequence_metafile points_csv lines_csv phantom_json igstk_xml)
+[ ${#targets[@]} -eq 0 ] &&
+  targets=(sequence_metafile points_csv lines_csv phantom_json igstk_xml igtl_stream)
 here=$(cd "$(dirname "$0")" && pwd)
 python3 "$here/make_seed_corpus.py" "$build/corpus-seed"
 mkdir -p "$build/fuzz-logs" "$build/fuzz-artifacts" /dev/shm/uscal-fuzz

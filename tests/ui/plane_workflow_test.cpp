@@ -8,6 +8,8 @@
 
 #include "core/io/igstk_xml.h"
 #include "core/session/session_file.h"
+#include "devices/igtl_framer.h"
+#include "devices/tcp_connection.h"
 #include "tests/test_support.h"
 #include "tests/ui/gui_test_support.h"
 #include "ui/data_source_widget.h"
@@ -26,6 +28,29 @@ std::string MatrixLines(const std::string& info) {
   const size_t start = info.find("\nprobe_from_image (");
   EXPECT_NE(start, std::string::npos) << info;
   return start == std::string::npos ? "" : info.substr(start);
+}
+
+// Connects to 127.0.0.1:port as Slicer's OpenIGTLinkIF would and returns the first TRANSFORM
+// (its device name, its matrix); an empty name when none came within 5 s.
+std::pair<std::string, Eigen::Matrix4d> FirstTransformFrom(int port) {
+  std::string error;
+  const auto connection = TcpConnection::Connect("127.0.0.1", port, 2, &error);
+  EXPECT_NE(connection, nullptr) << error;
+  const DeviceThread never_stopped;
+  IgtlFramer framer(1 << 20);
+  std::vector<unsigned char> chunk(4096);
+  size_t received = 0;
+  while (connection && connection->ReadSome(chunk.data(), chunk.size(), 5, never_stopped, &received,
+                                            &error) == TcpConnection::ReadResult::kOk) {
+    framer.Append(chunk.data(), received);
+    while (auto event = framer.Next()) {
+      const auto* message = std::get_if<IgtlFramedMessage>(&*event);
+      if (message == nullptr || message->header.type != "TRANSFORM") continue;
+      const IgtlContent content = DecodeIgtlMessage(message->header, message->body);
+      return {content.device, std::get<IgtlTransform>(content.value).matrix};
+    }
+  }
+  return {"", Eigen::Matrix4d::Zero()};
 }
 
 TEST(PlaneWorkflowTest, DemoToExportedXmlMatchesTheCommandLine) {
@@ -48,6 +73,15 @@ TEST(PlaneWorkflowTest, DemoToExportedXmlMatchesTheCommandLine) {
   ASSERT_TRUE(WaitForState(window, SessionState::kCalibrated))
       << window.controller()->session().last_error();
   EXPECT_FALSE(window.controller()->session().Scene().scan_planes.empty());
+  // "Send to Slicer": an OpenIGTLink client gets ImageToProbe, the calibration's matrix.
+  SendToSlicerWidget* slicer = window.export_panel()->send_to_slicer();
+  ASSERT_TRUE(Find<QPushButton>(window, "sendToSlicerButton")->isEnabled());
+  ASSERT_TRUE(slicer->StartSending(0));
+  const auto [device, matrix] = FirstTransformFrom(slicer->sending_port());
+  EXPECT_EQ(device, "ImageToProbe");
+  EXPECT_MATRIX_NEAR(matrix, window.controller()->session().document().result->probe_from_image,
+                     1e-5);
+  slicer->StopSending();
   // 5. Export (the file dialog is the only part skipped).
   ASSERT_TRUE(window.export_panel()->ExportTo(gui_xml));
   EXPECT_EQ(window.controller()->session().state(), SessionState::kExported);

@@ -1,2 +1,3 @@
 uscal_add_gtest(core_util_tests LABELS unit SOURCES
-  atomic_file_test.cpp)
+  atomic_file_test.cpp
+  printable_test.cpp)

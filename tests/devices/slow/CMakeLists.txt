@@ -6,6 +6,8 @@ uscal_add_gtest(devices_slow_tests LABELS slow SOURCES
   pyigtl_peer.cpp
   pyigtl_client_test.cpp
   record_cli_test.cpp
+  record_hostile_peer_test.cpp
+  serve_calibration_test.cpp
   temporal_calibration_test.cpp
   LIBS uscal_devices uscal_openigtlink)
 add_dependencies(devices_slow_tests uscal)

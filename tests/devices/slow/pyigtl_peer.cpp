@@ -17,9 +17,10 @@ std::string PyigtlPython(std::string* why) {
   return python;
 }
 
-PyigtlServer::PyigtlServer(const std::string& python, const std::string& arguments) {
-  const std::string command = python + " " + USCAL_SOURCE_DIR + "/tests/devices/slow/pyigtl_server.py " +
-                              arguments;
+PyigtlServer::PyigtlServer(const std::string& python, const std::string& arguments,
+                           const std::string& script) {
+  const std::string command =
+      python + " " + USCAL_SOURCE_DIR + "/tests/devices/slow/" + script + " " + arguments;
   pipe_ = ::popen(command.c_str(), "r");
   if (pipe_ == nullptr) return;
   char line[64] = {0};

@@ -66,9 +66,10 @@ def main():
         if time.time() > deadline:
             sys.exit("no client connected within 20 s")
         time.sleep(0.01)
-    # The client greets first (a STATUS message); give it time to start recording.
-    server.wait_for_message("uscal", timeout=5)
-    time.sleep(0.5)
+    # The client greets first (a STATUS message, which pyigtl does not parse, so it cannot be
+    # waited for: a wait would keep the server silent past the client's read timeout); give
+    # it time to start recording.
+    time.sleep(1.0)
     for i in range(args.frames):
         stamp = 1000 + i * args.interval
         transform = pyigtl.TransformMessage(pattern_pose(i), device_name="ProbeToTracker", timestamp=stamp)
