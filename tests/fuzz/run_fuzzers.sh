@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs each fuzz target for SECONDS (default 600), one after the other (one core each: others
 # need the machine), from the seed corpus of make_seed_corpus.py, and prints the executions.
+# Exits 1 when a run found something, so a short run (SECONDS=10) can be a CI step.
 # Usage: tests/fuzz/run_fuzzers.sh BUILD_DIR [SECONDS] [TARGET...]
 set -euo pipefail
 build=$1
@@ -24,4 +25,6 @@ for t in "${targets[@]}"; do
   # Only this run's findings; earlier ones stay in the folder (and in tests/core/io/regressions).
   found=$(find "$build/fuzz-artifacts/$t" -type f -newer "$stamp" | wc -l)
   echo "$t: ${runs:-?} executions in ${seconds} s, ${found} artifacts"
+  total_found=$(( ${total_found:-0} + found ))
 done
+[ "${total_found:-0}" -eq 0 ]

@@ -161,7 +161,7 @@ TEST(RecordHostilePeerTest, FramesReceivedRecordedAndSkippedAreReportedExactly) 
 TEST(RecordHostilePeerTest, OneBadHeaderIn1500FramesCostsOneFrame) {
   std::string skip;
   const PeerRun r =
-      RecordFromPeer("record_1500", "1500 0.002 --fault bad-version:700", "--frames 1499", &skip);
+      RecordFromPeer("record_1500", "1500 0.002 --fault short-body:700", "--frames 1499", &skip);
   if (!skip.empty()) GTEST_SKIP() << skip;
   ASSERT_EQ(r.run.exit_code, 0) << r.run.err;
   EXPECT_EQ(Indices(ReadSequenceMetafile(r.out), 0.002), Range(0, 1500, {700}));
