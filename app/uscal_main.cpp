@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   uscal::cli::AddTemporalCalibrateCommand(app, &exit_code);
   uscal::cli::AddBenchCommand(app, &exit_code);
   uscal::cli::AddDiagramsCommand(app, &exit_code);
+  uscal::cli::AddServeCalibrationCommand(app, &exit_code);
 
   // A command never writes over one of its inputs (AtomicFileWriter refuses).
   uscal::RememberInputs(true);

@@ -37,6 +37,7 @@ add_library(uscal_ui STATIC
   roi_editor.cpp
   roi_numbers_widget.cpp
   scene3d_widget.cpp
+  send_to_slicer_widget.cpp
   session_controller.cpp
   session_keeper.cpp
   session_menu.cpp
