@@ -19,6 +19,7 @@ target_sources(uscal_core PRIVATE
   xml_text.cpp
   igstk_xml.cpp
   plus_transform.cpp
+  plus_config.cpp
   itk_tfm.cpp
   calibration_file.cpp
   sequence_summary.cpp

@@ -10,6 +10,7 @@
 #include "core/io/itk_tfm.h"
 #include "core/io/lines_csv.h"
 #include "core/io/phantom_json.h"
+#include "core/io/plus_config.h"
 #include "core/io/plus_transform.h"
 #include "core/io/points_csv.h"
 #include "core/io/sequence_summary.h"
@@ -83,6 +84,10 @@ std::string DescribeLines(const std::string& path, const std::string& text) {
 }
 
 std::string DescribeXml(const std::string& path, const std::string& text) {
+  if (LooksLikePlusConfiguration(text)) {
+    return "file: " + path + "\nformat: PLUS device-set configuration (<PlusConfiguration>)\n" +
+           ParsePlusConfiguration(text, path).FullReport();
+  }
   if (text.find("precomputed_transform") != std::string::npos ||
       text.find("PRECOMPUTED_TRANSFORM") != std::string::npos) {
     const PrecomputedTransform transform = ParsePrecomputedTransformXml(text, path);
@@ -104,6 +109,7 @@ std::string DescribePhantom(const std::string& path, const std::string& text) {
   const PhantomDefinition phantom = ParsePhantomDefinition(text, path);
   std::string out = "file: " + path + "\nformat: phantom definition JSON (formats.md 2.3)\n";
   out += "name: " + phantom.name + "\nwires: " + std::to_string(phantom.wires.size()) + "\n";
+  out += "N patterns: " + std::to_string(phantom.patterns.size()) + "\n";
   for (const Wire& wire : phantom.wires) {
     out += "  " + wire.name + ": (" + Number(wire.from.x()) + ", " + Number(wire.from.y()) + ", " +
            Number(wire.from.z()) + ") -> (" + Number(wire.to.x()) + ", " + Number(wire.to.y()) + ", " +

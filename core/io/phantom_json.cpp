@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <set>
 
+#include "core/io/plus_config.h"
 #include "core/io/text_fields.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
@@ -45,9 +46,62 @@ Json PointJson(const Eigen::Vector3d& point, const std::string& key, const std::
   return Json::array({point.x(), point.y(), point.z()});
 }
 
+int WireIndex(const PhantomDefinition& phantom, const Json& value, const std::string& key,
+              const std::string& path) {
+  const std::string name = Text(value, key, path);
+  for (size_t i = 0; i < phantom.wires.size(); ++i) {
+    if (phantom.wires[i].name == name) return static_cast<int>(i);
+  }
+  ThrowInputError(path, 0, key + ": no wire is named '" + name + "'");
+}
+
+// "patterns": [["first", "diagonal", "last"], ...], N patterns by wire name.
+void ReadPatterns(const Json& json, const std::string& path, PhantomDefinition* phantom) {
+  const auto patterns = json.find("patterns");
+  if (patterns == json.end()) return;
+  if (!patterns->is_array())
+    ThrowInputError(path, 0, "patterns: expected a list of [3 wire names]");
+  for (size_t i = 0; i < patterns->size(); ++i) {
+    const std::string key = "patterns[" + std::to_string(i) + "]";
+    const Json& names = (*patterns)[i];
+    if (!names.is_array() || names.size() != 3) {
+      ThrowInputError(path, 0, key + ": expected 3 wire names (an N has 3 wires)");
+    }
+    NWirePattern pattern;
+    for (int k = 0; k < 3; ++k) {
+      pattern.wires[k] = WireIndex(*phantom, names[k], key + "[" + std::to_string(k) + "]", path);
+    }
+    const std::string problem = NWirePatternProblem(*phantom, pattern);
+    if (!problem.empty()) ThrowInputError(path, 0, key + ": not an N pattern: " + problem);
+    phantom->patterns.push_back(pattern);
+  }
+}
+
+// "landmarks": [{"name": "#1", "position": [x, y, z]}, ...].
+void ReadLandmarks(const Json& json, const std::string& path, PhantomDefinition* phantom) {
+  const auto landmarks = json.find("landmarks");
+  if (landmarks == json.end()) return;
+  if (!landmarks->is_array()) ThrowInputError(path, 0, "landmarks: expected a list");
+  std::set<std::string> names;
+  for (size_t i = 0; i < landmarks->size(); ++i) {
+    const std::string where = "landmarks[" + std::to_string(i) + "].";
+    const Json& entry = (*landmarks)[i];
+    if (!entry.is_object()) ThrowInputError(path, 0, where + ": expected an object");
+    PhantomLandmark landmark;
+    landmark.name = Text(Member(entry, "name", where, path), where + "name", path);
+    landmark.position = Point(Member(entry, "position", where, path), where + "position", path);
+    if (!names.insert(landmark.name).second) {
+      ThrowInputError(path, 0, where + "name: landmark '" + landmark.name + "' given twice");
+    }
+    phantom->landmarks.push_back(std::move(landmark));
+  }
+}
+
 }  // namespace
 
 PhantomDefinition ParsePhantomDefinition(std::string_view text, const std::string& path) {
+  // --phantom-def takes a PLUS device-set configuration as well (its <PhantomDefinition>).
+  if (LooksLikePlusConfiguration(text)) return ReadPlusPhantomDefinition(text, path);
   Json json;
   try {
     json = Json::parse(text.begin(), text.end());
@@ -85,6 +139,8 @@ PhantomDefinition ParsePhantomDefinition(std::string_view text, const std::strin
     if ((wire.to - wire.from).norm() == 0) ThrowInputError(path, 0, where + "to: equals from (a wire needs two points)");
     phantom.wires.push_back(std::move(wire));
   }
+  ReadPatterns(json, path, &phantom);
+  ReadLandmarks(json, path, &phantom);
   return phantom;
 }
 
@@ -100,7 +156,25 @@ std::string PhantomDefinitionText(const PhantomDefinition& phantom, const std::s
                      {"from", PointJson(wire.from, "wire " + wire.name + " from", path)},
                      {"to", PointJson(wire.to, "wire " + wire.name + " to", path)}});
   }
-  const Json json = {{"name", phantom.name}, {"units", phantom.units}, {"wires", wires}};
+  Json json = {{"name", phantom.name}, {"units", phantom.units}, {"wires", wires}};
+  if (!phantom.patterns.empty()) {
+    Json patterns = Json::array();
+    for (const NWirePattern& pattern : phantom.patterns) {
+      Json names = Json::array();
+      for (const int index : pattern.wires) names.push_back(phantom.wires.at(index).name);
+      patterns.push_back(names);
+    }
+    json["patterns"] = patterns;
+  }
+  if (!phantom.landmarks.empty()) {
+    Json landmarks = Json::array();
+    for (const PhantomLandmark& landmark : phantom.landmarks) {
+      landmarks.push_back(
+          {{"name", landmark.name},
+           {"position", PointJson(landmark.position, "landmark " + landmark.name, path)}});
+    }
+    json["landmarks"] = landmarks;
+  }
   try {
     return json.dump(2) + "\n";
   } catch (const Json::type_error& e) {  // text that is not UTF-8
