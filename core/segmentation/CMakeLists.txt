@@ -11,4 +11,12 @@ target_sources(uscal_core PRIVATE
   line_detection_job.cpp
   point_target_detector.cpp
   line_detection_scoring.cpp
-  point_target_scoring.cpp)
+  point_target_scoring.cpp
+  frame_pipeline.cpp
+  wire_dot_finder.cpp
+  n_wire_labeler.cpp
+  wire_segmenter.cpp
+  wire_segmentation_job.cpp
+  overlay_drawing.cpp
+  wire_overlay.cpp
+  wire_phantom_setup.cpp)

@@ -1,11 +1,9 @@
 #pragma once
 // Line detection over a whole tracked sequence (the controller behind `uscal detect-lines`
-// and the GUI's batch; architecture.md "Long jobs"). Frames are pulled one at a time from a
-// FrameSource (e.g. SequenceMetafileReader::ReadNextFrame, which inflates frame by frame)
-// on the calling thread and handed through a bounded queue to a pool of worker threads, so
-// a long sequence never has to be in memory decompressed: at most `queue_frames` decoded
-// frames wait at any time. Each frame's detection depends only on that frame, so the
-// results, kept in frame order, are the same for any number of threads.
+// and the GUI's batch; architecture.md "Long jobs"), streamed through RunFramePipeline
+// (frame_pipeline.h): frames from a FrameSource (e.g. SequenceMetafileReader::ReadNextFrame,
+// which inflates frame by frame) go to a pool of worker threads, at most `queue_frames`
+// decoded frames waiting at any time; the results are the same for any number of threads.
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -14,25 +12,18 @@
 
 #include "core/data/line_record.h"
 #include "core/data/tracked_frame.h"
+#include "core/segmentation/frame_pipeline.h"
 #include "core/segmentation/line_detection.h"
 #include "core/segmentation/line_detector_options.h"
 #include "core/util/job_control.h"
 
 namespace uscal {
 
-// Fills the next frame; false after the last one. May throw (InputError on a corrupt file).
-using FrameSource = std::function<bool(TrackedFrame*)>;
-
-struct LineDetectionJobOptions {
+// threads, queue_frames and overlay_dir (DrawLineOverlay) as every frame job.
+struct LineDetectionJobOptions : FrameJobOptions {
   LineDetectorOptions detector;
-  int threads = 0;       // worker threads; 0: one per hardware thread
-  int queue_frames = 0;  // decoded frames allowed to wait; 0: two per worker
-  // When set, one PNG per frame, "<overlay_dir>/frame_0000.png" (DrawLineOverlay). The
-  // folder must exist.
-  std::string overlay_dir;
 
   bool IsValid(std::string* why) const;
-  int WorkerCount() const;
 };
 
 struct LineDetectionJobReport {

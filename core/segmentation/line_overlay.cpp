@@ -6,6 +6,7 @@
 #include <string_view>
 #include <vector>
 
+#include "core/segmentation/overlay_drawing.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
 
@@ -20,31 +21,11 @@ const cv::Scalar kOutlierColour(60, 60, 255);    // red
 const cv::Scalar kAcceptedLineColour(255, 255, 0);  // cyan
 const cv::Scalar kRejectedLineColour(255, 0, 255);  // magenta
 
-// cv::line and cv::circle take fixed-point coordinates with this many fractional bits, so
-// sub-pixel positions are drawn where they are.
-constexpr int kShift = 4;
-cv::Point FixedPoint(double u, double v) {
-  return cv::Point(static_cast<int>(std::lround(u * (1 << kShift))),
-                   static_cast<int>(std::lround(v * (1 << kShift))));
-}
-
-void DrawSegment(cv::Mat* picture, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
-                 const cv::Scalar& colour, int thickness) {
-  // Not anti-aliased: a one-pixel line keeps its colour, so the overlay reads unambiguously.
-  cv::line(*picture, FixedPoint(a.x(), a.y()), FixedPoint(b.x(), b.y()), colour, thickness,
-           cv::LINE_8, kShift);
-}
-
 }  // namespace
 
 cv::Mat DrawLineOverlay(const GrayImage& image, const RegionOfInterest& roi,
                         const LineDetection& detection, const std::string& title) {
-  cv::Mat picture;
-  if (image.empty()) {
-    picture = cv::Mat(480, 640, CV_8UC3, cv::Scalar(0, 0, 0));
-  } else {
-    cv::cvtColor(image.AsMat(), picture, cv::COLOR_GRAY2BGR);
-  }
+  cv::Mat picture = GreyPicture(image);
   const std::vector<Eigen::Vector2d>& boundary = roi.boundary();
   for (size_t i = 0; i < boundary.size(); ++i) {
     DrawSegment(&picture, boundary[i], boundary[(i + 1) % boundary.size()], kRoiColour, 1);
@@ -58,15 +39,16 @@ cv::Mat DrawLineOverlay(const GrayImage& image, const RegionOfInterest& roi,
     const cv::Scalar& colour = detection.accepted ? kAcceptedLineColour : kRejectedLineColour;
     DrawSegment(&picture, detection.end1, detection.end2, colour, 1);
     for (const Eigen::Vector2d& end : {detection.end1, detection.end2}) {
-      cv::circle(picture, FixedPoint(end.x(), end.y()), 6 << kShift, colour, 2, cv::LINE_AA, kShift);
+      cv::circle(picture, OverlayPoint(end.x(), end.y()), 6 << kOverlayShift, colour, 2,
+                 cv::LINE_AA, kOverlayShift);
     }
   }
   for (const ScanLineResult& s : detection.scan_lines) {
     if (!s.has_edge) continue;
     // Filled when the edge exceeds T, hollow for the fallback largest maximum.
-    cv::circle(picture, FixedPoint(s.x, s.edge_y), 3 << kShift,
+    cv::circle(picture, OverlayPoint(s.x, s.edge_y), 3 << kOverlayShift,
                s.inlier ? kInlierColour : kOutlierColour, s.above_threshold ? cv::FILLED : 1,
-               cv::LINE_AA, kShift);
+               cv::LINE_AA, kOverlayShift);
   }
   std::string verdict = detection.accepted ? "accepted" : "rejected: " + detection.reason;
   // The figure that decided: the tilt for a steep line, else the consensus against m.
@@ -78,17 +60,15 @@ cv::Mat DrawLineOverlay(const GrayImage& image, const RegionOfInterest& roi,
   }
   const std::string text = title.empty() ? verdict : title + "  " + verdict;
   const cv::Scalar& text_colour = detection.accepted ? kInlierColour : kOutlierColour;
-  cv::putText(picture, text, cv::Point(10, 24), cv::FONT_HERSHEY_SIMPLEX, 0.7, cv::Scalar(0, 0, 0),
-              4, cv::LINE_AA);
-  cv::putText(picture, text, cv::Point(10, 24), cv::FONT_HERSHEY_SIMPLEX, 0.7, text_colour, 2,
-              cv::LINE_AA);
+  DrawCaption(&picture, text, cv::Point(10, 24), 0.7, text_colour);
   return picture;
 }
 
 void WritePng(const cv::Mat& picture, const std::string& path) {
   std::vector<uint8_t> bytes;
   if (!cv::imencode(".png", picture, bytes)) ThrowInputError(path, 0, "cannot encode the PNG");
-  WriteFileAtomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
+  WriteFileAtomically(path,
+                      std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 }  // namespace uscal
