@@ -6,6 +6,7 @@
 
 #include "core/io/phantom_json.h"
 #include "core/util/atomic_file.h"
+#include "core/util/errors.h"
 #include "tests/core/io/io_test_support.h"
 #include "tests/test_support.h"
 
@@ -198,7 +199,9 @@ void ExpectSameConfiguration(const PlusConfiguration& a, const PlusConfiguration
     }
   }
   EXPECT_EQ(a.segmentation.has_value(), b.segmentation.has_value());
-  if (a.segmentation && b.segmentation) EXPECT_TRUE(*a.segmentation == *b.segmentation);
+  if (a.segmentation && b.segmentation) {
+    EXPECT_TRUE(*a.segmentation == *b.segmentation);
+  }
   ASSERT_EQ(a.transforms.size(), b.transforms.size());
   for (size_t i = 0; i < a.transforms.size(); ++i) {
     EXPECT_EQ(a.transforms[i].from, b.transforms[i].from);
