@@ -16,4 +16,5 @@ uscal_add_gtest(core_segmentation_tests LABELS unit SOURCES
 
 # The detectors scored on simulated scans against the ground truth (about 12 s: many seeds).
 uscal_add_gtest(core_segmentation_slow_tests LABELS slow SOURCES
-  simulated_detection_test.cpp)
+  simulated_detection_test.cpp
+  simulated_wire_segmentation_test.cpp)
