@@ -11,6 +11,10 @@ add_executable(uscal
   cli/simulate_command.cpp
   cli/detect_lines_command.cpp
   cli/bench_detect_lines.cpp
+  cli/bench_timing.cpp
+  cli/flag_numbers.cpp
+  cli/segment_wires_command.cpp
+  cli/bench_segment_wires.cpp
   cli/calibrate_command.cpp
   cli/pivot_command.cpp
   cli/bench_calibrate.cpp

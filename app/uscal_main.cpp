@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   uscal::cli::AddInfoCommand(app, &exit_code);
   uscal::cli::AddSimulateCommand(app, &exit_code);
   uscal::cli::AddDetectLinesCommand(app, &exit_code);
+  uscal::cli::AddSegmentWiresCommand(app, &exit_code);
   uscal::cli::AddCalibrateCommand(app, &exit_code);
   uscal::cli::AddPivotCommand(app, &exit_code);
   uscal::cli::AddEvaluateCommand(app, &exit_code);

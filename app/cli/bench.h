@@ -14,12 +14,15 @@ inline constexpr const char* kWaterTank = "WaterTankBottomTranslationCombined.ig
 // shared/data/<kWaterTank> beside an ancestor of the binary (build trees live in the clone) or
 // of the working directory; "" if none.
 std::string FindWaterTank();
+// shared/data/<name> found the same way; "" if none.
+std::string FindSharedData(const std::string& name);
 
 // Declarations are added here, one line per benchmark, e.g.
 // void AddBenchIo(CLI::App& bench, int* exit_code);
 void AddBenchIo(CLI::App& bench, int* exit_code);
 void AddBenchSimulate(CLI::App& bench, int* exit_code);
 void AddBenchDetectLines(CLI::App& bench, int* exit_code);
+void AddBenchSegmentWires(CLI::App& bench, int* exit_code);
 void AddBenchCalibrate(CLI::App& bench, int* exit_code);
 
 }  // namespace uscal::cli

@@ -11,18 +11,20 @@ void PrintFigure(const std::string& key, double value, const std::string& unit) 
   std::fflush(stdout);
 }
 
-std::string FindWaterTank() {
+std::string FindSharedData(const std::string& name) {
   std::error_code error;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", error);
   for (const std::filesystem::path& start : {exe.parent_path(), std::filesystem::current_path()}) {
     for (std::filesystem::path dir = start; !dir.empty(); dir = dir.parent_path()) {
-      const std::filesystem::path candidate = dir / "shared" / "data" / kWaterTank;
+      const std::filesystem::path candidate = dir / "shared" / "data" / name;
       if (std::filesystem::exists(candidate, error)) return candidate.string();
       if (dir == dir.parent_path()) break;
     }
   }
   return "";
 }
+
+std::string FindWaterTank() { return FindSharedData(kWaterTank); }
 
 void AddBenchCommand(CLI::App& app, int* exit_code) {
   CLI::App* bench = app.add_subcommand("bench", "benchmarks: print figures, never pass/fail");
@@ -31,6 +33,7 @@ void AddBenchCommand(CLI::App& app, int* exit_code) {
   AddBenchIo(*bench, exit_code);
   AddBenchSimulate(*bench, exit_code);
   AddBenchDetectLines(*bench, exit_code);
+  AddBenchSegmentWires(*bench, exit_code);
   AddBenchCalibrate(*bench, exit_code);
 }
 

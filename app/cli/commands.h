@@ -10,6 +10,7 @@ namespace uscal::cli {
 void AddInfoCommand(CLI::App& app, int* exit_code);
 void AddSimulateCommand(CLI::App& app, int* exit_code);
 void AddDetectLinesCommand(CLI::App& app, int* exit_code);
+void AddSegmentWiresCommand(CLI::App& app, int* exit_code);
 void AddCalibrateCommand(CLI::App& app, int* exit_code);
 void AddPivotCommand(CLI::App& app, int* exit_code);
 void AddEvaluateCommand(CLI::App& app, int* exit_code);
