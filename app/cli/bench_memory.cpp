@@ -43,13 +43,13 @@ struct MemoryBenchArguments {
 // its rows repeated past the 256 MB cap (for info, which streams it).
 void GenerateInputs(const MemoryBenchArguments& args, const std::string& dir) {
   SimulationOptions wall;
-  wall.phantom = SimulatedPhantom::kSingleWall;
+  wall.phantom = Phantom::kSingleWall;
   wall.frames = args.frames;
   wall.width = args.width;
   wall.height = args.height;
   wall.latency_s = 0.05;
   SimulationOptions pivot = wall;
-  pivot.phantom = SimulatedPhantom::kPivot;
+  pivot.phantom = Phantom::kPivot;
   pivot.render_images = false;
   const SimulatedScan stylus = Simulate(pivot);
   SimulatedScan scan = Simulate(wall);
@@ -63,7 +63,7 @@ void GenerateInputs(const MemoryBenchArguments& args, const std::string& dir) {
   WriteSimulatedScan(&scan, dir + "/seq.igs.mha", write);
 
   SimulationOptions cross = wall;
-  cross.phantom = SimulatedPhantom::kCrossWire;
+  cross.phantom = Phantom::kCrossWire;
   cross.render_images = false;
   const SimulatedScan points_scan = Simulate(cross);
   std::mt19937_64 rng(1);

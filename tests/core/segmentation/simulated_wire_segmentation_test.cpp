@@ -45,7 +45,7 @@ TEST(SimulatedWireSegmentationTest, FindsAndLabelsTheWiresOfSimulatedScans) {
   std::vector<Eigen::Vector2d> offsets;
   for (uint64_t seed = 1; seed <= 3; ++seed) {
     SimulationOptions options;
-    options.phantom = SimulatedPhantom::kWire;
+    options.phantom = Phantom::kWire;
     options.phantom_definition = phantom;
     options.seed = seed;
     options.frames = 150;

@@ -130,7 +130,7 @@ TEST(TruthJson, MalformedFilesGiveOneClearLine) {
 TEST(TruthJson, SequenceAndTruthCarryOneScanIdCheckedWhenReadTogether) {
   const std::string dir = testing::TempDir("TruthJson_ScanId");
   SimulationOptions o;
-  o.phantom = SimulatedPhantom::kPivot;
+  o.phantom = Phantom::kPivot;
   o.frames = 20;
   SimulatedScan scan = Simulate(o);
   WriteSimulatedScan(&scan, dir + "/s.igs.mha");
