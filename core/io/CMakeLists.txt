@@ -19,6 +19,8 @@ target_sources(uscal_core PRIVATE
   xml_text.cpp
   igstk_xml.cpp
   plus_transform.cpp
+  plus_calibration_results.cpp
+  pivot_tip_json.cpp
   itk_tfm.cpp
   calibration_file.cpp
   sequence_summary.cpp

@@ -15,6 +15,7 @@ uscal_add_gtest(core_io_tests LABELS unit SOURCES
   phantom_json_test.cpp
   igstk_xml_test.cpp
   plus_transform_test.cpp
+  plus_calibration_results_test.cpp
   itk_tfm_test.cpp
   uscal_cli_test.cpp
   regression_inputs_test.cpp
