@@ -21,6 +21,7 @@ target_sources(uscal_core PRIVATE
   plus_transform.cpp
   plus_calibration_results.cpp
   pivot_tip_json.cpp
+  plus_config.cpp
   itk_tfm.cpp
   calibration_file.cpp
   sequence_summary.cpp
