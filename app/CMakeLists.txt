@@ -13,6 +13,7 @@ add_executable(uscal
   cli/bench_detect_lines.cpp
   cli/calibrate_command.cpp
   cli/pivot_command.cpp
+  cli/register_phantom_command.cpp
   cli/bench_calibrate.cpp
   cli/evaluate_command.cpp
   cli/reproduce_command.cpp

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   uscal::cli::AddDetectLinesCommand(app, &exit_code);
   uscal::cli::AddCalibrateCommand(app, &exit_code);
   uscal::cli::AddPivotCommand(app, &exit_code);
+  uscal::cli::AddRegisterPhantomCommand(app, &exit_code);
   uscal::cli::AddEvaluateCommand(app, &exit_code);
   uscal::cli::AddReproduceCommand(app, &exit_code);
   uscal::cli::AddConvertCommand(app, &exit_code);

@@ -12,6 +12,7 @@ void AddSimulateCommand(CLI::App& app, int* exit_code);
 void AddDetectLinesCommand(CLI::App& app, int* exit_code);
 void AddCalibrateCommand(CLI::App& app, int* exit_code);
 void AddPivotCommand(CLI::App& app, int* exit_code);
+void AddRegisterPhantomCommand(CLI::App& app, int* exit_code);
 void AddEvaluateCommand(CLI::App& app, int* exit_code);
 void AddReproduceCommand(CLI::App& app, int* exit_code);
 void AddConvertCommand(CLI::App& app, int* exit_code);

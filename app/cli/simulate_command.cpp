@@ -1,8 +1,11 @@
 // uscal simulate: a simulated tracked freehand examination of a calibration phantom
 // (cli.md; core/simulation). Writes S.igs.mha and S.truth.json (formats.md 2.4), and on
-// request a contact sheet PNG of a dozen frames.
+// request a contact sheet PNG of a dozen frames. `--phantom stylus-landmarks --plus-config CFG`
+// simulates a phantom registration instead: a poses-only recording of a stylus touching the
+// device set's landmarks (core/simulation/stylus_landmarks.h).
 #include <cstdio>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 #include <optional>
 #include <string>
@@ -11,9 +14,11 @@
 #include "app/cli/commands.h"
 #include "app/cli/exit_codes.h"
 #include "core/io/phantom_json.h"
+#include "core/io/plus_config.h"
 #include "core/io/sequence_metafile.h"
 #include "core/simulation/contact_sheet.h"
 #include "core/simulation/simulator.h"
+#include "core/simulation/stylus_landmarks.h"
 #include "core/simulation/truth_json.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
@@ -29,7 +34,38 @@ struct SimulateArguments {
   std::string phantom_def;
   std::string out;
   std::string contact_sheet;
+  std::string plus_config;
 };
+
+constexpr const char* kStylusLandmarks = "stylus-landmarks";
+
+int RunSimulateStylusLandmarks(const SimulateArguments& args) {
+  if (args.plus_config.empty()) throw InputError("--phantom stylus-landmarks needs --plus-config CFG.xml (its <Landmarks>)");
+  if (args.out.empty()) throw InputError("--out: give the sequence to write (S.igs.mha)");
+  const PlusConfiguration config = ReadPlusConfiguration(args.plus_config);
+  if (!config.phantom || config.phantom->landmarks.empty()) {
+    throw InputError(args.plus_config + ": <PhantomDefinition> has no <Landmarks>");
+  }
+  StylusLandmarkOptions options = DefaultStylusLandmarkPlacement(args.options.seed);
+  options.noise_position_mm = args.options.noise_position_mm;
+  options.noise_rotation_deg = args.options.noise_rotation_deg;
+  const StylusLandmarkScan scan = SimulateStylusOnLandmarks(config.phantom->landmarks, options);
+  nlohmann::json truth;
+  truth["scenario"] = kStylusLandmarks;
+  truth["tip_in_tool"] = {scan.tip_in_stylus.x(), scan.tip_in_stylus.y(), scan.tip_in_stylus.z()};
+  std::vector<double> matrix;
+  for (int row = 0; row < 4; ++row) {
+    for (int col = 0; col < 4; ++col) matrix.push_back(scan.true_reference_from_phantom(row, col));
+  }
+  truth["reference_from_phantom"] = matrix;
+  const std::string truth_path = TruthPathForSequence(args.out);
+  WriteSequenceMetafile(scan.sequence, args.out);
+  WriteFileAtomically(truth_path, truth.dump(2) + "\n");
+  std::printf("stylus on %zu landmarks, seed %llu, noise %.3f mm / %.3f deg RMS\nwrote %s and %s\n",
+              config.phantom->landmarks.size(), static_cast<unsigned long long>(args.options.seed),
+              options.noise_position_mm, options.noise_rotation_deg, args.out.c_str(), truth_path.c_str());
+  return kExitOk;
+}
 
 template <typename Enum>
 Enum ParseFlag(const std::optional<Enum>& parsed, const std::string& flag, const std::string& text,
@@ -50,6 +86,7 @@ void WritePng(const cv::Mat& image, const std::string& path) {
 }
 
 int RunSimulate(SimulateArguments args) {
+  if (args.phantom == kStylusLandmarks) return RunSimulateStylusLandmarks(args);
   SimulationOptions& o = args.options;
   o.phantom = ParseFlag(ParseSimulatedPhantom(args.phantom), "--phantom", args.phantom,
                         AllPhantomNames());
@@ -113,7 +150,7 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "simulate", "simulate a tracked freehand scan of a phantom: S.igs.mha + S.truth.json");
   SimulationOptions& o = args->options;
-  cmd->add_option("--phantom", args->phantom, AllPhantomNames())->required();
+  cmd->add_option("--phantom", args->phantom, AllPhantomNames() + "|" + kStylusLandmarks)->required();
   cmd->add_option("--frames", o.frames, "number of frames (default: seed 000, Table 2)");
   cmd->add_option("--seed", o.seed, "random seed (same seed, same bytes)")->capture_default_str();
   cmd->add_option("--protocol", args->protocol, AllProtocolNames())->capture_default_str();
@@ -137,6 +174,7 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
   cmd->add_flag("--moving-phantom", o.moving_phantom, "the phantom carries a sensor");
   cmd->add_option("--out", args->out, "sequence to write, S.igs.mha (and S.truth.json)");
   cmd->add_option("--contact-sheet", args->contact_sheet, "also write a dozen frames as a PNG");
+  cmd->add_option("--plus-config", args->plus_config, "--phantom stylus-landmarks: the device set's <Landmarks>");
   cmd->callback([args, exit_code] {
     *exit_code = RunReportingErrors([&] { return RunSimulate(*args); });
   });

@@ -15,4 +15,7 @@ target_sources(uscal_core PRIVATE
   point_target_estimator.cpp
   pointer_estimator.cpp
   refinement.cpp
-  wire_phantom_estimator.cpp)
+  wire_phantom_estimator.cpp
+  n_wire_geometry.cpp
+  n_wire_calibration.cpp
+  landmark_registration.cpp)

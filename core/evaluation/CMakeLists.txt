@@ -11,6 +11,9 @@ target_sources(uscal_core PRIVATE
   distances_csv.cpp
   calibration_difference.cpp
   validation.cpp
+  n_wire_validation.cpp
+  n_wire_model_selection.cpp
+  n_wire_workflow.cpp
   calibration_residual_map.cpp
   evaluation_tables.cpp
   html_text.cpp

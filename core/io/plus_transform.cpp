@@ -18,6 +18,13 @@ std::string PlusDate(const std::tm& when) {
   return buffer;
 }
 
+std::string PlusDateNow() {
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  localtime_r(&now, &local);
+  return PlusDate(local);
+}
+
 std::optional<std::tm> ParsePlusDate(const std::string& text) {
   if (text.size() != 13 || text[6] != '_') return std::nullopt;
   int fields[6];

@@ -20,6 +20,8 @@ struct PlusTransformElement {
 
 // PLUS's Date format, %m%d%y_%H%M%S.
 std::string PlusDate(const std::tm& when);
+// The local time now in that format, for a transform computed now.
+std::string PlusDateNow();
 // nullopt unless `text` is in that format.
 std::optional<std::tm> ParsePlusDate(const std::string& text);
 

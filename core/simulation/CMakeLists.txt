@@ -9,4 +9,5 @@ target_sources(uscal_core PRIVATE
   simulator.cpp
   truth_json.cpp
   demo_scans.cpp
-  contact_sheet.cpp)
+  contact_sheet.cpp
+  stylus_landmarks.cpp)

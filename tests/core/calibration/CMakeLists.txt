@@ -5,7 +5,9 @@ uscal_add_gtest(core_calibration_tests LABELS unit SOURCES
   calibrate_cli_test.cpp
   closed_form_test.cpp
   cost_functions_test.cpp
-  pivot_test.cpp)
+  pivot_test.cpp
+  landmark_registration_test.cpp
+  register_phantom_cli_test.cpp)
 # calibrate_cli_test.cpp runs the built CLI.
 add_dependencies(core_calibration_tests uscal)
 
