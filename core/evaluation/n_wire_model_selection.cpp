@@ -71,7 +71,7 @@ NWireSelection SelectNWireCalibration(const TrackedPoints& dots, const PhantomDe
       for (size_t i = 0; i < dots.size(); ++i) (block_of_dot[i] == fold ? held_out : train).push_back(dots[i]);
       try {
         const NWireCalibrationResult fit = CalibrateNWirePhantom(train, phantom, score.options);
-        score.fold_mean_mm.push_back(ValidateNWire(held_out, phantom, fit.report.probe_from_image).mean_mm());
+        score.fold_mean_mm.push_back(ValidateNWire(held_out, phantom, fit.report.probe_from_image.Matrix4()).mean_mm());
       } catch (const UnidentifiableError& e) {
         score.failure = "block " + std::to_string(fold + 1) + ": " + e.what();
       } catch (const InputError& e) {

@@ -10,7 +10,7 @@
 namespace uscal {
 
 NWireValidationReport ValidateNWire(const TrackedPoints& dots, const PhantomDefinition& phantom,
-                                    const ProbeFromImage& calibration) {
+                                    const Eigen::Matrix4d& calibration) {
   const TrackedPoints middle = MiddleWirePoints(dots, phantom);
   if (middle.empty()) throw InputError("N-wire validation: no frame has the three dots of a pattern");
   NWireValidationReport report;

@@ -37,9 +37,10 @@ struct NWireValidationReport {
   std::string FullReport() const;   // and the table per wire
 };
 
-// `dots`: labelled rows with PhantomToTracker (Phantom = Tracker on rows without). Throws
-// InputError when no frame has a complete pattern.
+// `dots`: labelled rows with PhantomToTracker (Phantom = Tracker on rows without);
+// `probe_from_image` any affine 4x4 (pixels -> mm: ProbeFromImage::Matrix4(), or PLUS's
+// matrix as it is). Throws InputError when no frame has a complete pattern.
 NWireValidationReport ValidateNWire(const TrackedPoints& dots, const PhantomDefinition& phantom,
-                                    const ProbeFromImage& calibration);
+                                    const Eigen::Matrix4d& probe_from_image);
 
 }  // namespace uscal

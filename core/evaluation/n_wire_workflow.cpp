@@ -25,7 +25,7 @@ NWireWorkflowReport RunNWireWorkflow(const TrackedPoints& calibration_dots, cons
   }
   ReportProgress(control, "calibrating", 0, 0);
   report.calibration = CalibrateNWirePhantom(calibration_dots, phantom, report.method, control);
-  const ProbeFromImage& calibration = report.calibration.report.probe_from_image;
+  const Eigen::Matrix4d calibration = report.calibration.report.probe_from_image.Matrix4();
   report.on_calibration = ValidateNWire(calibration_dots, phantom, calibration);
   if (validation_dots != nullptr) report.validation = ValidateNWire(*validation_dots, phantom, calibration);
   return report;

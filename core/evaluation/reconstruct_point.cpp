@@ -10,6 +10,10 @@ Eigen::Vector3d ReconstructInTracker(const TrackedPoint& point,
 }
 
 Matrix34 ReferenceFromImage(const TrackedPoint& point, const ProbeFromImage& calibration) {
+  return ReferenceFromImage(point, calibration.Matrix4());
+}
+
+Matrix34 ReferenceFromImage(const TrackedPoint& point, const Eigen::Matrix4d& probe_from_image) {
   Eigen::Matrix4d reference_from_probe = point.tracker_from_probe;
   if (point.tracker_from_phantom) {
     // Rigid inverse: exact for a rotation, and avoids a general 4x4 inverse per point.
@@ -20,7 +24,7 @@ Matrix34 ReferenceFromImage(const TrackedPoint& point, const ProbeFromImage& cal
     phantom_from_tracker.topRightCorner<3, 1>() = -r.transpose() * t;
     reference_from_probe = phantom_from_tracker * point.tracker_from_probe;
   }
-  return (reference_from_probe * calibration.Matrix4()).topRows<3>();
+  return (reference_from_probe * probe_from_image).topRows<3>();
 }
 
 Eigen::Vector3d ReconstructInReference(const TrackedPoint& point,

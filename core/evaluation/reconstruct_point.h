@@ -19,5 +19,8 @@ Eigen::Vector3d ReconstructInReference(const TrackedPoint& point,
 // reference_from_image as an affine 3x4 (pixels -> mm, scales included): the inverse
 // direction of what validation needs to project known geometry into the image.
 Matrix34 ReferenceFromImage(const TrackedPoint& point, const ProbeFromImage& calibration);
+// The same for any affine probe_from_image (4x4, pixels -> mm), e.g. PLUS's, whose image axes
+// need not be exactly perpendicular.
+Matrix34 ReferenceFromImage(const TrackedPoint& point, const Eigen::Matrix4d& probe_from_image);
 
 }  // namespace uscal

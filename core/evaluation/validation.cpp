@@ -102,6 +102,13 @@ ValidationReport ValidateCalibration(const TrackedPoints& points,
                                      const ProbeFromImage& calibration,
                                      const ValidationTarget& target,
                                      const ValidationOptions& options) {
+  return ValidateCalibration(points, calibration.Matrix4(), target, options);
+}
+
+ValidationReport ValidateCalibration(const TrackedPoints& points,
+                                     const Eigen::Matrix4d& calibration,
+                                     const ValidationTarget& target,
+                                     const ValidationOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError("validation: " + why);
   if (points.empty()) throw InputError("validation needs at least one point");

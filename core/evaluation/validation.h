@@ -75,6 +75,12 @@ ValidationReport ValidateCalibration(const TrackedPoints& points,
                                      const ValidationTarget& target,
                                      const ValidationOptions& options);
 
+// The same for any affine probe_from_image (4x4, pixels -> mm), e.g. a PLUS matrix.
+ValidationReport ValidateCalibration(const TrackedPoints& points,
+                                     const Eigen::Matrix4d& probe_from_image,
+                                     const ValidationTarget& target,
+                                     const ValidationOptions& options);
+
 const char* ValidationKindName(ValidationTarget::Kind kind);
 
 }  // namespace uscal

@@ -7,7 +7,6 @@
 
 #include "core/io/plus_config.h"
 #include "core/util/atomic_file.h"
-#include "tests/core/io/io_test_support.h"
 #include "tests/test_support.h"
 
 namespace uscal {
@@ -62,7 +61,7 @@ TEST(RegisterPhantomCliTest, DegenerateLandmarksExitWithCode3) {
   for (const std::string& landmarks : {collinear, two}) {
     std::string changed = text;
     changed.replace(begin, end - begin, landmarks);
-    testing::WriteBytes(dir + "/config.xml", changed);
+    WriteFileAtomically(dir + "/config.xml", changed);
     ASSERT_EQ(testing::RunUscal(dir, "simulate --phantom stylus-landmarks --plus-config " + dir +
                                          "/config.xml --out " + dir + "/touch.igs.mha").exit_code, 0);
     const testing::CliRun run = testing::RunUscal(

@@ -52,8 +52,8 @@ TEST(NWireValidationTest, ReproducesPlusValidationErrorOnTheSharedRecording) {
   const Eigen::Matrix4d reference_from_phantom = ReadPlusTransformXml(config, "Phantom", "Reference").matrix;
   const TrackedPoints dots = PlusResultsPoints(results.validation_frames, reference_from_phantom);
   const PhantomDefinition phantom = testing::FcalPhantom20();
-  const ProbeFromImage plus = ProbeFromImage::FromAffine(results.probe_from_image.topRows<3>());
-  const NWireValidationReport report = ValidateNWire(dots, phantom, plus);
+  // PLUS's matrix as it is: its image axes are not exactly perpendicular.
+  const NWireValidationReport report = ValidateNWire(dots, phantom, results.probe_from_image);
   EXPECT_EQ(report.frames, 103);
   EXPECT_EQ(report.middle_wire.points.size(), 309u);
   EXPECT_NEAR(report.mean_mm(), results.validation_mean_mm, 5e-4);
