@@ -19,4 +19,5 @@ target_sources(uscal_core PRIVATE
   wire_segmentation_job.cpp
   overlay_drawing.cpp
   wire_overlay.cpp
-  wire_phantom_setup.cpp)
+  wire_phantom_setup.cpp
+  wire_recording_segmentation.cpp)

@@ -8,6 +8,7 @@ uscal_add_gtest(core_evaluation_tests LABELS unit SOURCES
   calibration_difference_test.cpp
   validation_test.cpp
   n_wire_validation_test.cpp
+  n_wire_fcal_test.cpp
   html_report_test.cpp
   calibration_residual_map_test.cpp
   simulated_views_test.cpp
