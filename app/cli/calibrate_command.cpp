@@ -1,11 +1,11 @@
 // uscal calibrate: probe_from_image from tracked points or a sequence with its detected
 // lines (cli.md; core/calibration/calibrate.h). Prints the full report, writes the IGSTK
 // XML (estimation_error = RMS residual in mm) and, on request, the report JSON
-// (formats.md 2.5) and the printable HTML report (docs/evaluation.md). Exit 3 when the data cannot determine the calibration.
-// With --plus-config, PLUS fCal's whole spatial calibration (docs/plus-workflow.md): the
-// N-wire recordings are segmented, the method chosen by cross-validation within the
-// calibration recording, the validation recording measured with PLUS's figures, and a copy
-// of the device set written with the Image->Probe transform set.
+// (formats.md 2.5) and the printable HTML report (docs/evaluation.md). Exit 3 when the data cannot
+// determine the calibration. With --plus-config, PLUS fCal's whole spatial calibration
+// (docs/plus-workflow.md): the N-wire recordings are segmented, the method chosen by
+// cross-validation within the calibration recording, the validation recording measured with PLUS's
+// figures, and a copy of the device set written with the Image->Probe transform set.
 #include <cstdio>
 #include <memory>
 #include <optional>
@@ -17,8 +17,8 @@
 #include "app/cli/exit_codes.h"
 #include "core/calibration/calibrate.h"
 #include "core/evaluation/calibration_residual_map.h"
-#include "core/evaluation/n_wire_workflow.h"
 #include "core/evaluation/html_report.h"
+#include "core/evaluation/n_wire_workflow.h"
 #include "core/io/igstk_xml.h"
 #include "core/io/lines_csv.h"
 #include "core/io/phantom_json.h"
@@ -62,29 +62,34 @@ struct CalibrateArguments {
 // The labelled dots of an N-wire recording (segmented) or of a points CSV, with
 // PhantomToTracker = ReferenceToTracker x Phantom->Reference. Sets the image size of
 // `options` from the recording when it is not given.
-TrackedPoints NWireDots(const std::string& sequence, const std::string& points, const WirePhantomSetup& setup,
-                        CalibrationOptions* options) {
+TrackedPoints NWireDots(const std::string& sequence, const std::string& points,
+                        const WirePhantomSetup& setup, CalibrationOptions* options) {
   if (!points.empty()) return ReadPointsCsv(points);
-  const SegmentedRecording recording = SegmentWireRecording(sequence, setup, WireSegmentationJobOptions{}, nullptr);
+  const SegmentedRecording recording =
+      SegmentWireRecording(sequence, setup, WireSegmentationJobOptions{}, nullptr);
   std::printf("%s: %s\n", sequence.c_str(), recording.report.BriefReport().c_str());
   if (options->image_width == 0) options->image_width = recording.width;
   if (options->image_height == 0) options->image_height = recording.height;
   return recording.report.ToTrackedPoints(setup.reference_from_phantom);
 }
 
-NWireWorkflowOptions WorkflowOptions(const CalibrateArguments& args, const CalibrationOptions& calibration) {
+NWireWorkflowOptions WorkflowOptions(const CalibrateArguments& args,
+                                     const CalibrationOptions& calibration) {
   NWireWorkflowOptions options;
   options.base.calibration = calibration;
   options.base.estimate_pose = args.estimate_pose;
   options.selection.folds = args.folds;
   if (args.cost == "auto") {
     if (args.ransac || args.reject_frames) {
-      throw InputError("--ransac and --reject-frames choose a method: give --cost point-to-wire|middle-wire too");
+      throw InputError(
+          "--ransac and --reject-frames choose a method: give --cost point-to-wire|middle-wire "
+          "too");
     }
     return options;
   }
   const std::optional<NWireCost> cost = ParseNWireCost(args.cost);
-  if (!cost) throw InputError("--cost: '" + args.cost + "' is not one of auto, point-to-wire, middle-wire");
+  if (!cost)
+    throw InputError("--cost: '" + args.cost + "' is not one of auto, point-to-wire, middle-wire");
   NWireCalibrationOptions method = options.base;
   method.cost = *cost;
   method.reject_frames = args.reject_frames;
@@ -94,17 +99,21 @@ NWireWorkflowOptions WorkflowOptions(const CalibrateArguments& args, const Calib
 
 int RunCalibratePlusConfig(const CalibrateArguments& args, CalibrationOptions calibration) {
   if (args.sequence.empty() == args.points.empty()) {
-    throw InputError("--plus-config: give the calibration recording, --sequence CAL.igs.mha (or --points PTS.csv)");
+    throw InputError(
+        "--plus-config: give the calibration recording, --sequence CAL.igs.mha (or --points "
+        "PTS.csv)");
   }
   if (!args.validation.empty() && !args.validation_points.empty()) {
     throw InputError("give --validation VAL.igs.mha or --validation-points VAL.csv, not both");
   }
   const WirePhantomSetup setup = LoadWirePhantomSetup(args.plus_config);
   if (!setup.from_plus_configuration) {
-    throw InputError("--plus-config " + args.plus_config + ": not a PLUS device set (<PlusConfiguration>)");
+    throw InputError("--plus-config " + args.plus_config +
+                     ": not a PLUS device set (<PlusConfiguration>)");
   }
   if (!setup.reference_from_phantom && args.points.empty()) {
-    throw InputError(args.plus_config + ": no Phantom->Reference transform: register the phantom first "
+    throw InputError(args.plus_config +
+                     ": no Phantom->Reference transform: register the phantom first "
                      "(uscal register-phantom)");
   }
   const TrackedPoints dots = NWireDots(args.sequence, args.points, setup, &calibration);
@@ -112,16 +121,17 @@ int RunCalibratePlusConfig(const CalibrateArguments& args, CalibrationOptions ca
   if (!args.validation.empty() || !args.validation_points.empty()) {
     validation = NWireDots(args.validation, args.validation_points, setup, &calibration);
   }
-  const NWireWorkflowReport report =
-      RunNWireWorkflow(dots, validation ? &*validation : nullptr, setup.phantom, WorkflowOptions(args, calibration));
+  const NWireWorkflowReport report = RunNWireWorkflow(
+      dots, validation ? &*validation : nullptr, setup.phantom, WorkflowOptions(args, calibration));
   std::fputs(report.FullReport().c_str(), stdout);
 
   const CalibrationReport& calibrated = report.calibration.report;
   std::vector<std::pair<std::string, std::string>> outputs;
-  outputs.emplace_back(args.out, CalibrationXmlText(calibrated.probe_from_image, calibrated.rms_mm,
-                                                    "US calibration - N-wire phantom " + setup.phantom.name +
-                                                        " (uscal, " + report.method.Name() + ")",
-                                                    args.out));
+  outputs.emplace_back(args.out,
+                       CalibrationXmlText(calibrated.probe_from_image, calibrated.rms_mm,
+                                          "US calibration - N-wire phantom " + setup.phantom.name +
+                                              " (uscal, " + report.method.Name() + ")",
+                                          args.out));
   if (!args.report.empty()) outputs.emplace_back(args.report, calibrated.ToJson());
   if (!args.plus_config_out.empty()) {
     PlusTransformElement transform;
@@ -129,7 +139,8 @@ int RunCalibratePlusConfig(const CalibrateArguments& args, CalibrationOptions ca
     transform.error_mm = report.error_mm();
     transform.date = PlusDateNow();
     outputs.emplace_back(args.plus_config_out,
-                         PlusConfigurationWithTransform(ReadWholeFile(args.plus_config), args.plus_config, transform));
+                         PlusConfigurationWithTransform(ReadWholeFile(args.plus_config),
+                                                        args.plus_config, transform));
   }
   WriteFilesAtomically(outputs);
   return kExitOk;
@@ -145,7 +156,8 @@ std::optional<CalibrationMethod> MethodOfPhantom(const std::string& phantom) {
 
 CalibrationOptions CommonOptions(const CalibrateArguments& args, CalibrationMethod method) {
   const std::optional<CalibrationSolver> solver = ParseSolver(args.solver);
-  if (!solver) throw InputError("--solver: '" + args.solver + "' is not one of lm, closed-form, detmer");
+  if (!solver)
+    throw InputError("--solver: '" + args.solver + "' is not one of lm, closed-form, detmer");
   if (args.threshold < 0) throw InputError("--threshold: must be > 0 mm");
   CalibrationOptions options;
   options.method = method;
@@ -163,8 +175,9 @@ CalibrationOptions CommonOptions(const CalibrateArguments& args, CalibrationMeth
 int RunCalibrate(const CalibrateArguments& args) {
   if (!args.plus_config.empty()) {
     if (!args.phantom.empty() || !args.lines.empty() || !args.phantom_def.empty()) {
-      throw InputError("--plus-config calibrates the device set's N-wire phantom: drop --phantom, --lines, "
-                       "--phantom-def");
+      throw InputError(
+          "--plus-config calibrates the device set's N-wire phantom: drop --phantom, --lines, "
+          "--phantom-def");
     }
     return RunCalibratePlusConfig(args, CommonOptions(args, CalibrationMethod::kWirePhantom));
   }
@@ -236,8 +249,9 @@ int RunCalibrate(const CalibrateArguments& args) {
 void AddCalibrateCommand(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<CalibrateArguments>();
   CLI::App* cmd = app.add_subcommand("calibrate", "find probe_from_image from tracked points or detected lines");
-  cmd->add_option("--phantom", args->phantom,
-                  "cross-wire|pointer|three-wire|wire|single-wall|cambridge (required without --plus-config)");
+  cmd->add_option(
+      "--phantom", args->phantom,
+      "cross-wire|pointer|three-wire|wire|single-wall|cambridge (required without --plus-config)");
   cmd->add_option("--points", args->points, "tracked points CSV (formats.md 2.1)");
   cmd->add_option("--sequence", args->sequence, "tracked sequence (.igs.mha / .igs.mhd), with --lines");
   cmd->add_option("--lines", args->lines, "lines CSV from uscal detect-lines (formats.md 2.2)");
@@ -252,19 +266,26 @@ void AddCalibrateCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--report", args->report, "report JSON to write (formats.md 2.5)");
   cmd->add_option("--html", args->html, "printable report to write (REPORT.html, self-contained)");
   cmd->add_option("--plus-config", args->plus_config,
-                  "PLUS device set: calibrate its N-wire phantom from --sequence CAL.igs.mha (docs/plus-workflow.md)");
-  cmd->add_option("--validation", args->validation, "--plus-config: a second recording, to validate on");
+                  "PLUS device set: calibrate its N-wire phantom from --sequence CAL.igs.mha "
+                  "(docs/plus-workflow.md)");
+  cmd->add_option("--validation", args->validation,
+                  "--plus-config: a second recording, to validate on");
   cmd->add_option("--validation-points", args->validation_points,
                   "--plus-config: labelled dots of the validation recording (points CSV) instead");
-  cmd->add_option("--cost", args->cost,
-                  "--plus-config: auto (chosen by cross-validation) | point-to-wire | middle-wire (PLUS's)")
+  cmd->add_option(
+         "--cost", args->cost,
+         "--plus-config: auto (chosen by cross-validation) | point-to-wire | middle-wire (PLUS's)")
       ->capture_default_str();
-  cmd->add_flag("--reject-frames", args->reject_frames, "--plus-config: drop frames with an outlying dot, refit");
-  cmd->add_flag("--estimate-pose", args->estimate_pose,
-                "--plus-config: estimate a correction of Phantom->Reference too (Prager's 14 unknowns)");
-  cmd->add_option("--folds", args->folds, "--plus-config --cost auto: cross-validation blocks")->capture_default_str();
-  cmd->add_option("--plus-config-out", args->plus_config_out,
-                  "--plus-config: copy of the device set with Image->Probe set (Error = validation mean)");
+  cmd->add_flag("--reject-frames", args->reject_frames,
+                "--plus-config: drop frames with an outlying dot, refit");
+  cmd->add_flag(
+      "--estimate-pose", args->estimate_pose,
+      "--plus-config: estimate a correction of Phantom->Reference too (Prager's 14 unknowns)");
+  cmd->add_option("--folds", args->folds, "--plus-config --cost auto: cross-validation blocks")
+      ->capture_default_str();
+  cmd->add_option(
+      "--plus-config-out", args->plus_config_out,
+      "--plus-config: copy of the device set with Image->Probe set (Error = validation mean)");
   cmd->callback([args, exit_code] { *exit_code = RunReportingErrors([&] { return RunCalibrate(*args); }); });
 }
 

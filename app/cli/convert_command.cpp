@@ -37,8 +37,9 @@ int ConvertPlusResultsToPoints(const ConvertArguments& args) {
   }
   const TrackedPoints points = PlusResultsPoints(frames, reference_from_phantom);
   WritePointsCsv(points, args.out);
-  std::cout << "wrote " << args.out << ": " << points.size() << " dots of " << CountSegmentedFrames(frames)
-            << " of " << frames.size() << " " << args.recording << " frames segmented by PLUS\n";
+  std::cout << "wrote " << args.out << ": " << points.size() << " dots of "
+            << CountSegmentedFrames(frames) << " of " << frames.size() << " " << args.recording
+            << " frames segmented by PLUS\n";
   return kExitOk;
 }
 }  // namespace
@@ -46,15 +47,20 @@ int ConvertPlusResultsToPoints(const ConvertArguments& args) {
 void AddConvertCommand(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<ConvertArguments>();
   CLI::App* convert = app.add_subcommand(
-      "convert", "convert a calibration (IGSTK XML, PLUS XML or .tfm) to igstk, plus or tfm, "
-                 "or a PLUS fCal results file's dots to points");
-  convert->add_option("CAL", args->input,
-                      "calibration file: IGSTK or PLUS XML, or ITK .tfm; PLUS results XML for --to points")
+      "convert",
+      "convert a calibration (IGSTK XML, PLUS XML or .tfm) to igstk, plus or tfm, "
+      "or a PLUS fCal results file's dots to points");
+  convert
+      ->add_option(
+          "CAL", args->input,
+          "calibration file: IGSTK or PLUS XML, or ITK .tfm; PLUS results XML for --to points")
       ->required();
   convert->add_option("--to", args->to, "output format")
       ->required()
       ->check(CLI::IsMember({"igstk", "plus", "tfm", "points"}));
-  convert->add_option("--recording", args->recording, "--to points: the results' calibration or validation frames")
+  convert
+      ->add_option("--recording", args->recording,
+                   "--to points: the results' calibration or validation frames")
       ->check(CLI::IsMember({"calibration", "validation"}))
       ->capture_default_str();
   convert->add_option("--plus-config", args->plus_config,

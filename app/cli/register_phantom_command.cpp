@@ -43,7 +43,8 @@ std::vector<std::pair<int, int>> ParseFrameRanges(const std::string& text) {
     const std::string item(Trim(std::string_view(text).substr(start, comma - start)));
     const size_t dash = item.find('-', 1);
     const std::optional<long long> first = ParseInteger(item.substr(0, dash));
-    const std::optional<long long> last = dash == std::string::npos ? first : ParseInteger(item.substr(dash + 1));
+    const std::optional<long long> last =
+        dash == std::string::npos ? first : ParseInteger(item.substr(dash + 1));
     if (!first || !last || *first < 0 || *last < *first) {
       throw InputError("--frames: '" + item + "' is not a frame index or a range a-b");
     }
@@ -54,16 +55,18 @@ std::vector<std::pair<int, int>> ParseFrameRanges(const std::string& text) {
 }
 
 // One touched point per landmark: every recorded tip, or the mean of each --frames range.
-std::vector<Eigen::Vector3d> TouchedPoints(const RegisterPhantomArguments& args, const Eigen::Vector3d& tip,
-                                           size_t landmark_count) {
+std::vector<Eigen::Vector3d> TouchedPoints(const RegisterPhantomArguments& args,
+                                           const Eigen::Vector3d& tip, size_t landmark_count) {
   std::vector<int> frames;
   const std::vector<Eigen::Vector3d> tips =
-      TipPositions(ReadSequenceMetafile(args.sequence), args.stylus, args.reference, tip, args.sequence, &frames);
+      TipPositions(ReadSequenceMetafile(args.sequence), args.stylus, args.reference, tip,
+                   args.sequence, &frames);
   if (args.frames.empty()) {
     if (tips.size() != landmark_count) {
-      throw InputError(args.sequence + ": " + std::to_string(tips.size()) + " frames with stylus poses for " +
-                       std::to_string(landmark_count) +
-                       " landmarks: record one pose per landmark, or give --frames (one item per landmark)");
+      throw InputError(
+          args.sequence + ": " + std::to_string(tips.size()) + " frames with stylus poses for " +
+          std::to_string(landmark_count) +
+          " landmarks: record one pose per landmark, or give --frames (one item per landmark)");
     }
     return tips;
   }
@@ -75,8 +78,8 @@ std::vector<Eigen::Vector3d> TouchedPoints(const RegisterPhantomArguments& args,
       if (frames[i] >= first && frames[i] <= last) sum += tips[i], ++count;
     }
     if (count == 0) {
-      throw InputError("--frames " + std::to_string(first) + "-" + std::to_string(last) + ": no frame of " +
-                       args.sequence + " there has the stylus's pose");
+      throw InputError("--frames " + std::to_string(first) + "-" + std::to_string(last) +
+                       ": no frame of " + args.sequence + " there has the stylus's pose");
     }
     touched.push_back(sum / count);
   }
@@ -94,11 +97,12 @@ int RunRegisterPhantom(const RegisterPhantomArguments& args) {
   } else if (const std::optional<Eigen::Matrix4d> stylus_from_tip = config.StylusFromTip()) {
     tip = stylus_from_tip->topRightCorner<3, 1>();
   } else {
-    throw InputError(args.plus_config + ": no StylusTip->Stylus transform: give --tip TIP.json (uscal pivot)");
+    throw InputError(args.plus_config +
+                     ": no StylusTip->Stylus transform: give --tip TIP.json (uscal pivot)");
   }
   const std::vector<PhantomLandmark>& landmarks = config.phantom->landmarks;
-  const PhantomRegistrationReport report =
-      RegisterPhantom(landmarks, TouchedPoints(args, tip, landmarks.size()), LandmarkRegistrationOptions{});
+  const PhantomRegistrationReport report = RegisterPhantom(
+      landmarks, TouchedPoints(args, tip, landmarks.size()), LandmarkRegistrationOptions{});
   std::fputs(report.FullReport().c_str(), stdout);
 
   std::vector<std::pair<std::string, std::string>> outputs{{args.out, report.ToJson()}};
@@ -110,7 +114,8 @@ int RunRegisterPhantom(const RegisterPhantomArguments& args) {
     transform.error_mm = report.fre_mm;
     transform.date = PlusDateNow();
     outputs.emplace_back(args.plus_config_out,
-                         PlusConfigurationWithTransform(ReadWholeFile(args.plus_config), args.plus_config, transform));
+                         PlusConfigurationWithTransform(ReadWholeFile(args.plus_config),
+                                                        args.plus_config, transform));
   }
   WriteFilesAtomically(outputs);
   return kExitOk;
@@ -121,22 +126,33 @@ int RunRegisterPhantom(const RegisterPhantomArguments& args) {
 void AddRegisterPhantomCommand(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<RegisterPhantomArguments>();
   CLI::App* cmd = app.add_subcommand(
-      "register-phantom", "Phantom->Reference from a tracked stylus touching the phantom's landmarks");
-  cmd->add_option("--plus-config", args->plus_config, "PLUS device set with the phantom's <Landmarks>")->required();
-  cmd->add_option("--sequence", args->sequence,
-                  "poses-only recording (uscal record --poses-only, or PLUS): the stylus on each landmark in turn")
+      "register-phantom",
+      "Phantom->Reference from a tracked stylus touching the phantom's landmarks");
+  cmd->add_option("--plus-config", args->plus_config,
+                  "PLUS device set with the phantom's <Landmarks>")
       ->required();
-  cmd->add_option("--tip", args->tip, "TIP.json of uscal pivot (default: the device set's StylusTip->Stylus)");
-  cmd->add_option("--stylus-tool", args->stylus, "the stylus's frame name in the recording")->capture_default_str();
+  cmd->add_option("--sequence", args->sequence,
+                  "poses-only recording (uscal record --poses-only, or PLUS): the stylus on each "
+                  "landmark in turn")
+      ->required();
+  cmd->add_option("--tip", args->tip,
+                  "TIP.json of uscal pivot (default: the device set's StylusTip->Stylus)");
+  cmd->add_option("--stylus-tool", args->stylus, "the stylus's frame name in the recording")
+      ->capture_default_str();
   cmd->add_option("--reference-tool", args->reference,
                   "the phantom's reference sensor in the recording (\"\": the tracker itself)")
       ->capture_default_str();
   cmd->add_option("--frames", args->frames,
-                  "frames touching the landmarks, in the device set's order: \"0,1,2\" or ranges averaged \"0-9,10-19\"");
-  cmd->add_option("--out", args->out, "REG.json to write (reference_from_phantom, fre_mm, landmarks)")->required();
+                  "frames touching the landmarks, in the device set's order: \"0,1,2\" or ranges "
+                  "averaged \"0-9,10-19\"");
+  cmd->add_option("--out", args->out,
+                  "REG.json to write (reference_from_phantom, fre_mm, landmarks)")
+      ->required();
   cmd->add_option("--plus-config-out", args->plus_config_out,
                   "copy of the device set with Phantom->Reference set (Error = FRE)");
-  cmd->callback([args, exit_code] { *exit_code = RunReportingErrors([&] { return RunRegisterPhantom(*args); }); });
+  cmd->callback([args, exit_code] {
+    *exit_code = RunReportingErrors([&] { return RunRegisterPhantom(*args); });
+  });
 }
 
 }  // namespace uscal::cli

@@ -40,7 +40,8 @@ struct SimulateArguments {
 constexpr const char* kStylusLandmarks = "stylus-landmarks";
 
 int RunSimulateStylusLandmarks(const SimulateArguments& args) {
-  if (args.plus_config.empty()) throw InputError("--phantom stylus-landmarks needs --plus-config CFG.xml (its <Landmarks>)");
+  if (args.plus_config.empty())
+    throw InputError("--phantom stylus-landmarks needs --plus-config CFG.xml (its <Landmarks>)");
   if (args.out.empty()) throw InputError("--out: give the sequence to write (S.igs.mha)");
   const PlusConfiguration config = ReadPlusConfiguration(args.plus_config);
   if (!config.phantom || config.phantom->landmarks.empty()) {
@@ -63,7 +64,8 @@ int RunSimulateStylusLandmarks(const SimulateArguments& args) {
   WriteFileAtomically(truth_path, truth.dump(2) + "\n");
   std::printf("stylus on %zu landmarks, seed %llu, noise %.3f mm / %.3f deg RMS\nwrote %s and %s\n",
               config.phantom->landmarks.size(), static_cast<unsigned long long>(args.options.seed),
-              options.noise_position_mm, options.noise_rotation_deg, args.out.c_str(), truth_path.c_str());
+              options.noise_position_mm, options.noise_rotation_deg, args.out.c_str(),
+              truth_path.c_str());
   return kExitOk;
 }
 
@@ -150,7 +152,8 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
   CLI::App* cmd = app.add_subcommand(
       "simulate", "simulate a tracked freehand scan of a phantom: S.igs.mha + S.truth.json");
   SimulationOptions& o = args->options;
-  cmd->add_option("--phantom", args->phantom, AllPhantomNames() + "|" + kStylusLandmarks)->required();
+  cmd->add_option("--phantom", args->phantom, AllPhantomNames() + "|" + kStylusLandmarks)
+      ->required();
   cmd->add_option("--frames", o.frames, "number of frames (default: seed 000, Table 2)");
   cmd->add_option("--seed", o.seed, "random seed (same seed, same bytes)")->capture_default_str();
   cmd->add_option("--protocol", args->protocol, AllProtocolNames())->capture_default_str();
@@ -174,7 +177,8 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
   cmd->add_flag("--moving-phantom", o.moving_phantom, "the phantom carries a sensor");
   cmd->add_option("--out", args->out, "sequence to write, S.igs.mha (and S.truth.json)");
   cmd->add_option("--contact-sheet", args->contact_sheet, "also write a dozen frames as a PNG");
-  cmd->add_option("--plus-config", args->plus_config, "--phantom stylus-landmarks: the device set's <Landmarks>");
+  cmd->add_option("--plus-config", args->plus_config,
+                  "--phantom stylus-landmarks: the device set's <Landmarks>");
   cmd->callback([args, exit_code] {
     *exit_code = RunReportingErrors([&] { return RunSimulate(*args); });
   });

@@ -38,8 +38,8 @@ struct LandmarkResidual {
 struct PhantomRegistrationReport {
   Eigen::Matrix4d reference_from_phantom = Eigen::Matrix4d::Identity();
   std::vector<LandmarkResidual> landmarks;
-  double fre_mm = 0;            // RMS of the residuals' lengths
-  double fle_mm = 0;            // implied localisation error (RMS, 3-D); 0 for 3 landmarks
+  double fre_mm = 0;  // RMS of the residuals' lengths
+  double fle_mm = 0;  // implied localisation error (RMS, 3-D); 0 for 3 landmarks
   Eigen::Vector3d centroid_in_phantom = Eigen::Vector3d::Zero();
   Eigen::Matrix3d principal_axes = Eigen::Matrix3d::Identity();  // columns, in the Phantom frame
   Eigen::Vector3d rms_from_axes_mm = Eigen::Vector3d::Zero();    // f_k
@@ -47,7 +47,9 @@ struct PhantomRegistrationReport {
   // Fitzpatrick's predicted RMS TRE at `point_in_phantom` for a localisation error `fle_mm`
   // (the implied one when omitted).
   double PredictedTre(const Eigen::Vector3d& point_in_phantom, double fle) const;
-  double PredictedTre(const Eigen::Vector3d& point_in_phantom) const { return PredictedTre(point_in_phantom, fle_mm); }
+  double PredictedTre(const Eigen::Vector3d& point_in_phantom) const {
+    return PredictedTre(point_in_phantom, fle_mm);
+  }
   std::string BriefReport() const;
   std::string FullReport() const;
   std::string ToJson() const;  // reference_from_phantom, fre_mm, fle_mm, landmarks
@@ -65,8 +67,9 @@ PhantomRegistrationReport RegisterPhantom(const std::vector<PhantomLandmark>& la
 // reference_from_tracker x tracker_from_stylus; Reference = Tracker when `reference` is
 // empty. Frames without OK poses are skipped.
 // `frames` receives their indices. Throws InputError naming `source` when no frame has them.
-std::vector<Eigen::Vector3d> TipPositions(const TrackedSequence& sequence, const std::string& stylus,
-                                          const std::string& reference, const Eigen::Vector3d& tip_in_stylus,
+std::vector<Eigen::Vector3d> TipPositions(const TrackedSequence& sequence,
+                                          const std::string& stylus, const std::string& reference,
+                                          const Eigen::Vector3d& tip_in_stylus,
                                           const std::string& source, std::vector<int>* frames);
 
 }  // namespace uscal

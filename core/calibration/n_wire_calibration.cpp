@@ -22,8 +22,8 @@ TrackedPoints InRegisteredPhantomFrame(const TrackedPoints& dots) {
   return rows;
 }
 
-NWireCalibrationResult Fit(const TrackedPoints& dots, const PhantomDefinition& phantom, const NWireCalibrationOptions& options,
-                           const JobControl* control) {
+NWireCalibrationResult Fit(const TrackedPoints& dots, const PhantomDefinition& phantom,
+                           const NWireCalibrationOptions& options, const JobControl* control) {
   NWireCalibrationResult result;
   if (options.cost == NWireCost::kMiddleWirePoint) {
     const TrackedPoints middle = MiddleWirePoints(dots, phantom);
@@ -32,7 +32,8 @@ NWireCalibrationResult Fit(const TrackedPoints& dots, const PhantomDefinition& p
     return result;
   }
   if (options.estimate_pose) {
-    result.report = CalibrateWirePhantom(InRegisteredPhantomFrame(dots), phantom, options.calibration, control);
+    result.report =
+        CalibrateWirePhantom(InRegisteredPhantomFrame(dots), phantom, options.calibration, control);
     result.phantom_from_registered_phantom = result.report.phantom_from_reference;
   } else {
     result.report = CalibrateWirePhantom(dots, phantom, options.calibration, control);
@@ -70,21 +71,25 @@ std::string NWireCalibrationOptions::Name() const {
   return name;
 }
 
-NWireCalibrationResult CalibrateNWirePhantom(const TrackedPoints& dots, const PhantomDefinition& phantom,
-                                             const NWireCalibrationOptions& options, const JobControl* control) {
+NWireCalibrationResult CalibrateNWirePhantom(const TrackedPoints& dots,
+                                             const PhantomDefinition& phantom,
+                                             const NWireCalibrationOptions& options,
+                                             const JobControl* control) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError("N-wire calibration options: " + why);
   for (size_t i = 0; i < dots.size(); ++i) {
     if (!dots[i].tracker_from_phantom) {
       ThrowInputError(options.calibration.source, 0,
-                      "row " + std::to_string(i + 1) + ": an N-wire calibration needs PhantomToTracker on every row");
+                      "row " + std::to_string(i + 1) +
+                          ": an N-wire calibration needs PhantomToTracker on every row");
     }
   }
   NWireCalibrationResult result = Fit(dots, phantom, options, control);
   if (!options.reject_frames || result.report.cancelled) return result;
 
   double squares = 0;
-  for (const ObservationResidual& r : result.report.residuals) squares += r.residual_mm * r.residual_mm;
+  for (const ObservationResidual& r : result.report.residuals)
+    squares += r.residual_mm * r.residual_mm;
   const double rms = std::sqrt(squares / std::max<size_t>(1, result.report.residuals.size()));
   std::set<int> rejected;
   for (const ObservationResidual& r : result.report.residuals) {

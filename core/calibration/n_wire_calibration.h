@@ -30,13 +30,13 @@ std::optional<NWireCost> ParseNWireCost(const std::string& text);
 
 struct NWireCalibrationOptions {
   NWireCost cost = NWireCost::kPointToWire;
-  bool estimate_pose = false;        // point-to-wire only
+  bool estimate_pose = false;  // point-to-wire only
   // Drop a whole frame when one of its dots is an outlier (a frame whose segmentation went
   // wrong usually has several wrong dots) after a first fit: more than
   // frame_rejection_sigmas times the RMS residual of the first fit.
   bool reject_frames = false;
   double frame_rejection_sigmas = 3.0;
-  CalibrationOptions calibration;    // solver, RANSAC, image size, source
+  CalibrationOptions calibration;  // solver, RANSAC, image size, source
 
   bool IsValid(std::string* why) const;
   std::string Name() const;  // "point-to-wire", "point-to-wire+ransac", ...
@@ -53,7 +53,8 @@ struct NWireCalibrationResult {
 // `dots`: labelled rows naming wires of `phantom`, every row with PhantomToTracker. Throws
 // InputError for bad input and UnidentifiableError when the dots cannot determine the
 // calibration.
-NWireCalibrationResult CalibrateNWirePhantom(const TrackedPoints& dots, const PhantomDefinition& phantom,
+NWireCalibrationResult CalibrateNWirePhantom(const TrackedPoints& dots,
+                                             const PhantomDefinition& phantom,
                                              const NWireCalibrationOptions& options,
                                              const JobControl* control = nullptr);
 

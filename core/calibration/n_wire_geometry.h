@@ -23,18 +23,19 @@ struct NWireIntersections {
 };
 
 // Throws InputError naming the pattern when the diagonal is parallel to a side wire.
-NWireIntersections DiagonalIntersections(const PhantomDefinition& phantom, const NWirePattern& pattern);
+NWireIntersections DiagonalIntersections(const PhantomDefinition& phantom,
+                                         const NWirePattern& pattern);
 
 // The middle wire's point in the Phantom frame from the three dots (pixels) of one frame.
-Eigen::Vector3d MiddleWirePoint(const NWireIntersections& intersections, const Eigen::Vector2d& first,
-                                const Eigen::Vector2d& middle, const Eigen::Vector2d& last);
+Eigen::Vector3d MiddleWirePoint(const NWireIntersections& intersections,
+                                const Eigen::Vector2d& first, const Eigen::Vector2d& middle,
+                                const Eigen::Vector2d& last);
 
-// For every frame and pattern of `phantom` whose three dots are all labelled: one row, the middle dot
-// with its frame's poses, label the diagonal's name, TipInTracker the middle wire's point
-// in the Tracker frame (through PhantomToTracker; the Phantom is the Tracker on rows
-// without). These rows are the calibrated-pointer equations of PLUS's cost and the point
-// targets of its validation measure.
-// Throws InputError when the phantom has no N patterns.
+// For every frame and pattern of `phantom` whose three dots are all labelled: one row, the middle
+// dot with its frame's poses, label the diagonal's name, TipInTracker the middle wire's point in
+// the Tracker frame (through PhantomToTracker; the Phantom is the Tracker on rows without). These
+// rows are the calibrated-pointer equations of PLUS's cost and the point targets of its validation
+// measure. Throws InputError when the phantom has no N patterns.
 TrackedPoints MiddleWirePoints(const TrackedPoints& dots, const PhantomDefinition& phantom);
 
 }  // namespace uscal

@@ -39,22 +39,26 @@ std::vector<NWireCalibrationOptions> DefaultNWireCandidates(const NWireCalibrati
 
 NWireSelection SelectNWireCalibration(const TrackedPoints& dots, const PhantomDefinition& phantom,
                                       const std::vector<NWireCalibrationOptions>& candidates,
-                                      const NWireSelectionOptions& options, const JobControl* control) {
+                                      const NWireSelectionOptions& options,
+                                      const JobControl* control) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError("N-wire selection options: " + why);
   std::set<int> frame_set;
   for (const TrackedPoint& dot : dots) frame_set.insert(dot.frame);
   const std::vector<int> frames(frame_set.begin(), frame_set.end());
   if (frames.size() < static_cast<size_t>(2 * options.folds)) {
-    throw UnidentifiableError(std::to_string(frames.size()) + " frames are too few to choose the calibration by " +
-                              std::to_string(options.folds) + "-fold cross-validation; record more frames");
+    throw UnidentifiableError(
+        std::to_string(frames.size()) + " frames are too few to choose the calibration by " +
+        std::to_string(options.folds) + "-fold cross-validation; record more frames");
   }
   // Block k holds frames [k n / folds, (k + 1) n / folds) of the sorted frame list.
   std::vector<int> block_of_frame_index(frames.size());
-  for (size_t i = 0; i < frames.size(); ++i) block_of_frame_index[i] = static_cast<int>(i * options.folds / frames.size());
+  for (size_t i = 0; i < frames.size(); ++i)
+    block_of_frame_index[i] = static_cast<int>(i * options.folds / frames.size());
   std::vector<int> block_of_dot(dots.size());
   for (size_t i = 0; i < dots.size(); ++i) {
-    const size_t at = std::lower_bound(frames.begin(), frames.end(), dots[i].frame) - frames.begin();
+    const size_t at =
+        std::lower_bound(frames.begin(), frames.end(), dots[i].frame) - frames.begin();
     block_of_dot[i] = block_of_frame_index[at];
   }
 
@@ -66,12 +70,15 @@ NWireSelection SelectNWireCalibration(const TrackedPoints& dots, const PhantomDe
     for (int fold = 0; fold < options.folds && score.failure.empty(); ++fold) {
       if (Cancelled(control)) return selection;
       ReportProgress(control, "cross-validating " + score.options.Name(),
-                     static_cast<int64_t>(c * options.folds + fold), static_cast<int64_t>(candidates.size() * options.folds));
+                     static_cast<int64_t>(c * options.folds + fold),
+                     static_cast<int64_t>(candidates.size() * options.folds));
       TrackedPoints train, held_out;
-      for (size_t i = 0; i < dots.size(); ++i) (block_of_dot[i] == fold ? held_out : train).push_back(dots[i]);
+      for (size_t i = 0; i < dots.size(); ++i)
+        (block_of_dot[i] == fold ? held_out : train).push_back(dots[i]);
       try {
         const NWireCalibrationResult fit = CalibrateNWirePhantom(train, phantom, score.options);
-        score.fold_mean_mm.push_back(ValidateNWire(held_out, phantom, fit.report.probe_from_image.Matrix4()).mean_mm());
+        score.fold_mean_mm.push_back(
+            ValidateNWire(held_out, phantom, fit.report.probe_from_image.Matrix4()).mean_mm());
       } catch (const UnidentifiableError& e) {
         score.failure = "block " + std::to_string(fold + 1) + ": " + e.what();
       } catch (const InputError& e) {
@@ -87,15 +94,18 @@ NWireSelection SelectNWireCalibration(const TrackedPoints& dots, const PhantomDe
     selection.candidates.push_back(score);
   }
   if (selection.chosen < 0) {
-    throw UnidentifiableError("no calibration method could be cross-validated on the calibration recording: " +
-                              (selection.candidates.empty() ? std::string("no candidates") : selection.candidates[0].failure));
+    throw UnidentifiableError(
+        "no calibration method could be cross-validated on the calibration recording: " +
+        (selection.candidates.empty() ? std::string("no candidates")
+                                      : selection.candidates[0].failure));
   }
   return selection;
 }
 
 std::string NWireSelection::FullReport() const {
-  std::string text = "method chosen by cross-validation on the calibration recording "
-                     "(PLUS's measure on held-out blocks of frames, mean over blocks):\n";
+  std::string text =
+      "method chosen by cross-validation on the calibration recording "
+      "(PLUS's measure on held-out blocks of frames, mean over blocks):\n";
   char buffer[256];
   for (size_t c = 0; c < candidates.size(); ++c) {
     const NWireCandidateScore& s = candidates[c];
@@ -103,7 +113,8 @@ std::string NWireSelection::FullReport() const {
       text += "    " + s.options.Name() + ": failed, " + s.failure + "\n";
       continue;
     }
-    std::snprintf(buffer, sizeof(buffer), "  %s %-32s %.4f mm  (blocks:", static_cast<int>(c) == chosen ? "*" : " ",
+    std::snprintf(buffer, sizeof(buffer),
+                  "  %s %-32s %.4f mm  (blocks:", static_cast<int>(c) == chosen ? "*" : " ",
                   s.options.Name().c_str(), s.mean_mm);
     text += buffer;
     for (double m : s.fold_mean_mm) {

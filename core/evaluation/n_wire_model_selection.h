@@ -40,6 +40,7 @@ std::vector<NWireCalibrationOptions> DefaultNWireCandidates(const NWireCalibrati
 // Throws UnidentifiableError when no candidate calibrates every fold.
 NWireSelection SelectNWireCalibration(const TrackedPoints& dots, const PhantomDefinition& phantom,
                                       const std::vector<NWireCalibrationOptions>& candidates,
-                                      const NWireSelectionOptions& options, const JobControl* control = nullptr);
+                                      const NWireSelectionOptions& options,
+                                      const JobControl* control = nullptr);
 
 }  // namespace uscal

@@ -27,9 +27,9 @@ struct NWireWireError {
 };
 
 struct NWireValidationReport {
-  ValidationReport middle_wire;   // PLUS's 3-D measure: best_mean_mm, best_std_mm
+  ValidationReport middle_wire;       // PLUS's 3-D measure: best_mean_mm, best_std_mm
   std::vector<NWireWireError> wires;  // in the phantom's order, wires with dots only
-  int frames = 0;                 // frames with at least one complete pattern
+  int frames = 0;                     // frames with at least one complete pattern
 
   double mean_mm() const { return middle_wire.best_mean_mm; }
   double std_mm() const { return middle_wire.best_std_mm; }

@@ -24,7 +24,7 @@ struct NWireWorkflowReport {
   std::optional<NWireSelection> selection;
   NWireCalibrationOptions method;
   NWireCalibrationResult calibration;
-  NWireValidationReport on_calibration;         // PLUS's measure on the calibration dots
+  NWireValidationReport on_calibration;             // PLUS's measure on the calibration dots
   std::optional<NWireValidationReport> validation;  // on the validation recording
 
   // The figure PLUS stores as the Image->Probe transform's Error: the validation mean, or
@@ -33,8 +33,10 @@ struct NWireWorkflowReport {
   std::string FullReport() const;
 };
 
-NWireWorkflowReport RunNWireWorkflow(const TrackedPoints& calibration_dots, const TrackedPoints* validation_dots,
+NWireWorkflowReport RunNWireWorkflow(const TrackedPoints& calibration_dots,
+                                     const TrackedPoints* validation_dots,
                                      const PhantomDefinition& phantom,
-                                     const NWireWorkflowOptions& options, const JobControl* control = nullptr);
+                                     const NWireWorkflowOptions& options,
+                                     const JobControl* control = nullptr);
 
 }  // namespace uscal

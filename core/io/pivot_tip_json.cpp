@@ -17,7 +17,8 @@ Eigen::Vector3d ReadPivotTip(const std::string& path) {
   }
   const auto tip = json.find("tip_in_tool");
   if (!json.is_object() || tip == json.end() || !tip->is_array() || tip->size() != 3) {
-    ThrowInputError(path, 0, "tip_in_tool: expected an array of 3 numbers (uscal pivot's TIP.json)");
+    ThrowInputError(path, 0,
+                    "tip_in_tool: expected an array of 3 numbers (uscal pivot's TIP.json)");
   }
   Eigen::Vector3d result;
   for (int i = 0; i < 3; ++i) {

@@ -18,18 +18,20 @@ class ResultsParser {
                     "<" + std::string(node.name()) + "> " + what);
   }
 
-  std::vector<double> Numbers(const pugi::xml_node& node, const char* attribute, size_t count) const {
+  std::vector<double> Numbers(const pugi::xml_node& node, const char* attribute,
+                              size_t count) const {
     const pugi::xml_attribute value = node.attribute(attribute);
     if (!value) Fail(node, std::string(attribute) + ": missing");
     const std::vector<std::string_view> tokens = SplitBlanks(value.value());
     if (tokens.size() != count) {
-      Fail(node, std::string(attribute) + ": expected " + std::to_string(count) + " numbers, found " +
-                     std::to_string(tokens.size()));
+      Fail(node, std::string(attribute) + ": expected " + std::to_string(count) +
+                     " numbers, found " + std::to_string(tokens.size()));
     }
     std::vector<double> numbers;
     for (const std::string_view token : tokens) {
       const std::optional<double> number = ParseFiniteDouble(token);
-      if (!number) Fail(node, std::string(attribute) + ": '" + std::string(token) + "' is not a number");
+      if (!number)
+        Fail(node, std::string(attribute) + ": '" + std::string(token) + "' is not a number");
       numbers.push_back(*number);
     }
     return numbers;
@@ -67,7 +69,9 @@ class ResultsParser {
   PlusResultsFrame Frame(const pugi::xml_node& node) const {
     PlusResultsFrame frame;
     const std::optional<long long> index = ParseInteger(Trim(node.attribute("Index").value()));
-    if (!index || *index < 0) Fail(node, std::string("Index '") + node.attribute("Index").value() + "' is not a frame index");
+    if (!index || *index < 0)
+      Fail(node,
+           std::string("Index '") + node.attribute("Index").value() + "' is not a frame index");
     frame.index = static_cast<int>(*index);
     frame.status = node.attribute("SegmentationStatus").value();
     if (frame.status.empty()) Fail(node, "SegmentationStatus: missing");
@@ -100,11 +104,15 @@ class ResultsParser {
                       std::string("not well-formed XML: ") + parsed.description());
     }
     const pugi::xml_node root = document.child("ProbeCalibrationResult");
-    if (!root) ThrowInputError(path_, 0, "no <ProbeCalibrationResult> root: not a PLUS calibration results file");
+    if (!root)
+      ThrowInputError(path_, 0,
+                      "no <ProbeCalibrationResult> root: not a PLUS calibration results file");
     PlusCalibrationResults results;
-    const pugi::xml_node transform = root.child("CalibrationResults").find_child_by_attribute("Transform", "From", "Image");
+    const pugi::xml_node transform =
+        root.child("CalibrationResults").find_child_by_attribute("Transform", "From", "Image");
     if (!transform || std::string(transform.attribute("To").value()) != "Probe") {
-      ThrowInputError(path_, 0, "<CalibrationResults> has no <Transform From=\"Image\" To=\"Probe\">");
+      ThrowInputError(path_, 0,
+                      "<CalibrationResults> has no <Transform From=\"Image\" To=\"Probe\">");
     }
     results.probe_from_image = Matrix(transform, "Matrix");
     const pugi::xml_node report = root.child("ErrorReport");
@@ -114,7 +122,8 @@ class ResultsParser {
       results.calibration_mean_mm = Number(stats, "CalibrationMeanMm");
       results.calibration_std_mm = Number(stats, "CalibrationStdDevMm");
     }
-    for (const pugi::xml_node wire : report.child("ReprojectionError2DStatistics").children("Wire")) {
+    for (const pugi::xml_node wire :
+         report.child("ReprojectionError2DStatistics").children("Wire")) {
       PlusWireError2d error;
       error.wire = wire.attribute("Name").value();
       const std::vector<double> mean = Numbers(wire, "ValidationMeanPx", 2);
@@ -126,7 +135,8 @@ class ResultsParser {
     results.calibration_frames = Frames(report.child("CalibrationData"));
     results.validation_frames = Frames(report.child("ValidationData"));
     if (results.calibration_frames.empty() && results.validation_frames.empty()) {
-      ThrowInputError(path_, 0, "<ErrorReport> has no <CalibrationData> or <ValidationData> frames");
+      ThrowInputError(path_, 0,
+                      "<ErrorReport> has no <CalibrationData> or <ValidationData> frames");
     }
     return results;
   }

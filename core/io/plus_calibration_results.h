@@ -20,8 +20,8 @@ struct PlusSegmentedDot {
 };
 
 struct PlusResultsFrame {
-  int index = -1;      // the frame's index in its recording
-  std::string status;  // SegmentationStatus: "OK", "Failed", ...
+  int index = -1;                      // the frame's index in its recording
+  std::string status;                  // SegmentationStatus: "OK", "Failed", ...
   std::vector<PlusSegmentedDot> dots;  // empty unless status is OK
   // From the TrackedFrame's fields, when present and OK.
   std::optional<Eigen::Matrix4d> tracker_from_probe;

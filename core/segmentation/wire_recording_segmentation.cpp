@@ -6,15 +6,19 @@
 
 namespace uscal {
 
-SegmentedRecording SegmentWireRecording(const std::string& sequence_path, const WirePhantomSetup& setup,
-                                        const WireSegmentationJobOptions& options, JobControl* control) {
+SegmentedRecording SegmentWireRecording(const std::string& sequence_path,
+                                        const WirePhantomSetup& setup,
+                                        const WireSegmentationJobOptions& options,
+                                        JobControl* control) {
   SequenceMetafileReader reader(sequence_path);
   const SequenceFileInfo& info = reader.info();
-  const std::string problem = WireSegmentationProblem(setup.phantom, setup.parameters, info.width, info.height);
+  const std::string problem =
+      WireSegmentationProblem(setup.phantom, setup.parameters, info.width, info.height);
   if (!problem.empty()) ThrowInputError(sequence_path, 0, "cannot segment: " + problem);
   const WireSegmenter segmenter(setup.phantom, setup.parameters, info.width, info.height);
   WireSegmentationJob job(
-      segmenter, options, [&reader](TrackedFrame* frame) { return reader.ReadNextFrame(frame); }, info.frames);
+      segmenter, options, [&reader](TrackedFrame* frame) { return reader.ReadNextFrame(frame); },
+      info.frames);
   SegmentedRecording recording;
   recording.report = job.Run(control);
   recording.width = info.width;

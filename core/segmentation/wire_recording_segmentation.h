@@ -17,7 +17,9 @@ struct SegmentedRecording {
 
 // Throws InputError (the file, what) when the recording cannot be read or its images cannot
 // be segmented with `setup` (a clip rectangle outside them, ...).
-SegmentedRecording SegmentWireRecording(const std::string& sequence_path, const WirePhantomSetup& setup,
-                                        const WireSegmentationJobOptions& options, JobControl* control);
+SegmentedRecording SegmentWireRecording(const std::string& sequence_path,
+                                        const WirePhantomSetup& setup,
+                                        const WireSegmentationJobOptions& options,
+                                        JobControl* control);
 
 }  // namespace uscal

@@ -22,18 +22,20 @@ Eigen::Matrix3d Rotation(double angle_deg, const Eigen::Vector3d& axis) {
 }  // namespace
 
 bool StylusLandmarkOptions::IsValid(std::string* why) const {
-  if (!(noise_position_mm >= 0) || !(noise_rotation_deg >= 0)) return *why = "noise must be >= 0", false;
-  if (!(max_tilt_deg >= 0 && max_tilt_deg < 90)) return *why = "max_tilt_deg must be in [0, 90)", false;
+  if (!(noise_position_mm >= 0) || !(noise_rotation_deg >= 0))
+    return *why = "noise must be >= 0", false;
+  if (!(max_tilt_deg >= 0 && max_tilt_deg < 90))
+    return *why = "max_tilt_deg must be in [0, 90)", false;
   return true;
 }
 
 StylusLandmarkOptions DefaultStylusLandmarkPlacement(uint64_t seed) {
   StylusLandmarkOptions options;
   options.seed = seed;
-  options.reference_from_phantom =
-      RigidTransform(Rotation(90, {0, 0, 1}) * Rotation(-15, {1, 0, 0}), Eigen::Vector3d(15, -25, -40));
-  options.tracker_from_reference =
-      RigidTransform(Rotation(30, {0, 1, 0}) * Rotation(170, {1, 0, 0}), Eigen::Vector3d(40, -60, -300));
+  options.reference_from_phantom = RigidTransform(
+      Rotation(90, {0, 0, 1}) * Rotation(-15, {1, 0, 0}), Eigen::Vector3d(15, -25, -40));
+  options.tracker_from_reference = RigidTransform(
+      Rotation(30, {0, 1, 0}) * Rotation(170, {1, 0, 0}), Eigen::Vector3d(40, -60, -300));
   return options;
 }
 
@@ -48,7 +50,8 @@ StylusLandmarkScan SimulateStylusOnLandmarks(const std::vector<PhantomLandmark>&
   std::mt19937_64 motion = MakeStream(options.seed, RandomStream::kMotion);
   std::mt19937_64 noise = MakeStream(options.seed, RandomStream::kTrackerNoise);
   std::uniform_real_distribution<double> unit(0, 1);
-  const Eigen::Matrix4d tracker_from_phantom = options.tracker_from_reference * options.reference_from_phantom;
+  const Eigen::Matrix4d tracker_from_phantom =
+      options.tracker_from_reference * options.reference_from_phantom;
   const Eigen::Vector3d shaft_in_stylus = (-kTipInStylus).normalized();
   for (size_t i = 0; i < landmarks.size(); ++i) {
     // The shaft leaves the tip along the phantom's +z, tilted and rolled at random.
@@ -59,15 +62,19 @@ StylusLandmarkScan SimulateStylusOnLandmarks(const std::vector<PhantomLandmark>&
     const Eigen::Matrix3d phantom_from_stylus_rotation =
         Rotation(roll, shaft_in_phantom) *
         Eigen::Quaterniond::FromTwoVectors(shaft_in_stylus, shaft_in_phantom).toRotationMatrix();
-    const Eigen::Matrix4d phantom_from_stylus = RigidTransform(
-        phantom_from_stylus_rotation, landmarks[i].position - phantom_from_stylus_rotation * kTipInStylus);
+    const Eigen::Matrix4d phantom_from_stylus =
+        RigidTransform(phantom_from_stylus_rotation,
+                       landmarks[i].position - phantom_from_stylus_rotation * kTipInStylus);
     TrackedFrame frame;
     frame.timestamp = static_cast<double>(i);
     frame.frame_number = static_cast<long long>(i);
-    frame.SetTransform({"Stylus", "Tracker"}, AddTrackerNoise(tracker_from_phantom * phantom_from_stylus,
-                                                              options.noise_position_mm, options.noise_rotation_deg, noise));
-    frame.SetTransform({"Reference", "Tracker"}, AddTrackerNoise(options.tracker_from_reference,
-                                                                 options.noise_position_mm, options.noise_rotation_deg, noise));
+    frame.SetTransform(
+        {"Stylus", "Tracker"},
+        AddTrackerNoise(tracker_from_phantom * phantom_from_stylus, options.noise_position_mm,
+                        options.noise_rotation_deg, noise));
+    frame.SetTransform({"Reference", "Tracker"},
+                       AddTrackerNoise(options.tracker_from_reference, options.noise_position_mm,
+                                       options.noise_rotation_deg, noise));
     scan.sequence.frames.push_back(std::move(frame));
   }
   return scan;

@@ -13,14 +13,15 @@ namespace {
 
 // The eight landmarks of the fCal phantom 2.0 (PLUS's device set).
 std::vector<PhantomLandmark> FcalLandmarks() {
-  return {{"#1", {104.3, 5.0, 20.0}},  {"#2", {104.3, 45.0, 20.0}}, {"#3", {104.3, 45.0, 0.0}},
-          {"#4", {104.3, -5.0, 0.0}},  {"#5", {-34.3, 45.0, 15.0}}, {"#6", {-34.3, -5.0, 20.0}},
-          {"#7", {-34.3, -5.0, 0.0}},  {"#8", {-34.3, 45.0, 0.0}}};
+  return {{"#1", {104.3, 5.0, 20.0}}, {"#2", {104.3, 45.0, 20.0}}, {"#3", {104.3, 45.0, 0.0}},
+          {"#4", {104.3, -5.0, 0.0}}, {"#5", {-34.3, 45.0, 15.0}}, {"#6", {-34.3, -5.0, 20.0}},
+          {"#7", {-34.3, -5.0, 0.0}}, {"#8", {-34.3, 45.0, 0.0}}};
 }
 
 std::vector<Eigen::Vector3d> Touched(const StylusLandmarkScan& scan) {
   std::vector<int> frames;
-  return TipPositions(scan.sequence, "Stylus", "Reference", scan.tip_in_stylus, "simulated", &frames);
+  return TipPositions(scan.sequence, "Stylus", "Reference", scan.tip_in_stylus, "simulated",
+                      &frames);
 }
 
 TEST(LandmarkRegistrationTest, ExactWithoutNoise) {
@@ -29,7 +30,9 @@ TEST(LandmarkRegistrationTest, ExactWithoutNoise) {
   const StylusLandmarkScan scan = SimulateStylusOnLandmarks(FcalLandmarks(), options);
   ASSERT_EQ(scan.sequence.frames.size(), 8u);
   const PhantomRegistrationReport report = RegisterPhantom(FcalLandmarks(), Touched(scan), {});
-  EXPECT_LT((report.reference_from_phantom - scan.true_reference_from_phantom).cwiseAbs().maxCoeff(), 1e-9);
+  EXPECT_LT(
+      (report.reference_from_phantom - scan.true_reference_from_phantom).cwiseAbs().maxCoeff(),
+      1e-9);
   EXPECT_LT(report.fre_mm, 1e-9);
   EXPECT_EQ(report.landmarks.size(), 8u);
 }
@@ -44,11 +47,13 @@ TEST(LandmarkRegistrationTest, RecoversThePoseWithinItsPredictedPrecision) {
   double actual_squares = 0, predicted_squares = 0;
   int within_twice = 0;
   for (int seed = 1; seed <= kSeeds; ++seed) {
-    const StylusLandmarkScan scan = SimulateStylusOnLandmarks(landmarks, DefaultStylusLandmarkPlacement(seed));
+    const StylusLandmarkScan scan =
+        SimulateStylusOnLandmarks(landmarks, DefaultStylusLandmarkPlacement(seed));
     const PhantomRegistrationReport report = RegisterPhantom(landmarks, Touched(scan), {});
     for (const Eigen::Vector3d& target : {report.centroid_in_phantom, far_corner}) {
       const double actual = (TransformPoint(report.reference_from_phantom, target) -
-                             TransformPoint(scan.true_reference_from_phantom, target)).norm();
+                             TransformPoint(scan.true_reference_from_phantom, target))
+                                .norm();
       const double predicted = report.PredictedTre(target);
       actual_squares += actual * actual;
       predicted_squares += predicted * predicted;
@@ -65,8 +70,8 @@ TEST(LandmarkRegistrationTest, RefusesDegenerateLandmarkSets) {
   const std::vector<PhantomLandmark> all = FcalLandmarks();
   const std::vector<PhantomLandmark> two(all.begin(), all.begin() + 2);
   EXPECT_THROW(RegisterPhantom(two, {all[0].position, all[1].position}, {}), UnidentifiableError);
-  const std::vector<PhantomLandmark> collinear = {{"a", {0, 0, 0}}, {"b", {10, 0.1, 0}}, {"c", {30, 0, 0.2}},
-                                                  {"d", {50, -0.1, 0}}};
+  const std::vector<PhantomLandmark> collinear = {
+      {"a", {0, 0, 0}}, {"b", {10, 0.1, 0}}, {"c", {30, 0, 0.2}}, {"d", {50, -0.1, 0}}};
   std::vector<Eigen::Vector3d> touched;
   for (const PhantomLandmark& l : collinear) touched.push_back(l.position);
   EXPECT_THROW(RegisterPhantom(collinear, touched, {}), UnidentifiableError);

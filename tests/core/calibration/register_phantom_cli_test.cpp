@@ -23,13 +23,16 @@ Eigen::Matrix4d MatrixOf(const nlohmann::json& numbers) {
 TEST(RegisterPhantomCliTest, RecoversTheSimulatedRegistrationAndWritesTheDeviceSet) {
   USCAL_REQUIRE_SHARED_DATA(config, kConfig);
   const std::string dir = testing::TempDir("RegisterPhantomCli");
-  const testing::CliRun simulated = testing::RunUscal(
-      dir, "simulate --phantom stylus-landmarks --plus-config " + config + " --seed 4 --noise-pos 0.3 --noise-rot 0.1"
-           " --out " + dir + "/touch.igs.mha");
+  const testing::CliRun simulated =
+      testing::RunUscal(dir, "simulate --phantom stylus-landmarks --plus-config " + config +
+                                 " --seed 4 --noise-pos 0.3 --noise-rot 0.1"
+                                 " --out " +
+                                 dir + "/touch.igs.mha");
   ASSERT_EQ(simulated.exit_code, 0) << simulated.err;
-  const testing::CliRun run = testing::RunUscal(
-      dir, "register-phantom --plus-config " + config + " --sequence " + dir + "/touch.igs.mha --tip " + dir +
-               "/touch.truth.json --out " + dir + "/reg.json --plus-config-out " + dir + "/registered.xml");
+  const testing::CliRun run =
+      testing::RunUscal(dir, "register-phantom --plus-config " + config + " --sequence " + dir +
+                                 "/touch.igs.mha --tip " + dir + "/touch.truth.json --out " + dir +
+                                 "/reg.json --plus-config-out " + dir + "/registered.xml");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("FRE"), std::string::npos) << run.out;
   const nlohmann::json truth = nlohmann::json::parse(ReadWholeFile(dir + "/touch.truth.json"));
@@ -44,7 +47,8 @@ TEST(RegisterPhantomCliTest, RecoversTheSimulatedRegistrationAndWritesTheDeviceS
   const PlusConfiguration written = ReadPlusConfiguration(dir + "/registered.xml");
   ASSERT_TRUE(written.ReferenceFromPhantom());
   EXPECT_LT((*written.ReferenceFromPhantom() - found).cwiseAbs().maxCoeff(), 1e-5);
-  EXPECT_NEAR(written.FindTransform("Phantom", "Reference")->error_mm, reg["fre_mm"].get<double>(), 1e-5);
+  EXPECT_NEAR(written.FindTransform("Phantom", "Reference")->error_mm, reg["fre_mm"].get<double>(),
+              1e-5);
 }
 
 // Three landmarks on a line, or two, cannot fix the phantom's rotation: exit code 3, no output.
@@ -55,18 +59,23 @@ TEST(RegisterPhantomCliTest, DegenerateLandmarksExitWithCode3) {
   const size_t begin = text.find("<Landmarks>"), end = text.find("</Landmarks>");
   ASSERT_NE(begin, std::string::npos);
   const std::string collinear =
-      "<Landmarks><Landmark Name=\"a\" Position=\"0 0 0\"/><Landmark Name=\"b\" Position=\"50 0 0\"/>"
+      "<Landmarks><Landmark Name=\"a\" Position=\"0 0 0\"/><Landmark Name=\"b\" Position=\"50 0 "
+      "0\"/>"
       "<Landmark Name=\"c\" Position=\"100 0 0\"/>";
-  const std::string two = "<Landmarks><Landmark Name=\"a\" Position=\"0 0 0\"/><Landmark Name=\"b\" Position=\"50 0 0\"/>";
+  const std::string two =
+      "<Landmarks><Landmark Name=\"a\" Position=\"0 0 0\"/><Landmark Name=\"b\" Position=\"50 0 "
+      "0\"/>";
   for (const std::string& landmarks : {collinear, two}) {
     std::string changed = text;
     changed.replace(begin, end - begin, landmarks);
     WriteFileAtomically(dir + "/config.xml", changed);
     ASSERT_EQ(testing::RunUscal(dir, "simulate --phantom stylus-landmarks --plus-config " + dir +
-                                         "/config.xml --out " + dir + "/touch.igs.mha").exit_code, 0);
+                                         "/config.xml --out " + dir + "/touch.igs.mha")
+                  .exit_code,
+              0);
     const testing::CliRun run = testing::RunUscal(
-        dir, "register-phantom --plus-config " + dir + "/config.xml --sequence " + dir + "/touch.igs.mha --tip " + dir +
-                 "/touch.truth.json --out " + dir + "/reg.json");
+        dir, "register-phantom --plus-config " + dir + "/config.xml --sequence " + dir +
+                 "/touch.igs.mha --tip " + dir + "/touch.truth.json --out " + dir + "/reg.json");
     EXPECT_EQ(run.exit_code, 3) << run.err;
     EXPECT_NE(run.err.find("landmarks"), std::string::npos) << run.err;
     EXPECT_FALSE(std::filesystem::exists(dir + "/reg.json"));

@@ -25,16 +25,18 @@ TEST(NWireFcalTest, OwnSegmentationCalibratesBelowPlusValidationErrorOnPlusValid
   USCAL_REQUIRE_SHARED_DATA(config, kConfig);
   const WirePhantomSetup setup = LoadWirePhantomSetup(config);
   ASSERT_TRUE(setup.reference_from_phantom);
-  const SegmentedRecording recording =
-      SegmentWireRecording(testing::SharedDataPath(kCalibration), setup, WireSegmentationJobOptions{}, nullptr);
+  const SegmentedRecording recording = SegmentWireRecording(
+      testing::SharedDataPath(kCalibration), setup, WireSegmentationJobOptions{}, nullptr);
   const TrackedPoints dots = recording.report.ToTrackedPoints(setup.reference_from_phantom);
   const PlusCalibrationResults plus = ReadPlusCalibrationResults(testing::SharedDataPath(kResults));
-  const TrackedPoints plus_validation = PlusResultsPoints(plus.validation_frames, setup.reference_from_phantom);
+  const TrackedPoints plus_validation =
+      PlusResultsPoints(plus.validation_frames, setup.reference_from_phantom);
 
   NWireWorkflowOptions options;
   options.base.calibration.image_width = recording.width;
   options.base.calibration.image_height = recording.height;
-  const NWireWorkflowReport report = RunNWireWorkflow(dots, &plus_validation, setup.phantom, options);
+  const NWireWorkflowReport report =
+      RunNWireWorkflow(dots, &plus_validation, setup.phantom, options);
   ASSERT_TRUE(report.selection);
   ASSERT_TRUE(report.validation);
   EXPECT_EQ(report.validation->frames, 103);
@@ -47,10 +49,11 @@ TEST(NWireFcalTest, OwnSegmentationCalibratesBelowPlusValidationErrorOnPlusValid
 TEST(NWireFcalTest, CalibrateCommandRunsTheWholeChain) {
   USCAL_REQUIRE_SHARED_DATA(config, kConfig);
   const std::string dir = testing::TempDir("NWireFcalCli");
-  const testing::CliRun run = testing::RunUscal(
-      dir, "calibrate --plus-config " + config + " --sequence " + testing::SharedDataPath(kCalibration) +
-               " --validation " + testing::SharedDataPath(kValidation) + " --out " + dir + "/cal.xml --plus-config-out " +
-               dir + "/calibrated.xml");
+  const testing::CliRun run =
+      testing::RunUscal(dir, "calibrate --plus-config " + config + " --sequence " +
+                                 testing::SharedDataPath(kCalibration) + " --validation " +
+                                 testing::SharedDataPath(kValidation) + " --out " + dir +
+                                 "/cal.xml --plus-config-out " + dir + "/calibrated.xml");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   EXPECT_NE(run.out.find("on the validation recording"), std::string::npos) << run.out;
   const PrecomputedTransform xml = ReadPrecomputedTransformXml(dir + "/cal.xml");

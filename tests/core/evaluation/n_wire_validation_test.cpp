@@ -30,7 +30,9 @@ TEST(NWireGeometryTest, MiddleWirePointIsWhereThePlaneCutsTheDiagonal) {
     const Eigen::Vector3d a = crossing(phantom.wires[0]), b = crossing(phantom.wires[1]),
                           c = crossing(phantom.wires[2]);
     // Pixels: any similarity of the plane's points (here: 12.5 pixels per mm of x and z).
-    const auto pixel = [](const Eigen::Vector3d& p) { return Eigen::Vector2d(12.5 * p.x() + 3, 12.5 * p.z() - 7); };
+    const auto pixel = [](const Eigen::Vector3d& p) {
+      return Eigen::Vector2d(12.5 * p.x() + 3, 12.5 * p.z() - 7);
+    };
     const Eigen::Vector3d middle = MiddleWirePoint(at, pixel(a), pixel(b), pixel(c));
     EXPECT_LT((middle - b).norm(), 1e-9) << "tilt " << tilt;
   }
@@ -47,9 +49,11 @@ TEST(NWireGeometryTest, ParallelDiagonalAndPhantomsWithoutPatternsAreRefused) {
 // PLUS's, to the digits the results file prints.
 TEST(NWireValidationTest, ReproducesPlusValidationErrorOnTheSharedRecording) {
   USCAL_REQUIRE_SHARED_DATA(results_path, "FreehandCalibration3NWires_fCal2.0.results.xml");
-  const std::string config = testing::SharedDataPath("PlusDeviceSet_fCal_Sim_SpatialCalibration_2.0.xml");
+  const std::string config =
+      testing::SharedDataPath("PlusDeviceSet_fCal_Sim_SpatialCalibration_2.0.xml");
   const PlusCalibrationResults results = ReadPlusCalibrationResults(results_path);
-  const Eigen::Matrix4d reference_from_phantom = ReadPlusTransformXml(config, "Phantom", "Reference").matrix;
+  const Eigen::Matrix4d reference_from_phantom =
+      ReadPlusTransformXml(config, "Phantom", "Reference").matrix;
   const TrackedPoints dots = PlusResultsPoints(results.validation_frames, reference_from_phantom);
   const PhantomDefinition phantom = testing::FcalPhantom20();
   // PLUS's matrix as it is: its image axes are not exactly perpendicular.

@@ -2,8 +2,8 @@
 
 #include <gtest/gtest.h>
 
-#include "core/io/points_csv.h"
 #include "core/io/plus_transform.h"
+#include "core/io/points_csv.h"
 #include "tests/core/io/io_test_support.h"
 #include "tests/test_support.h"
 
@@ -20,17 +20,22 @@ constexpr const char* kConfig = "PlusDeviceSet_fCal_Sim_SpatialCalibration_2.0.x
 std::string SmallResults(const std::string& matrix = "1 0 0 1 0 1 0 2 0 0 1 3 0 0 0 1",
                          const std::string& position = "10.5 20.25 0") {
   return "<ProbeCalibrationResult version=\"2.0\">\n"
-         "<CalibrationResults><Transform From=\"Image\" To=\"Probe\" Matrix=\"" + matrix +
+         "<CalibrationResults><Transform From=\"Image\" To=\"Probe\" Matrix=\"" +
+         matrix +
          "\"/></CalibrationResults>\n"
          "<ErrorReport>\n"
          "<ReprojectionError3DStatistics ValidationMeanMm=\"0.5\" ValidationStdDevMm=\"0.2\""
          " CalibrationMeanMm=\"0.4\" CalibrationStdDevMm=\"0.1\"/>\n"
          "<ValidationData><Frame Index=\"3\" SegmentationStatus=\"OK\"><SegmentedPoints>\n"
-         "<Point WireName=\"a\" Position=\"" + position + "\"/>\n"
+         "<Point WireName=\"a\" Position=\"" +
+         position +
+         "\"/>\n"
          "<Point WireName=\"b\" Position=\"30 40 0\"/></SegmentedPoints>\n"
          "<TrackedFrame Timestamp=\"12.5\">\n"
-         "<CustomFrameField Name=\"ProbeToTrackerTransform\" Value=\"1 0 0 5 0 1 0 6 0 0 1 7 0 0 0 1\"/>\n"
-         "<CustomFrameField Name=\"ReferenceToTrackerTransform\" Value=\"1 0 0 1 0 1 0 1 0 0 1 1 0 0 0 1\"/>\n"
+         "<CustomFrameField Name=\"ProbeToTrackerTransform\" Value=\"1 0 0 5 0 1 0 6 0 0 1 7 0 0 0 "
+         "1\"/>\n"
+         "<CustomFrameField Name=\"ReferenceToTrackerTransform\" Value=\"1 0 0 1 0 1 0 1 0 0 1 1 0 "
+         "0 0 1\"/>\n"
          "<CustomFrameField Name=\"ReferenceToTrackerTransformStatus\" Value=\"OK\"/>\n"
          "</TrackedFrame></Frame></ValidationData>\n"
          "<CalibrationData><Frame Index=\"0\" SegmentationStatus=\"Failed\"/></CalibrationData>\n"
@@ -77,7 +82,8 @@ TEST(PlusCalibrationResultsTest, RefusesBrokenFilesInOneLine) {
   expect_refused(SmallResults("1 0 0"), "Matrix: expected 16 numbers");
   expect_refused(SmallResults("1 0 0 x 0 1 0 2 0 0 1 3 0 0 0 1"), "'x' is not a number");
   expect_refused(SmallResults("1 0 0 1 0 1 0 2 0 0 1 3 0 0 0 1", "10 20"), "Position: expected 3");
-  expect_refused(SmallResults("1 0 0 1 0 1 0 2 0 0 1 3 0 0 0 1", "10 nan 0"), "'nan' is not a number");
+  expect_refused(SmallResults("1 0 0 1 0 1 0 2 0 0 1 3 0 0 0 1", "10 nan 0"),
+                 "'nan' is not a number");
   std::string no_index = SmallResults();
   no_index.replace(no_index.find("Index=\"3\""), 9, "Index=\"-1\"");
   expect_refused(no_index, "not a frame index");
@@ -111,8 +117,10 @@ TEST(PlusCalibrationResultsTest, ReadsTheSharedFcalResults) {
 
   const std::string config = testing::SharedDataPath(kConfig);
   ASSERT_FALSE(config.empty());
-  const Eigen::Matrix4d reference_from_phantom = ReadPlusTransformXml(config, "Phantom", "Reference").matrix;
-  const TrackedPoints calibration = PlusResultsPoints(results.calibration_frames, reference_from_phantom);
+  const Eigen::Matrix4d reference_from_phantom =
+      ReadPlusTransformXml(config, "Phantom", "Reference").matrix;
+  const TrackedPoints calibration =
+      PlusResultsPoints(results.calibration_frames, reference_from_phantom);
   EXPECT_EQ(calibration.size(), 184u * 9u);
   ASSERT_TRUE(calibration[0].tracker_from_phantom);
   EXPECT_EQ(PlusResultsPoints(results.validation_frames, std::nullopt).size(), 103u * 9u);
