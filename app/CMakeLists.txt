@@ -23,6 +23,7 @@ add_executable(uscal
   cli/bench_segment_wires.cpp
   cli/calibrate_command.cpp
   cli/pivot_command.cpp
+  cli/register_phantom_command.cpp
   cli/bench_calibrate.cpp
   cli/bench_memory.cpp
   cli/evaluate_command.cpp

@@ -13,6 +13,7 @@ void AddDetectLinesCommand(CLI::App& app, int* exit_code);
 void AddSegmentWiresCommand(CLI::App& app, int* exit_code);
 void AddCalibrateCommand(CLI::App& app, int* exit_code);
 void AddPivotCommand(CLI::App& app, int* exit_code);
+void AddRegisterPhantomCommand(CLI::App& app, int* exit_code);
 void AddEvaluateCommand(CLI::App& app, int* exit_code);
 void AddReproduceCommand(CLI::App& app, int* exit_code);
 void AddConvertCommand(CLI::App& app, int* exit_code);
