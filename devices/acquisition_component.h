@@ -1,5 +1,5 @@
 #pragma once
-// Live acquisition (issue 9; seed 001's acquisition component): runs a set of devices, pairs
+// Live acquisition (issue 9; Yaniv 2011's acquisition component): runs a set of devices, pairs
 // every image with the tracker poses at the image's timestamp, shows it live, and records
 // continuously (plane phantoms) or one frame per trigger (wire phantoms) to an .igs.mha that
 // is complete after every frame (core/io/sequence_recorder.h), so a crash loses nothing

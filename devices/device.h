@@ -1,5 +1,5 @@
 #pragma once
-// The device layer's interfaces (issue 9; seed 001 "acquisition components"): a video source
+// The device layer's interfaces (issue 9; Yaniv 2011 "acquisition components"): a video source
 // delivers B-scans with timestamps, a tracker delivers named tool poses with status and
 // timestamps, a trigger delivers "capture now" events. One device may play several roles (an
 // OpenIGTLink connection carries both images and transforms).

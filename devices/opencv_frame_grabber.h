@@ -1,5 +1,5 @@
 #pragma once
-// A frame grabber through OpenCV's VideoCapture (seed 000 and 002 digitised the scanner's
+// A frame grabber through OpenCV's VideoCapture (Prager 1998 and 002 digitised the scanner's
 // video output with a frame grabber): a UVC/V4L2 capture device by index, or a video file or
 // stream URL. Frames are cropped to the ultrasound image, converted to 8-bit grey and
 // timestamped.

@@ -1,4 +1,4 @@
-// uscal detect-lines: Prager's automatic line detection (seed 000, Appendix) over every
+// uscal detect-lines: Prager's automatic line detection (Prager et al. 1998, Appendix) over every
 // frame of a tracked sequence (cli.md; core/segmentation). Streams the sequence frame by
 // frame, writes the lines CSV (formats.md 2.2) atomically and, on request, one overlay PNG
 // per frame; prints the accepted and rejected counts.
@@ -136,7 +136,7 @@ void AddDetectLinesCommand(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<DetectLinesArguments>();
   LineDetectorOptions& d = args->job.detector;
   CLI::App* cmd = app.add_subcommand(
-      "detect-lines", "find the line of a plane phantom in every frame (seed 000, Appendix)");
+      "detect-lines", "find the line of a plane phantom in every frame (Prager et al. 1998, Appendix)");
   cmd->add_option("SEQ", args->sequence, "tracked sequence (.igs.mha / .igs.mhd)")->required();
   cmd->add_option("--roi", args->roi, "rectangle ROI X,Y,W,H (pixels)");
   cmd->add_option("--roi-polygon", args->roi_polygon, "polygon ROI \"x,y;x,y;...\" (pixels)");

@@ -222,7 +222,7 @@ void AddEvaluateCommand(CLI::App& app, int* exit_code) {
   CLI::App* precision_command = evaluate->add_subcommand(
       "precision",
       "calibration precision of repeated calibrations: the corner's |Delta R x| over all pairs "
-      "(seed 000, eq. 9, Table 4) and the distance of every image point (seed 001)");
+      "(Prager et al. 1998, eq. 9, Table 4) and the distance of every image point (Yaniv et al. 2011)");
   precision_command->add_option("calibrations", precision->calibrations, "CAL1.xml CAL2.xml ...")
       ->required();
   precision_command->add_option("--corner", precision->corner,
@@ -235,7 +235,7 @@ void AddEvaluateCommand(CLI::App& app, int* exit_code) {
   auto reconstruction = std::make_shared<PointsArguments>();
   AddPointsCommand(evaluate, "reconstruction",
                    "reconstruction precision: |Delta T x| over all pairs of views of each "
-                   "labelled point target (seed 000, eq. 10, Table 5) and seed 002's statistics",
+                   "labelled point target (Prager et al. 1998, eq. 10, Table 5) and Detmer et al. 1994's statistics",
                    reconstruction)
       ->callback([reconstruction, exit_code] {
         *exit_code = RunReportingErrors([&] { return RunReconstruction(*reconstruction); });
@@ -245,7 +245,7 @@ void AddEvaluateCommand(CLI::App& app, int* exit_code) {
   CLI::App* accuracy_command = AddPointsCommand(
       evaluate, "accuracy",
       "reconstruction accuracy: errors of known distances between labelled points, all view "
-      "combinations (seed 000, Table 6)",
+      "combinations (Prager et al. 1998, Table 6)",
       accuracy);
   accuracy_command
       ->add_option("--distances", accuracy->distances,

@@ -1,4 +1,4 @@
-// uscal pivot: a tool's tip from poses about a fixed point (cli.md; seed 002, App. eq. 1-6;
+// uscal pivot: a tool's tip from poses about a fixed point (cli.md; Detmer 1994, App. eq. 1-6;
 // core/calibration/pivot_calibration.h). Poses come from a sequence's <Tool>ToTracker
 // transforms or from a CSV with columns ToolToTracker_00 ... _23. Writes TIP.json.
 #include <cstdio>
@@ -58,7 +58,7 @@ void AddPivotCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--sequence", args->sequence, "tracked sequence with <Tool>ToTracker transforms");
   cmd->add_option("--tool", args->tool, "the tool's frame name in the sequence")->capture_default_str();
   cmd->add_option("--poses", args->poses, "CSV with columns ToolToTracker_00 ... ToolToTracker_23");
-  cmd->add_option("--solver", args->solver, "algebraic|iterative (seed 002, eq. 5-6)")->capture_default_str();
+  cmd->add_option("--solver", args->solver, "algebraic|iterative (Detmer et al. 1994, eq. 5-6)")->capture_default_str();
   cmd->add_flag("--ransac", args->ransac, "reject gross outliers with RANSAC first");
   cmd->add_option("--threshold", args->threshold, "RANSAC inlier threshold, mm")->capture_default_str();
   cmd->add_option("--seed", args->seed, "RANSAC seed")->capture_default_str();

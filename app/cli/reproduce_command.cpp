@@ -1,4 +1,4 @@
-// uscal reproduce prager1998 [--trials N] [--seed S]: seed 000's comparison of four
+// uscal reproduce prager1998 [--trials N] [--seed S]: Prager 1998's comparison of four
 // phantoms re-run on the simulator (core/evaluation/prager_reproduction.h).
 #include <chrono>
 #include <cstdio>
@@ -85,7 +85,7 @@ void AddReproduceCommand(CLI::App& app, int* exit_code) {
   reproduce->require_subcommand(1);
   CLI::App* prager = reproduce->add_subcommand(
       "prager1998",
-      "Prager et al. 1998 (seed 000): Tables 3-6 for the cross-wire, three-wire, single-wall "
+      "Prager et al. 1998: Tables 3-6 for the cross-wire, three-wire, single-wall "
       "and Cambridge phantoms, ours beside the paper's");
   auto args = std::make_shared<ReproduceArguments>();
   prager->add_option("--trials", args->options.trials,

@@ -152,7 +152,7 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
   SimulationOptions& o = args->options;
   cmd->add_option("--phantom", args->phantom, AllPhantomNames() + "|" + kStylusLandmarks)
       ->required();
-  cmd->add_option("--frames", o.frames, "number of frames (default: seed 000, Table 2)");
+  cmd->add_option("--frames", o.frames, "number of frames (default: Prager et al. 1998, Table 2)");
   cmd->add_option("--seed", o.seed, "random seed (same seed, same bytes)")->capture_default_str();
   cmd->add_option("--protocol", args->protocol, AllProtocolNames())->capture_default_str();
   cmd->add_option("--noise-pos", o.noise_position_mm, "tracker position noise, mm RMS")
