@@ -17,6 +17,7 @@ option(USCAL_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(UscalWarnings)
+include(UscalVersion)
 
 # Only the components uscal uses: keeps the build lean on two cores.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -35,6 +36,7 @@ if(USCAL_BUILD_GUI)
 endif()
 add_subdirectory(app)
 add_subdirectory(resources)
+include(UscalPackaging)
 
 if(USCAL_BUILD_TESTS)
   enable_testing()

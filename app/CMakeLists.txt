@@ -1,8 +1,25 @@
 # Thin mains. The CLI's subcommands live in app/cli/, one file each; they parse flags into
 # core options structs and call core components.
+
+# The --version text of both programs (cmake/UscalVersion.cmake writes the header).
+add_library(uscal_version STATIC version.cpp)
+target_include_directories(uscal_version PRIVATE ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(uscal_version PUBLIC uscal_core)
+uscal_target_warnings(uscal_version)
+
+# What the subcommands share and the tests use directly: the progress line, `--out -`,
+# --phantom-def names.
+add_library(uscal_cli_support STATIC
+  cli/progress_line.cpp
+  cli/standard_output.cpp
+  cli/phantom_definition_flag.cpp)
+target_link_libraries(uscal_cli_support PUBLIC uscal_core)
+uscal_target_warnings(uscal_cli_support)
+
 add_executable(uscal
   uscal_main.cpp
   cli/exit_codes.cpp
+  cli/global_flags.cpp
   cli/bench_command.cpp
   cli/bench_io.cpp
   cli/info_command.cpp
@@ -20,11 +37,14 @@ add_executable(uscal
   cli/temporal_calibrate_command.cpp
   cli/diagrams_command.cpp
 )
-target_link_libraries(uscal PRIVATE uscal_core uscal_devices CLI11::CLI11)
+target_link_libraries(uscal PRIVATE uscal_cli_support uscal_core uscal_devices uscal_version
+  CLI11::CLI11)
 uscal_target_warnings(uscal)
+install(TARGETS uscal RUNTIME DESTINATION bin)  # bin/ and share/uscal: resource_paths.h
 
 if(USCAL_BUILD_GUI)
   add_executable(uscal-studio studio_main.cpp)
-  target_link_libraries(uscal-studio PRIVATE uscal_ui)
+  target_link_libraries(uscal-studio PRIVATE uscal_ui uscal_version)
   uscal_target_warnings(uscal-studio)
+  install(TARGETS uscal-studio RUNTIME DESTINATION bin)
 endif()

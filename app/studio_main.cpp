@@ -8,10 +8,13 @@
 #include <QCommandLineParser>
 #include <QDir>
 #include <QFileInfo>
+#include <QIcon>
 #include <QStandardPaths>
 #include <QTimer>
 #include <cstdio>
 
+#include "app/version.h"
+#include "core/util/resource_paths.h"
 #include "ui/data_source_widget.h"
 #include "ui/demo_workflow.h"
 #include "ui/main_window.h"
@@ -28,14 +31,18 @@ QString DefaultSessionPath() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (uscal::app::PrintVersionIfAsked(argc, argv, "uscal-studio")) return 0;  // no display needed
   uscal::ui::SetDefaultSurfaceFormat();  // before the QApplication (vtk-qt6.md)
   QApplication application(argc, argv);
   QApplication::setApplicationName("uscal-studio");
   QApplication::setOrganizationName("uscal");
+  QApplication::setWindowIcon(
+      QIcon(QString::fromStdString(uscal::ResourcePath("icons/uscal.png"))));
 
   QCommandLineParser parser;
   parser.setApplicationDescription("uscal-studio: calibration of tracked freehand 3-D ultrasound probes");
   parser.addHelpOption();
+  parser.addOption({"version", "Print the version and exit."});  // answered before the display
   const QCommandLineOption demo("demo", "Open on the embedded simulated Cambridge scan.");
   const QCommandLineOption session("session", "Open FILE if it exists; autosave into it.", "FILE");
   const QCommandLineOption screenshot("screenshot", "Write a PNG of the window and exit.", "FILE.png");

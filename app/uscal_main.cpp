@@ -4,10 +4,12 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/exit_codes.h"
+#include "app/cli/global_flags.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"uscal: calibration of tracked freehand 3-D ultrasound probes"};
+  CLI::App app{"uscal: calibration of tracked freehand 3-D ultrasound probes", "uscal"};
   app.require_subcommand(1);
+  uscal::cli::AddGlobalFlags(app);
   int exit_code = uscal::cli::kExitOk;
   // Subcommands, in the order of cli.md.
   uscal::cli::AddInfoCommand(app, &exit_code);
@@ -32,7 +34,9 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "uscal: " << e.what() << " (see uscal --help)\n";
+    const std::string subcommand_error = uscal::cli::SubcommandError(app);
+    std::cerr << "uscal: " << (subcommand_error.empty() ? e.what() : subcommand_error)
+              << " (see uscal --help)\n";
     return uscal::cli::kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "uscal: internal error: " << e.what() << "\n";

@@ -17,7 +17,9 @@ PACKAGES=(
   # GUI: Qt6 and VTK without its Qt5 module (shared/docs/vtk-qt6.md)
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev libvtk9-dev libgl1-mesa-dri
   # tests
-  libgtest-dev libgmock-dev xvfb xauth python3 python3-venv
+  libgtest-dev libgmock-dev xvfb xauth python3 python3-venv desktop-file-utils
+  # the icon's PNG from its SVG (resources/icons/render_png.sh)
+  librsvg2-bin
 )
 
 SUDO=""

@@ -23,6 +23,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(devices)
+add_subdirectory(app)
 if(USCAL_BUILD_GUI)
   add_subdirectory(ui)
 endif()

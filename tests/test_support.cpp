@@ -16,9 +16,13 @@ std::string SharedDataPath(const std::string& name) {
 }
 
 CliRun RunUscal(const std::string& dir, const std::string& arguments) {
-  const std::string command = std::string(USCAL_BINARY_DIR) + "/app/uscal " + arguments + " </dev/null >" +
-                              dir + "/out.txt 2>" + dir + "/err.txt";
-  const int status = std::system(command.c_str());
+  return RunShell(dir, std::string(USCAL_BINARY_DIR) + "/app/uscal " + arguments);
+}
+
+CliRun RunShell(const std::string& dir, const std::string& command) {
+  const std::string redirected =
+      command + " </dev/null >" + dir + "/out.txt 2>" + dir + "/err.txt";
+  const int status = std::system(redirected.c_str());
   CliRun run;
   run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   run.out = ReadWholeFile(dir + "/out.txt");

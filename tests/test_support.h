@@ -16,6 +16,8 @@ struct CliRun {
   std::string out, err;
 };
 CliRun RunUscal(const std::string& dir, const std::string& arguments);
+// Any shell `command`, the same way: neither stdout nor stderr is a terminal.
+CliRun RunShell(const std::string& dir, const std::string& command);
 
 // A fresh empty folder under the build tree for one test's output files, one per process
 // because ctest runs tests in parallel.

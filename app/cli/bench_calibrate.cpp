@@ -1,7 +1,7 @@
 // uscal bench calibrate: time per calibration solve (closed form + Levenberg-Marquardt, the
 // default pipeline) against the number of frames, for each method, on simulated scans
 // (core/simulation, no images). One figure a line: `<method>_<frames>_us: T us`, plus the
-// two targets of issue 4: crosswire_54_us (seed 000's ~53 B-scans) and plane_1000_ms.
+// two targets of issue 4: crosswire_54_us (Prager et al. 1998's ~53 B-scans) and plane_1000_ms.
 #include <algorithm>
 #include <chrono>
 #include <memory>

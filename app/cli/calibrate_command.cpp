@@ -11,6 +11,8 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/exit_codes.h"
+#include "app/cli/phantom_definition_flag.h"
+#include "app/cli/standard_output.h"
 #include "core/calibration/calibrate.h"
 #include "core/evaluation/calibration_residual_map.h"
 #include "core/evaluation/html_report.h"
@@ -93,7 +95,7 @@ int RunCalibrate(const CalibrateArguments& args) {
   }
   if (*method == CalibrationMethod::kWirePhantom) {
     if (!args.phantom_def.empty()) {
-      data.phantom = ReadPhantomDefinition(args.phantom_def);
+      data.phantom = ReadPhantomDefinition(PhantomDefinitionFile(args.phantom_def));
     } else if (args.phantom == "three-wire") {
       data.phantom = BuiltInThreeWirePhantom();
     } else {
@@ -104,7 +106,7 @@ int RunCalibrate(const CalibrateArguments& args) {
   if (!options.IsValid(&why)) throw InputError(why);
 
   const CalibrationReport report = Calibrate(data, options);
-  std::fputs(report.FullReport().c_str(), stdout);
+  std::fputs(report.FullReport().c_str(), SummaryStream(args.out));
   // Every output is rendered first and written as one: a bad --html folder leaves no XML.
   std::vector<std::pair<std::string, std::string>> outputs;
   outputs.emplace_back(args.out, CalibrationXmlText(report.probe_from_image, report.rms_mm,
@@ -135,14 +137,17 @@ void AddCalibrateCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--points", args->points, "tracked points CSV (formats.md 2.1)");
   cmd->add_option("--sequence", args->sequence, "tracked sequence (.igs.mha / .igs.mhd), with --lines");
   cmd->add_option("--lines", args->lines, "lines CSV from uscal detect-lines (formats.md 2.2)");
-  cmd->add_option("--phantom-def", args->phantom_def, "phantom definition JSON (formats.md 2.3)");
+  cmd->add_option("--phantom-def", args->phantom_def,
+                  "phantom definition JSON (formats.md 2.3), or a built-in one's name (n-wire)");
   cmd->add_option("--solver", args->solver, "lm|closed-form|detmer")->capture_default_str();
   cmd->add_flag("--ransac", args->ransac, "reject gross outliers with RANSAC first");
   cmd->add_option("--threshold", args->threshold, "RANSAC inlier threshold, mm (default: 4 point target, pointer; 3 wire; 2 plane)");
   cmd->add_option("--seed", args->seed, "RANSAC seed")->capture_default_str();
   cmd->add_option("--width", args->width, "image width in pixels, for the corner precision (--points input)");
   cmd->add_option("--height", args->height, "image height in pixels, for the corner precision (--points input)");
-  cmd->add_option("--out", args->out, "calibration to write (IGSTK precomputed_transform XML)")->required();
+  cmd->add_option("--out", args->out,
+                  "calibration to write (IGSTK precomputed_transform XML; - for stdout)")
+      ->required();
   cmd->add_option("--report", args->report, "report JSON to write (formats.md 2.5)");
   cmd->add_option("--html", args->html, "printable report to write (REPORT.html, self-contained)");
   cmd->callback([args, exit_code] { *exit_code = RunReportingErrors([&] { return RunCalibrate(*args); }); });

@@ -1,4 +1,4 @@
-// uscal detect-lines: Prager's automatic line detection (seed 000, Appendix) over every
+// uscal detect-lines: Prager's automatic line detection (Prager et al. 1998, Appendix) over every
 // frame of a tracked sequence (cli.md; core/segmentation). Streams the sequence frame by
 // frame, writes the lines CSV (formats.md 2.2) atomically and, on request, one overlay PNG
 // per frame; prints the accepted and rejected counts.
@@ -13,6 +13,8 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/exit_codes.h"
+#include "app/cli/progress_line.h"
+#include "app/cli/standard_output.h"
 #include "core/io/lines_csv.h"
 #include "core/io/sequence_metafile.h"
 #include "core/segmentation/line_detection_job.h"
@@ -116,16 +118,20 @@ int RunDetectLines(DetectLinesArguments args) {
   LineDetectionJob job(
       args.job, info.width, info.height, [&reader](TrackedFrame* frame) { return reader.ReadNextFrame(frame); },
       info.frames);
-  const LineDetectionJobReport report = job.Run(nullptr);
+  ProgressLine progress("frames");
+  JobControl control(progress.Callback());
+  const LineDetectionJobReport report = job.Run(&control);
+  progress.Finish();
   WriteLinesCsv(report.ToLineRecords(), args.out);
-  std::printf("%s\n", report.BriefReport().c_str());
-  std::printf("roi: %s; n %d, sigma %g, T %g, d %g, p %g, max tilt %g deg\n",
-              args.job.detector.roi.description().c_str(), args.job.detector.num_scan_lines,
-              args.job.detector.sigma, args.job.detector.threshold, args.job.detector.distance,
-              args.job.detector.fraction, args.job.detector.max_tilt_deg);
-  std::printf("wrote %s\n", args.out.c_str());
+  std::FILE* summary = SummaryStream(args.out);
+  std::fprintf(summary, "%s\n", report.BriefReport().c_str());
+  std::fprintf(summary, "roi: %s; n %d, sigma %g, T %g, d %g, p %g, max tilt %g deg\n",
+               args.job.detector.roi.description().c_str(), args.job.detector.num_scan_lines,
+               args.job.detector.sigma, args.job.detector.threshold, args.job.detector.distance,
+               args.job.detector.fraction, args.job.detector.max_tilt_deg);
+  std::fprintf(summary, "wrote %s\n", args.out.c_str());
   if (!args.job.overlay_dir.empty()) {
-    std::printf("overlays: %s/frame_NNNN.png\n", args.job.overlay_dir.c_str());
+    std::fprintf(summary, "overlays: %s/frame_NNNN.png\n", args.job.overlay_dir.c_str());
   }
   return kExitOk;
 }
@@ -136,7 +142,8 @@ void AddDetectLinesCommand(CLI::App& app, int* exit_code) {
   auto args = std::make_shared<DetectLinesArguments>();
   LineDetectorOptions& d = args->job.detector;
   CLI::App* cmd = app.add_subcommand(
-      "detect-lines", "find the line of a plane phantom in every frame (seed 000, Appendix)");
+      "detect-lines",
+      "find the line of a plane phantom in every frame (Prager et al. 1998, Appendix)");
   cmd->add_option("SEQ", args->sequence, "tracked sequence (.igs.mha / .igs.mhd)")->required();
   cmd->add_option("--roi", args->roi, "rectangle ROI X,Y,W,H (pixels)");
   cmd->add_option("--roi-polygon", args->roi_polygon, "polygon ROI \"x,y;x,y;...\" (pixels)");
@@ -156,7 +163,8 @@ void AddDetectLinesCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--threads", args->job.threads, "worker threads (0: all hardware threads)")
       ->capture_default_str();
   cmd->add_option("--overlay", args->job.overlay_dir, "write DIR/frame_NNNN.png overlays");
-  cmd->add_option("--out", args->out, "lines CSV to write (formats.md 2.2)")->required();
+  cmd->add_option("--out", args->out, "lines CSV to write (formats.md 2.2); - for stdout")
+      ->required();
   cmd->callback([args, exit_code] {
     *exit_code = RunReportingErrors([&] { return RunDetectLines(*args); });
   });

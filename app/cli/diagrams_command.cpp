@@ -5,6 +5,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/exit_codes.h"
+#include "app/cli/standard_output.h"
 #include "core/session/machine_diagrams.h"
 #include "core/util/atomic_file.h"
 
@@ -17,6 +18,7 @@ void AddDiagramsCommand(CLI::App& app, int* exit_code) {
   command->add_option("--out", *out, "Folder for NAME.dot and NAME.scxml")->required();
   command->callback([out, exit_code] {
     *exit_code = RunReportingErrors([&] {
+      RefuseStandardOutput("--out", *out, "a folder of diagrams", "a folder");
       for (const MachineDiagram& diagram : SessionMachineDiagrams()) {
         WriteFileAtomically(*out + "/" + diagram.name + ".dot", diagram.dot);
         WriteFileAtomically(*out + "/" + diagram.name + ".scxml", diagram.scxml);

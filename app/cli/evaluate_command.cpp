@@ -1,4 +1,4 @@
-// uscal evaluate {precision|reconstruction|accuracy|validate} (cli.md): the seeds' precision
+// uscal evaluate {precision|reconstruction|accuracy|validate} (cli.md): the papers' precision
 // and accuracy measures on calibrations read from files, printed, and with --html a printable
 // report (JSON beside it, or where --json says). The flags fill EvaluationOptions; the work is
 // RunEvaluation (core/evaluation/evaluation_run.h), which the studio's Evaluation tab runs too.
@@ -14,6 +14,8 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/exit_codes.h"
+#include "app/cli/phantom_definition_flag.h"
+#include "app/cli/progress_line.h"
 #include "core/evaluation/evaluation_run.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
@@ -79,8 +81,13 @@ std::string JsonPathFor(const ReportFlags& flags) {
   return (has_extension ? flags.html.substr(0, dot) : flags.html) + ".json";
 }
 
-// Prints the report and writes the files the flags ask for (atomically).
-int PrintAndWrite(const EvaluationReport& report, const ReportFlags& flags) {
+// Runs the evaluation (a progress line on a terminal), prints the report and writes the
+// files the flags ask for (atomically).
+int EvaluateAndWrite(const EvaluationOptions& options, const ReportFlags& flags) {
+  ProgressLine progress("");
+  const JobControl control(progress.Callback());
+  const EvaluationReport report = RunEvaluation(options, &control);
+  progress.Finish();
   std::printf("%s", report.FullReport().c_str());
   if (!flags.html.empty()) {
     WriteFileAtomically(flags.html, report.ToHtml());
@@ -122,7 +129,7 @@ int RunPrecision(const PrecisionArguments& args) {
   SetImageSize(args.report, &options);
   options.command_line =
       "uscal evaluate precision (" + std::to_string(args.calibrations.size()) + " calibrations)";
-  return PrintAndWrite(RunEvaluation(options), args.report);
+  return EvaluateAndWrite(options, args.report);
 }
 
 // --- reconstruction, accuracy, validate: one calibration and a points CSV -----------------
@@ -151,15 +158,15 @@ EvaluationOptions PointsOptions(const PointsArguments& args, EvaluationMeasure m
 }
 
 int RunReconstruction(const PointsArguments& args) {
-  return PrintAndWrite(RunEvaluation(PointsOptions(args, EvaluationMeasure::kReconstruction)),
-                       args.report);
+  return EvaluateAndWrite(PointsOptions(args, EvaluationMeasure::kReconstruction),
+                          args.report);
 }
 
 int RunAccuracy(const PointsArguments& args) {
   EvaluationOptions options = PointsOptions(args, EvaluationMeasure::kAccuracy);
   options.distances_file = args.distances;
   options.command_line += " --distances " + args.distances;
-  return PrintAndWrite(RunEvaluation(options), args.report);
+  return EvaluateAndWrite(options, args.report);
 }
 
 void SetTargetFromFlags(const PointsArguments& args, EvaluationOptions* options) {
@@ -186,7 +193,7 @@ void SetTargetFromFlags(const PointsArguments& args, EvaluationOptions* options)
   } else {
     throw InputError("--phantom '" + args.phantom + "' is not one of point|wire|plane");
   }
-  options->phantom_definition_file = args.phantom_def;
+  options->phantom_definition_file = PhantomDefinitionFile(args.phantom_def);
 }
 
 int RunValidate(const PointsArguments& args) {
@@ -196,7 +203,7 @@ int RunValidate(const PointsArguments& args) {
   std::string why;
   if (!options.validation.IsValid(&why)) throw InputError("--best-fraction: " + why);
   options.command_line += " --phantom " + args.phantom;
-  return PrintAndWrite(RunEvaluation(options), args.report);
+  return EvaluateAndWrite(options, args.report);
 }
 
 CLI::App* AddPointsCommand(CLI::App* evaluate, const char* name, const char* help,
@@ -221,7 +228,8 @@ void AddEvaluateCommand(CLI::App& app, int* exit_code) {
   CLI::App* precision_command = evaluate->add_subcommand(
       "precision",
       "calibration precision of repeated calibrations: the corner's |Delta R x| over all pairs "
-      "(seed 000, eq. 9, Table 4) and the distance of every image point (seed 001)");
+      "(Prager et al. 1998, eq. 9, Table 4) and the distance of every image point (Yaniv et "
+      "al. 2011)");
   precision_command->add_option("calibrations", precision->calibrations, "CAL1.xml CAL2.xml ...")
       ->required();
   precision_command->add_option("--corner", precision->corner,
@@ -234,7 +242,8 @@ void AddEvaluateCommand(CLI::App& app, int* exit_code) {
   auto reconstruction = std::make_shared<PointsArguments>();
   AddPointsCommand(evaluate, "reconstruction",
                    "reconstruction precision: |Delta T x| over all pairs of views of each "
-                   "labelled point target (seed 000, eq. 10, Table 5) and seed 002's statistics",
+                   "labelled point target (Prager et al. 1998, eq. 10, Table 5) and the "
+                   "statistics of Detmer et al. 1994",
                    reconstruction)
       ->callback([reconstruction, exit_code] {
         *exit_code = RunReportingErrors([&] { return RunReconstruction(*reconstruction); });
@@ -244,7 +253,7 @@ void AddEvaluateCommand(CLI::App& app, int* exit_code) {
   CLI::App* accuracy_command = AddPointsCommand(
       evaluate, "accuracy",
       "reconstruction accuracy: errors of known distances between labelled points, all view "
-      "combinations (seed 000, Table 6)",
+      "combinations (Prager et al. 1998, Table 6)",
       accuracy);
   accuracy_command
       ->add_option("--distances", accuracy->distances,
@@ -263,7 +272,8 @@ void AddEvaluateCommand(CLI::App& app, int* exit_code) {
   validate_command->add_option("--phantom", validate->phantom, "point|wire|plane")
       ->capture_default_str();
   validate_command->add_option("--phantom-def", validate->phantom_def,
-                               "DEF.json: the wires (--phantom wire; labels name them)");
+                               "DEF.json, or a built-in one's name (n-wire): the wires "
+                               "(--phantom wire; labels name them)");
   validate_command->add_option("--target", validate->target,
                                "X,Y,Z: the point target in the Phantom frame, mm (--phantom "
                                "point, unless the rows carry TipInTracker)");

@@ -1,5 +1,5 @@
-// uscal pivot: a tool's tip from poses about a fixed point (cli.md; seed 002, App. eq. 1-6;
-// core/calibration/pivot_calibration.h). Poses come from a sequence's <Tool>ToTracker
+// uscal pivot: a tool's tip from poses about a fixed point (cli.md; Detmer et al. 1994, App.
+// eq. 1-6; core/calibration/pivot_calibration.h). Poses come from a sequence's <Tool>ToTracker
 // transforms or from a CSV with columns ToolToTracker_00 ... _23. Writes TIP.json.
 #include <cstdio>
 #include <memory>
@@ -8,6 +8,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/exit_codes.h"
+#include "app/cli/standard_output.h"
 #include "core/calibration/pivot_calibration.h"
 #include "core/io/poses_csv.h"
 #include "core/io/sequence_metafile.h"
@@ -48,7 +49,7 @@ int RunPivot(const PivotArguments& args) {
                                                  args.sequence)
                          : ReadPosesCsv(args.poses);
   const PivotReport report = CalibratePivot(poses, options, source);
-  std::fputs(report.FullReport().c_str(), stdout);
+  std::fputs(report.FullReport().c_str(), SummaryStream(args.out));
   WriteFileAtomically(args.out, report.ToJson());
   return kExitOk;
 }
@@ -61,11 +62,14 @@ void AddPivotCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--sequence", args->sequence, "tracked sequence with <Tool>ToTracker transforms");
   cmd->add_option("--tool", args->tool, "the tool's frame name in the sequence")->capture_default_str();
   cmd->add_option("--poses", args->poses, "CSV with columns ToolToTracker_00 ... ToolToTracker_23");
-  cmd->add_option("--solver", args->solver, "algebraic|iterative (seed 002, eq. 5-6)")->capture_default_str();
+  cmd->add_option("--solver", args->solver, "algebraic|iterative (Detmer et al. 1994, eq. 5-6)")
+      ->capture_default_str();
   cmd->add_flag("--ransac", args->ransac, "reject gross outliers with RANSAC first");
   cmd->add_option("--threshold", args->threshold, "RANSAC inlier threshold, mm")->capture_default_str();
   cmd->add_option("--seed", args->seed, "RANSAC seed")->capture_default_str();
-  cmd->add_option("--out", args->out, "TIP.json to write (tip_in_tool, pivot_in_tracker, rms_mm)")->required();
+  cmd->add_option("--out", args->out,
+                  "TIP.json to write (tip_in_tool, pivot_in_tracker, rms_mm; - for stdout)")
+      ->required();
   cmd->callback([args, exit_code] { *exit_code = RunReportingErrors([&] { return RunPivot(*args); }); });
 }
 

@@ -20,6 +20,8 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/exit_codes.h"
+#include "app/cli/progress_line.h"
+#include "app/cli/standard_output.h"
 #include "core/util/errors.h"
 #include "devices/acquisition_component.h"
 #include "devices/device_set.h"
@@ -73,7 +75,7 @@ class RecordingWatch {
  public:
   AcquisitionObserver Observer() {
     AcquisitionObserver o;
-    o.on_message = [](const std::string& line) { std::fprintf(stderr, "record: %s\n", line.c_str()); };
+    o.on_message = [](const std::string& line) { PrintLineAboveProgress("record: " + line); };
     o.on_transition = [this](AcquisitionState from, AcquisitionInput input, AcquisitionState to) {
       std::lock_guard<std::mutex> lock(mutex_);
       const bool was_recording = from == AcquisitionState::kRecording ||
@@ -103,12 +105,17 @@ class RecordingWatch {
     return o;
   }
 
-  // Waits (in slices, so Ctrl-C is noticed) until `done`; calls `on_interrupt` once.
-  void WaitUntil(const std::function<bool()>& done, const std::function<void()>& on_interrupt) {
+  // Waits (in slices, so Ctrl-C is noticed) until `done`, calling `each_slice` after every
+  // slice without the lock held; calls `on_interrupt` once.
+  void WaitUntil(const std::function<bool()>& done, const std::function<void()>& on_interrupt,
+                 const std::function<void()>& each_slice) {
     bool interrupt_sent = false;
     std::unique_lock<std::mutex> lock(mutex_);
     while (!done()) {
       changed_.wait_for(lock, std::chrono::milliseconds(100));
+      lock.unlock();
+      each_slice();
+      lock.lock();
       if (g_interrupted.load() && !interrupt_sent) {
         interrupt_sent = true;
         lock.unlock();
@@ -149,6 +156,7 @@ int RunRecord(const RecordArguments& args) {
   recording.max_duration_s = args.duration;
   std::string why;
   if (args.out.empty()) throw InputError("--out: give the sequence to write (S.igs.mha)");
+  RefuseStandardOutput("--out", args.out, "a sequence (binary pixels, written as it arrives)");
   if (!recording.IsValid(&why)) throw InputError("--out: " + why);
   const AcquisitionOptions acquisition = ForDeviceSet(args.devices, args.acquisition);
   if (!acquisition.IsValid(&why)) throw InputError("uscal record: " + why);
@@ -187,7 +195,11 @@ int RunRecord(const RecordArguments& args) {
   } else {
     component.RequestStartRecording(recording);
   }
-  watch.WaitUntil([&] { return watch.finished_ || watch.refused_; }, [&] { component.RequestStop(); });
+  ProgressLine progress("frames");
+  watch.WaitUntil(
+      [&] { return watch.finished_ || watch.refused_; }, [&] { component.RequestStop(); },
+      [&] { progress.Show({"recording", component.stats().frames_recorded, args.frames}); });
+  progress.Finish();
   keyboard.reset();
   std::signal(SIGINT, previous_handler);
 

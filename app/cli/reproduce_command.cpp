@@ -1,4 +1,4 @@
-// uscal reproduce prager1998 [--trials N] [--seed S]: seed 000's comparison of four
+// uscal reproduce prager1998 [--trials N] [--seed S]: the comparison of four
 // phantoms re-run on the simulator (core/evaluation/prager_reproduction.h).
 #include <chrono>
 #include <cstdio>
@@ -8,6 +8,8 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/exit_codes.h"
+#include "app/cli/progress_line.h"
+#include "app/cli/standard_output.h"
 #include "core/evaluation/html_report.h"
 #include "core/evaluation/prager_reproduction.h"
 #include "core/util/atomic_file.h"
@@ -37,22 +39,23 @@ int RunReproduction(const ReproduceArguments& args) {
   CheckWritable(args.markdown, "--out");
   if (!args.json.empty()) CheckWritable(args.json, "--json");
   if (!args.html.empty()) CheckWritable(args.html, "--html");
-  std::string last_stage;
-  const JobControl control([&last_stage](const JobProgress& progress) {
-    if (progress.stage == last_stage) return;
-    last_stage = progress.stage;
-    std::fprintf(stderr, "%s ...\n", progress.stage.c_str());
-  });
+  ProgressLine progress("calibrations");
+  const JobControl control(progress.Callback());
   const PragerReproductionReport report = ReproducePrager1998(args.options, &control);
-  std::printf("%s", report.TablesText().c_str());
-  std::printf("elapsed_s: %.1f s\n", report.seconds);
+  progress.Finish();
+  std::FILE* summary = SummaryStream(args.markdown);
+  std::fprintf(summary, "%s", report.TablesText().c_str());
+  std::fprintf(summary, "elapsed_s: %.1f s\n", report.seconds);
+  // Standard output gets the generated block alone; a file keeps the text around it.
   std::string existing;
-  if (std::filesystem::exists(args.markdown)) existing = ReadWholeFile(args.markdown);
+  if (!IsStandardOutput(args.markdown) && std::filesystem::exists(args.markdown)) {
+    existing = ReadWholeFile(args.markdown);
+  }
   WriteFileAtomically(args.markdown, ReplaceGeneratedBlock(existing, report.Markdown()));
-  std::printf("wrote %s\n", args.markdown.c_str());
+  std::fprintf(summary, "wrote %s\n", args.markdown.c_str());
   if (!args.json.empty()) {
     WriteFileAtomically(args.json, report.ToJson().dump(2) + "\n");
-    std::printf("wrote %s\n", args.json.c_str());
+    std::fprintf(summary, "wrote %s\n", args.json.c_str());
   }
   if (!args.html.empty()) {
     if (!report.sample_report) throw UnidentifiableError("--html: no Cambridge trial calibrated");
@@ -68,7 +71,7 @@ int RunReproduction(const ReproduceArguments& args) {
     j["calibration"] = nlohmann::json::parse(report.sample_report->ToJson());
     j["evaluation"] = report.sample_tables.ToJson();
     WriteFileAtomically(json_path, j.dump(2) + "\n");
-    std::printf("wrote %s and %s\n", args.html.c_str(), json_path.c_str());
+    std::fprintf(summary, "wrote %s and %s\n", args.html.c_str(), json_path.c_str());
   }
   return kExitOk;
 }
@@ -81,7 +84,7 @@ void AddReproduceCommand(CLI::App& app, int* exit_code) {
   reproduce->require_subcommand(1);
   CLI::App* prager = reproduce->add_subcommand(
       "prager1998",
-      "Prager et al. 1998 (seed 000): Tables 3-6 for the cross-wire, three-wire, single-wall "
+      "Prager et al. 1998: Tables 3-6 for the cross-wire, three-wire, single-wall "
       "and Cambridge phantoms, ours beside the paper's");
   auto args = std::make_shared<ReproduceArguments>();
   prager->add_option("--trials", args->options.trials,
@@ -96,7 +99,8 @@ void AddReproduceCommand(CLI::App& app, int* exit_code) {
                      "detected line end noise in depth, pixels")
       ->capture_default_str();
   prager->add_option("--out", args->markdown,
-                     "Markdown file whose generated block receives the tables")
+                     "Markdown file whose generated block receives the tables (-: the block "
+                     "alone, to stdout)")
       ->capture_default_str();
   prager->add_option("--json", args->json, "also write the figures as JSON");
   prager->add_option("--html", args->html,

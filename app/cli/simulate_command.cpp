@@ -10,6 +10,9 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/exit_codes.h"
+#include "app/cli/phantom_definition_flag.h"
+#include "app/cli/progress_line.h"
+#include "app/cli/standard_output.h"
 #include "core/io/phantom_json.h"
 #include "core/io/sequence_metafile.h"
 #include "core/simulation/contact_sheet.h"
@@ -56,10 +59,14 @@ int RunSimulate(SimulateArguments args) {
   o.protocol = ParseFlag(ParseScanProtocol(args.protocol), "--protocol", args.protocol,
                          AllProtocolNames());
   o.probe = ParseFlag(ParseProbeGeometry(args.probe), "--probe", args.probe, "linear|curvilinear");
-  if (!args.phantom_def.empty()) o.phantom_definition = ReadPhantomDefinition(args.phantom_def);
+  if (!args.phantom_def.empty()) {
+    o.phantom_definition = ReadPhantomDefinition(PhantomDefinitionFile(args.phantom_def));
+  }
   if (args.out.empty() && args.contact_sheet.empty()) {
     throw InputError("--out: give the sequence to write (S.igs.mha), or --contact-sheet");
   }
+  RefuseStandardOutput("--out", args.out, "a sequence (binary pixels, and S.truth.json beside it)");
+  RefuseStandardOutput("--contact-sheet", args.contact_sheet, "a PNG");
   if (!args.out.empty() && !EndsWith(args.out, ".mha") && !EndsWith(args.out, ".mhd")) {
     throw InputError("--out " + args.out + ": expected a .igs.mha or .igs.mhd file name");
   }
@@ -69,7 +76,10 @@ int RunSimulate(SimulateArguments args) {
   std::string why;
   if (!o.IsValid(&why)) throw InputError("simulate: " + why);
 
-  const SimulatedScan scan = Simulate(o);
+  ProgressLine progress("frames");
+  const JobControl control(progress.Callback());
+  const SimulatedScan scan = Simulate(o, &control);
+  progress.Finish();
   int visible = 0;
   for (const FeatureTruth& f : scan.truth.features) visible += f.points.empty() ? 0 : 1;
   const CalibrationParameters p = scan.truth.probe_from_image.Parameters();
@@ -114,7 +124,7 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
       "simulate", "simulate a tracked freehand scan of a phantom: S.igs.mha + S.truth.json");
   SimulationOptions& o = args->options;
   cmd->add_option("--phantom", args->phantom, AllPhantomNames())->required();
-  cmd->add_option("--frames", o.frames, "number of frames (default: seed 000, Table 2)");
+  cmd->add_option("--frames", o.frames, "number of frames (default: Prager et al. 1998, Table 2)");
   cmd->add_option("--seed", o.seed, "random seed (same seed, same bytes)")->capture_default_str();
   cmd->add_option("--protocol", args->protocol, AllProtocolNames())->capture_default_str();
   cmd->add_option("--noise-pos", o.noise_position_mm, "tracker position noise, mm RMS")
@@ -128,7 +138,8 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--dropouts", o.dropout_fraction, "fraction of frames with INVALID pose")
       ->capture_default_str();
   cmd->add_option("--frame-rate", o.frame_rate_hz, "frames per second")->capture_default_str();
-  cmd->add_option("--phantom-def", args->phantom_def, "wire phantom definition (formats.md 2.3)");
+  cmd->add_option("--phantom-def", args->phantom_def,
+                  "wire phantom definition (formats.md 2.3), or a built-in one's name (n-wire)");
   cmd->add_option("--width", o.width, "image width, pixels")->capture_default_str();
   cmd->add_option("--height", o.height, "image height, pixels")->capture_default_str();
   cmd->add_option("--depth", o.depth_mm, "imaging depth, mm (sx = sy = depth / height)")

@@ -12,7 +12,31 @@
 
 namespace uscal {
 
+namespace {
+
+// The path "-" is standard output (`--out -`, docs/cli.md). Its bytes wait in an anonymous
+// temporary file and are copied out on Commit(), so a job that fails writes nothing there
+// either, as with a file.
+constexpr const char* kStandardOutputPath = "-";
+
+bool CopyToStandardOutput(std::FILE* file) {
+  if (std::fflush(file) != 0 || std::fseek(file, 0, SEEK_SET) != 0) return false;
+  char buffer[1 << 16];
+  size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof(buffer), file)) > 0) {
+    if (std::fwrite(buffer, 1, n, stdout) != n) return false;
+  }
+  return std::ferror(file) == 0 && std::fflush(stdout) == 0;
+}
+
+}  // namespace
+
 AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)) {
+  if (path_ == kStandardOutputPath) {
+    file_ = std::tmpfile();
+    if (file_ == nullptr) ThrowInputError("standard output", 0, std::strerror(errno));
+    return;  // temp_path_ stays empty: nothing to rename or remove
+  }
   temp_path_ = path_ + ".tmp-" + std::to_string(::getpid());
   file_ = std::fopen(temp_path_.c_str(), "wb");
   if (file_ == nullptr) {
@@ -23,7 +47,7 @@ AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)) {
 AtomicFileWriter::~AtomicFileWriter() {
   if (file_ != nullptr) {
     std::fclose(file_);
-    std::remove(temp_path_.c_str());
+    if (!temp_path_.empty()) std::remove(temp_path_.c_str());
   }
 }
 
@@ -36,6 +60,13 @@ void AtomicFileWriter::Write(const void* data, size_t size) {
 void AtomicFileWriter::Commit() {
   if (file_ == nullptr) ThrowInputError(path_, 0, "internal: commit called twice");
   bool ok = !failed_ && std::fflush(file_) == 0 && ::fsync(::fileno(file_)) == 0;
+  if (temp_path_.empty()) {  // standard output
+    ok = CopyToStandardOutput(file_) && ok;
+    std::fclose(file_);
+    file_ = nullptr;
+    if (!ok) ThrowInputError("standard output", 0, "write failed");
+    return;
+  }
   ok = (std::fclose(file_) == 0) && ok;
   file_ = nullptr;
   if (!ok || std::rename(temp_path_.c_str(), path_.c_str()) != 0) {

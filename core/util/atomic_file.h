@@ -1,6 +1,6 @@
 #pragma once
 // Writes that never leave a partial file: data goes to a temporary file beside the target,
-// which is renamed over the target only when everything was written and flushed.
+// which is renamed over the target only when all is written and flushed ("-": stdout, at Commit).
 #include <cstdio>
 #include <string>
 #include <string_view>

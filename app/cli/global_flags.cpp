@@ -1,0 +1,67 @@
+#include "app/cli/global_flags.h"
+
+#include <vector>
+
+#include "app/cli/progress_line.h"
+#include "app/version.h"
+#include "core/util/log.h"
+
+namespace uscal::cli {
+
+namespace {
+
+// Warnings and errors always; the rest with --verbose. Through PrintLineAboveProgress so a
+// log line never lands in the middle of a progress line.
+void SendLogToStderr(bool verbose) {
+  SetLogSink([verbose](LogLevel level, const std::string& line) {
+    if (verbose || level >= LogLevel::kWarning) {
+      PrintLineAboveProgress(std::string(LogLevelName(level)) + ": " + line);
+    }
+  });
+}
+
+// The command line of `app` as typed: "uscal evaluate".
+std::string CommandPath(const CLI::App& app) {
+  const CLI::App* parent = app.get_parent();
+  return parent == nullptr ? app.get_name() : CommandPath(*parent) + " " + app.get_name();
+}
+
+}  // namespace
+
+void AddGlobalFlags(CLI::App& app) {
+  app.set_version_flag("--version", app::VersionReport("uscal"), "print the version and exit");
+  app.set_help_all_flag("--help-all", "print the help of every subcommand and exit");
+  app.add_flag_callback("--verbose", [] { SendLogToStderr(true); },
+                        "log every event on stderr (state transitions of the components)");
+  app.add_flag_callback("--quiet", [] { SetProgressLinesQuiet(true); },
+                        "no progress lines (they are drawn only on a terminal anyway)");
+  app.fallthrough();  // the flags above after the subcommand too
+  SendLogToStderr(false);
+}
+
+std::string SubcommandError(const CLI::App& app) {
+  const CLI::App* level = &app;
+  while (true) {
+    const std::vector<const CLI::App*> parsed =
+        level->get_subcommands([](const CLI::App* sub) { return sub->parsed(); });
+    if (parsed.empty()) break;
+    level = parsed.front();
+  }
+  std::string names;
+  for (const CLI::App* sub : level->get_subcommands({})) {
+    if (!sub->get_name().empty()) names += (names.empty() ? "" : ", ") + sub->get_name();
+  }
+  if (names.empty()) return "";
+  // With fallthrough, a word no subcommand took may have been passed up to a parent.
+  std::vector<std::string> left;
+  for (const CLI::App* holder = level; holder != nullptr && left.empty();
+       holder = holder->get_parent()) {
+    left = holder->remaining();
+  }
+  if (left.empty()) return "give a subcommand of " + CommandPath(*level) + ": " + names;
+  if (left.front().empty() || left.front()[0] == '-') return "";
+  return "unknown subcommand '" + left.front() + "' of " + CommandPath(*level) + " (one of " +
+         names + ")";
+}
+
+}  // namespace uscal::cli
