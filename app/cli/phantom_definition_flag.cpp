@@ -9,6 +9,7 @@
 namespace uscal::cli {
 
 std::string PhantomDefinitionFile(const std::string& value) {
+  if (value.empty()) return value;  // not given
   const std::filesystem::path path(value);
   std::error_code error;
   if (std::filesystem::exists(path, error) || path.has_parent_path() || path.has_extension()) {

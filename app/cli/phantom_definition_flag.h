@@ -5,8 +5,9 @@
 
 namespace uscal::cli {
 
-// The file `value` names: itself when it exists or has a folder or an extension, else the
-// built-in definition of that name; InputError when there is none of that name.
+// The file `value` names: itself when it exists or has a folder or an extension (or is
+// empty: not given), else the built-in definition of that name; InputError when there is
+// none of that name.
 std::string PhantomDefinitionFile(const std::string& value);
 
 }  // namespace uscal::cli

@@ -18,12 +18,12 @@ bool ShowsProgress(const std::string& shown, const std::string& stage, int total
 TEST(ProgressTerminalTest, SimulateDrawsALineOnATerminalOnly) {
   const std::string dir = TempDir("ProgressSimulate");
   const std::string simulate =
-      UscalPath() + " simulate --phantom cambridge --frames 150 --out " + dir + "/s.igs.mha";
+      UscalPath() + " simulate --phantom cambridge --frames 60 --out " + dir + "/s.igs.mha";
   const CliRun terminal = RunOnTerminal(simulate);
   ASSERT_EQ(terminal.exit_code, 0) << terminal.out;
-  EXPECT_TRUE(ShowsProgress(terminal.out, "rendering B-scans", 150)) << terminal.out;
+  EXPECT_TRUE(ShowsProgress(terminal.out, "rendering B-scans", 60)) << terminal.out;
   // The last drawing is the whole count, and the line is ended before the summary.
-  EXPECT_TRUE(std::regex_search(terminal.out, std::regex("rendering B-scans: 150/150 frames[^\r\n]*"
+  EXPECT_TRUE(std::regex_search(terminal.out, std::regex("rendering B-scans: 60/60 frames[^\r\n]*"
                                                          "\033\\[K\r?\n")))
       << terminal.out;
   EXPECT_NE(terminal.out.find("wrote " + dir + "/s.igs.mha"), std::string::npos) << terminal.out;

@@ -139,8 +139,8 @@ TEST(UscalProgramTest, OutDashIsRefusedWhereTheOutputIsNotText) {
 
 TEST(UscalProgramTest, VerboseLogsTheComponentsTransitions) {
   const std::string dir = TempDir("UscalVerbose");
-  const std::string record = "record --simulated cambridge --frames 3 --speed 50 --out " + dir +
-                             "/r.igs.mha";
+  const std::string record = "record --simulated cambridge --sim-frames 12 --frames 3 --speed 50 "
+                             "--out " + dir + "/r.igs.mha";
   const std::regex transition(R"(info: [A-Za-z]+: [A-Za-z]+ --[A-Za-z]+--> [A-Za-z]+\n)");
   for (const std::string& arguments : {"--verbose " + record, record + " --verbose"}) {
     const CliRun verbose = Uscal(dir, arguments);
