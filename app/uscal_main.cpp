@@ -4,20 +4,14 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/exit_codes.h"
+#include "app/cli/global_flags.h"
 #include "core/util/input_file.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"uscal: calibration of tracked freehand 3-D ultrasound probes"};
+  CLI::App app{"uscal: calibration of tracked freehand 3-D ultrasound probes", "uscal"};
   app.require_subcommand(1);
+  uscal::cli::AddGlobalFlags(app);
   int exit_code = uscal::cli::kExitOk;
-  // Before the subcommand (uscal --max-input-mb 1000 info big.csv): set as soon as it is parsed.
-  app.add_option_function<long long>(
-         "--max-input-mb",
-         [](long long megabytes) { uscal::SetInputSizeLimitOverride(static_cast<std::uint64_t>(megabytes) * 1'000'000); },
-         "Largest text input read, MB (default 256 for CSV, 16 for JSON, XML and other text; "
-         "also USCAL_MAX_INPUT_MB)")
-      ->check(CLI::PositiveNumber)
-      ->trigger_on_parse();
   // Subcommands, in the order of cli.md.
   uscal::cli::AddInfoCommand(app, &exit_code);
   uscal::cli::AddSimulateCommand(app, &exit_code);
@@ -45,7 +39,12 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "uscal: " << e.what() << " (see uscal --help)\n";
+    // Only a missing or unknown word can be about the subcommand; a bad value is its own.
+    const bool about_subcommand = dynamic_cast<const CLI::ExtrasError*>(&e) != nullptr ||
+                                  dynamic_cast<const CLI::RequiredError*>(&e) != nullptr;
+    const std::string subcommand_error = about_subcommand ? uscal::cli::SubcommandError(app) : "";
+    std::cerr << "uscal: " << (subcommand_error.empty() ? e.what() : subcommand_error)
+              << " (see uscal --help)\n";
     return uscal::cli::kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "uscal: internal error: " << e.what() << "\n";

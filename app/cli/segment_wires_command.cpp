@@ -13,6 +13,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/exit_codes.h"
 #include "app/cli/flag_numbers.h"
+#include "app/cli/phantom_definition_flag.h"
 #include "core/io/points_csv.h"
 #include "core/io/sequence_metafile.h"
 #include "core/segmentation/wire_phantom_setup.h"
@@ -39,8 +40,8 @@ WirePhantomSetup LoadSetup(const SegmentWiresArguments& args) {
     throw InputError(
         "uscal segment-wires: give exactly one of --config CFG.xml and --phantom-def DEF");
   }
-  WirePhantomSetup setup =
-      LoadWirePhantomSetup(args.config.empty() ? args.phantom_def : args.config);
+  WirePhantomSetup setup = LoadWirePhantomSetup(
+      args.config.empty() ? PhantomDefinitionFile(args.phantom_def) : args.config);
   if (args.spacing < 0 || !std::isfinite(args.spacing))
     throw InputError("--spacing: must be a positive number");
   if (args.spacing > 0) setup.parameters.approximate_spacing_mm_per_pixel = args.spacing;
@@ -114,7 +115,8 @@ void AddSegmentWiresCommand(CLI::App& app, int* exit_code) {
       "PLUS device-set configuration: phantom, <Segmentation> parameters, Phantom->Reference");
   cmd->add_option(
       "--phantom-def", args->phantom_def,
-      "phantom definition with N patterns (JSON, formats.md 2.3, or a PLUS configuration)");
+      "phantom definition with N patterns (JSON, formats.md 2.3, or a PLUS configuration), or "
+      "a built-in one's name (n-wire)");
   cmd->add_option("--spacing", args->spacing,
                   "approximate pixel spacing, mm/pixel (overrides the config)");
   cmd->add_option("--clip", args->clip, "clip rectangle X,Y,W,H in pixels (overrides the config)");
