@@ -1,5 +1,5 @@
 // uscal-studio: the desktop application (cli.md):
-//   uscal-studio [--demo] [--session FILE] [--read-only]
+//   uscal-studio [--version] [--demo] [--session FILE] [--read-only]
 //                [--screenshot FILE.png [--screenshot-step STEP]]
 // The session (--session FILE, default: the user's data folder) is restored when it exists,
 // autosaved into once data is loaded, and locked against a second window; --read-only opens
@@ -10,6 +10,7 @@
 #include <QCommandLineParser>
 #include <QDir>
 #include <QFileInfo>
+#include <QIcon>
 #include <QStandardPaths>
 #include <QTimer>
 #include <cstdio>
@@ -19,6 +20,8 @@
 #include <vector>
 
 #include "app/studio_demo/demo_workflow.h"
+#include "app/version.h"
+#include "core/util/resource_paths.h"
 #include "ui/main_window.h"
 #include "ui/surface_format.h"
 
@@ -65,6 +68,7 @@ bool TakeSessionArgument(int* argc, char** argv, std::optional<std::string>* ses
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (uscal::app::PrintVersionIfAsked(argc, argv, "uscal-studio")) return 0;  // no display needed
   std::optional<std::string> session_argument;
   std::string argument_error;
   if (!TakeSessionArgument(&argc, argv, &session_argument, &argument_error)) {
@@ -75,10 +79,13 @@ int main(int argc, char** argv) {
   QApplication application(argc, argv);
   QApplication::setApplicationName("uscal-studio");
   QApplication::setOrganizationName("uscal");
+  QApplication::setWindowIcon(
+      QIcon(QString::fromStdString(uscal::ResourcePath("icons/uscal.png"))));
 
   QCommandLineParser parser;
   parser.setApplicationDescription("uscal-studio: calibration of tracked freehand 3-D ultrasound probes");
   parser.addHelpOption();
+  parser.addOption({"version", "Print the version and exit."});  // answered before the display
   const QCommandLineOption demo("demo", "Open on the embedded simulated Cambridge scan, unless a "
                                 "session is restored.");
   // Documented here; taken out of argv above, before Qt's platform could take it.

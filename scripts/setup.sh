@@ -17,9 +17,11 @@ PACKAGES=(
   # GUI: Qt6 and VTK without its Qt5 module (shared/docs/vtk-qt6.md)
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev libvtk9-dev libgl1-mesa-dri
   # tests
-  libgtest-dev libgmock-dev xvfb xauth xdotool python3 python3-venv
+  libgtest-dev libgmock-dev xvfb xauth xdotool python3 python3-venv desktop-file-utils
   # docs: the state machines' pictures (dot -Tsvg docs/state-machines/NAME.dot)
   graphviz
+  # the icon's PNG from its SVG (resources/icons/render_png.sh)
+  librsvg2-bin
 )
 
 SUDO=""

@@ -33,6 +33,8 @@ set_tests_properties(hostile_inputs PROPERTIES LABELS unit TIMEOUT 600)
 
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/parsers.cmake)
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/short_runs.cmake)
+
+add_subdirectory(app)
 if(USCAL_BUILD_GUI)
   add_subdirectory(ui)
 endif()

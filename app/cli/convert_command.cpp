@@ -2,6 +2,7 @@
 // files that carry one into another (formats.md 1.2-1.4; .tfm conventions in
 // docs/formats-conventions.md). And `convert RESULTS.xml --to points`: the labelled wire dots
 // of a PLUS fCal results file as a points CSV (formats.md 2.1), to compare against.
+#include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -10,6 +11,7 @@
 
 #include "app/cli/commands.h"
 #include "app/cli/exit_codes.h"
+#include "app/cli/standard_output.h"
 #include "core/io/calibration_file.h"
 #include "core/io/plus_calibration_results.h"
 #include "core/io/plus_transform.h"
@@ -65,7 +67,8 @@ void AddConvertCommand(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   convert->add_option("--plus-config", args->plus_config,
                       "--to points: device set whose Phantom->Reference gives PhantomToTracker");
-  convert->add_option("--out", args->out, "output file (written atomically)")->required();
+  convert->add_option("--out", args->out, "output file (written atomically; - for stdout)")
+      ->required();
   convert->callback([args, exit_code] {
     *exit_code = RunReportingErrors([&] {
       if (args->to == "points") return ConvertPlusResultsToPoints(*args);
@@ -74,7 +77,8 @@ void AddConvertCommand(CLI::App& app, int* exit_code) {
         throw InputError("--to " + args->to + ": expected igstk, plus or tfm");
       }
       WriteCalibrationFile(ReadCalibrationFile(args->input), format, args->out);
-      std::cout << "wrote " << args->out << " (" << args->to << ")\n";
+      std::fprintf(SummaryStream(args->out), "wrote %s (%s)\n", args->out.c_str(),
+                   args->to.c_str());
       return kExitOk;
     });
   });

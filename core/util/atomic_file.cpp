@@ -34,13 +34,34 @@ void RemoveStaleTemporaries(const std::string& path) {
   }
 }
 
+// The path "-" is standard output (`--out -`, docs/cli.md). Its bytes wait in an anonymous
+// temporary file and are copied out on Commit(), so a job that fails writes nothing there
+// either, as with a file.
+constexpr const char* kStandardOutputPath = "-";
+
+bool CopyToStandardOutput(std::FILE* file) {
+  if (std::fflush(file) != 0 || std::fseek(file, 0, SEEK_SET) != 0) return false;
+  char buffer[1 << 16];
+  size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof(buffer), file)) > 0) {
+    if (std::fwrite(buffer, 1, n, stdout) != n) return false;
+  }
+  return std::ferror(file) == 0 && std::fflush(stdout) == 0;
+}
+
 }  // namespace
 
 // Before the temporary file is opened: a target that is an input of this process (the CLI
 // remembers its inputs, input_file.h) is refused, and dead writers' temporaries are removed.
 AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)) {
+  if (path_ == kStandardOutputPath) {
+    file_ = std::tmpfile();
+    if (file_ == nullptr) ThrowInputError("standard output", 0, std::strerror(errno));
+    return;  // temp_path_ stays empty: nothing to rename or remove
+  }
   if (const std::string input = InputAt(path_); !input.empty()) {
-    ThrowInputError(path_, 0, "is an input of this command (" + input + "); choose another output path");
+    ThrowInputError(path_, 0,
+                    "is an input of this command (" + input + "); choose another output path");
   }
   RemoveStaleTemporaries(path_);
   temp_path_ = path_ + ".tmp-" + std::to_string(::getpid());
@@ -53,7 +74,7 @@ AtomicFileWriter::AtomicFileWriter(std::string path) : path_(std::move(path)) {
 AtomicFileWriter::~AtomicFileWriter() {
   if (file_ != nullptr) {
     std::fclose(file_);
-    std::remove(temp_path_.c_str());
+    if (!temp_path_.empty()) std::remove(temp_path_.c_str());
   }
 }
 
@@ -66,6 +87,13 @@ void AtomicFileWriter::Write(const void* data, size_t size) {
 void AtomicFileWriter::Commit() {
   if (file_ == nullptr) ThrowInputError(path_, 0, "internal: commit called twice");
   bool ok = !failed_ && std::fflush(file_) == 0 && ::fsync(::fileno(file_)) == 0;
+  if (temp_path_.empty()) {  // standard output
+    ok = CopyToStandardOutput(file_) && ok;
+    std::fclose(file_);
+    file_ = nullptr;
+    if (!ok) ThrowInputError("standard output", 0, "write failed");
+    return;
+  }
   ok = (std::fclose(file_) == 0) && ok;
   file_ = nullptr;
   if (!ok || std::rename(temp_path_.c_str(), path_.c_str()) != 0) {
