@@ -12,13 +12,19 @@ target_compile_definitions(uscal_test_support PUBLIC
 
 # uscal_add_gtest(NAME LABELS <unit|slow|gui ...> SOURCES ... [LIBS ...])
 # One executable per tests/ subfolder keeps link time low; ctest sees each TEST separately.
+# RESOURCE_LOCK: tests holding the same lock never run at once under ctest -j (the GUI tests
+# share one X display, and those that click with xdotool would click into each other's windows).
 function(uscal_add_gtest name)
-  cmake_parse_arguments(ARG "" "" "LABELS;SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "RESOURCE_LOCK" "LABELS;SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE uscal_test_support GTest::gtest_main ${ARG_LIBS})
   uscal_target_warnings(${name})
+  set(properties LABELS "${ARG_LABELS}")
+  if(ARG_RESOURCE_LOCK)
+    list(APPEND properties RESOURCE_LOCK "${ARG_RESOURCE_LOCK}")
+  endif()
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS "${ARG_LABELS}")
+    PROPERTIES ${properties})
 endfunction()
 
 add_subdirectory(core)

@@ -1,7 +1,7 @@
 # GUI tests (label gui): they need a display, which scripts/test.sh provides by running the
 # whole ctest under xvfb-run. gui_test_main.cpp creates the QApplication.
 find_package(Qt6 6.4 REQUIRED COMPONENTS Test)
-uscal_add_gtest(ui_tests LABELS gui SOURCES
+uscal_add_gtest(ui_tests LABELS gui RESOURCE_LOCK x_display SOURCES
   gui_test_main.cpp
   annotation_kill_test.cpp
   annotation_workflow_test.cpp
