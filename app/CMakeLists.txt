@@ -3,6 +3,7 @@
 add_executable(uscal
   uscal_main.cpp
   cli/exit_codes.cpp
+  cli/calibration_flags.cpp
   cli/bench_command.cpp
   cli/bench_io.cpp
   cli/info_command.cpp

@@ -8,6 +8,8 @@ PACKAGES=(
   build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev
   # numerical core
   libeigen3-dev libceres-dev zlib1g-dev
+  # ITK .h5 transform files (3D Slicer's default transform format)
+  libhdf5-dev
   # image processing, frame grabbing
   libopencv-dev
   # small well-kept libraries (see docs/dependencies.md)

@@ -9,6 +9,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/cli/calibration_flags.h"
 #include "app/cli/commands.h"
 #include "app/cli/exit_codes.h"
 #include "core/calibration/calibrate.h"
@@ -19,6 +20,7 @@
 #include "core/io/phantom_json.h"
 #include "core/io/points_csv.h"
 #include "core/io/sequence_metafile.h"
+#include "core/io/slicer_transform_file.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
 
@@ -40,6 +42,8 @@ struct CalibrateArguments {
   std::string out;
   std::string report;
   std::string html;
+  std::string slicer;  // an ITK transform for 3D Slicer (.tfm/.txt/.h5)
+  std::string slicer_scene = "plus";
 };
 
 std::optional<CalibrationMethod> MethodOfPhantom(const std::string& phantom) {
@@ -112,6 +116,11 @@ int RunCalibrate(const CalibrateArguments& args) {
                                                         args.solver + ")",
                                                     args.out));
   if (!args.report.empty()) outputs.emplace_back(args.report, report.ToJson());
+  if (!args.slicer.empty()) {
+    outputs.emplace_back(
+        args.slicer, SlicerTransformFileBytes(report.probe_from_image.Affine(),
+                                              SlicerSceneFromFlag(args.slicer_scene), args.slicer));
+  }
   if (!args.html.empty()) {
     EvaluationTables tables;
     tables.sources = from_points ? std::vector<std::string>{args.points}
@@ -133,7 +142,8 @@ void AddCalibrateCommand(CLI::App& app, int* exit_code) {
   CLI::App* cmd = app.add_subcommand("calibrate", "find probe_from_image from tracked points or detected lines");
   cmd->add_option("--phantom", args->phantom, "cross-wire|pointer|three-wire|wire|single-wall|cambridge")->required();
   cmd->add_option("--points", args->points, "tracked points CSV (formats.md 2.1)");
-  cmd->add_option("--sequence", args->sequence, "tracked sequence (.igs.mha / .igs.mhd), with --lines");
+  cmd->add_option("--sequence", args->sequence,
+                  "tracked sequence (.igs.mha / .igs.mhd / .igs.nrrd), with --lines");
   cmd->add_option("--lines", args->lines, "lines CSV from uscal detect-lines (formats.md 2.2)");
   cmd->add_option("--phantom-def", args->phantom_def, "phantom definition JSON (formats.md 2.3)");
   cmd->add_option("--solver", args->solver, "lm|closed-form|detmer")->capture_default_str();
@@ -145,6 +155,9 @@ void AddCalibrateCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--out", args->out, "calibration to write (IGSTK precomputed_transform XML)")->required();
   cmd->add_option("--report", args->report, "report JSON to write (formats.md 2.5)");
   cmd->add_option("--html", args->html, "printable report to write (REPORT.html, self-contained)");
+  cmd->add_option("--slicer", args->slicer,
+                  "also write the calibration for 3D Slicer (.tfm, .txt or .h5)");
+  AddSlicerSceneOption(cmd, &args->slicer_scene);
   cmd->callback([args, exit_code] { *exit_code = RunReportingErrors([&] { return RunCalibrate(*args); }); });
 }
 

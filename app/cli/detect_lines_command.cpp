@@ -137,7 +137,8 @@ void AddDetectLinesCommand(CLI::App& app, int* exit_code) {
   LineDetectorOptions& d = args->job.detector;
   CLI::App* cmd = app.add_subcommand(
       "detect-lines", "find the line of a plane phantom in every frame (seed 000, Appendix)");
-  cmd->add_option("SEQ", args->sequence, "tracked sequence (.igs.mha / .igs.mhd)")->required();
+  cmd->add_option("SEQ", args->sequence, "tracked sequence (.igs.mha / .igs.mhd / .igs.nrrd)")
+      ->required();
   cmd->add_option("--roi", args->roi, "rectangle ROI X,Y,W,H (pixels)");
   cmd->add_option("--roi-polygon", args->roi_polygon, "polygon ROI \"x,y;x,y;...\" (pixels)");
   cmd->add_option("--roi-sector", args->roi_sector,

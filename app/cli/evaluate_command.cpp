@@ -12,6 +12,7 @@
 #include <tuple>
 #include <vector>
 
+#include "app/cli/calibration_flags.h"
 #include "app/cli/commands.h"
 #include "app/cli/exit_codes.h"
 #include "core/evaluation/evaluation_run.h"
@@ -81,6 +82,9 @@ std::string JsonPathFor(const ReportFlags& flags) {
 
 // Prints the report and writes the files the flags ask for (atomically).
 int PrintAndWrite(const EvaluationReport& report, const ReportFlags& flags) {
+  for (const CalibrationFileSummary& calibration : report.calibrations) {
+    PrintStraighteningWarning(calibration.straightening_warning);
+  }
   std::printf("%s", report.FullReport().c_str());
   if (!flags.html.empty()) {
     WriteFileAtomically(flags.html, report.ToHtml());

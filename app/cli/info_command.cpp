@@ -12,8 +12,8 @@ void AddInfoCommand(CLI::App& app, int* exit_code) {
   CLI::App* info = app.add_subcommand(
       "info",
       "frames, image size, pixel type, orientation, transforms with OK/INVALID counts, timestamps "
-      "(.igs.mha/.igs.mhd); or the contents of a points CSV, lines CSV, calibration XML, .tfm, "
-      "phantom JSON");
+      "(.igs.mha/.igs.mhd/.igs.nrrd); or the contents of a points CSV, lines CSV, calibration "
+      "XML, ITK transform (.tfm/.txt/.h5), phantom JSON");
   auto file = std::make_shared<std::string>();
   info->add_option("FILE", *file, "the file to describe")->required();
   info->callback([file, exit_code] {

@@ -60,8 +60,10 @@ int RunSimulate(SimulateArguments args) {
   if (args.out.empty() && args.contact_sheet.empty()) {
     throw InputError("--out: give the sequence to write (S.igs.mha), or --contact-sheet");
   }
-  if (!args.out.empty() && !EndsWith(args.out, ".mha") && !EndsWith(args.out, ".mhd")) {
-    throw InputError("--out " + args.out + ": expected a .igs.mha or .igs.mhd file name");
+  if (!args.out.empty() && !EndsWith(args.out, ".mha") && !EndsWith(args.out, ".mhd") &&
+      !EndsWith(args.out, ".nrrd")) {
+    throw InputError("--out " + args.out +
+                     ": expected a .igs.mha, .igs.mhd or .igs.nrrd file name");
   }
   if (!args.contact_sheet.empty() && o.phantom == SimulatedPhantom::kPivot) {
     throw InputError("--contact-sheet: --phantom pivot records tracker data only, no images");
@@ -135,7 +137,8 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   cmd->add_option("--probe", args->probe, "linear|curvilinear")->capture_default_str();
   cmd->add_flag("--moving-phantom", o.moving_phantom, "the phantom carries a sensor");
-  cmd->add_option("--out", args->out, "sequence to write, S.igs.mha (and S.truth.json)");
+  cmd->add_option("--out", args->out,
+                  "sequence to write, S.igs.mha, .igs.mhd or .igs.nrrd (and S.truth.json)");
   cmd->add_option("--contact-sheet", args->contact_sheet, "also write a dozen frames as a PNG");
   cmd->callback([args, exit_code] {
     *exit_code = RunReportingErrors([&] { return RunSimulate(*args); });

@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "core/geometry/fixed_angles.h"
+#include "core/util/json_number.h"
 
 namespace uscal {
 namespace {
@@ -138,9 +139,9 @@ std::string CalibrationReport::ToJson() const {
   j["iterations"] = iterations;
   j["reclassification_rounds"] = reclassification_rounds;
   j["reclassification_iterations"] = reclassification_iterations;
-  j["condition_numbers"] = {{"all", condition_numbers.all},
-                            {"identifiable", condition_numbers.identifiable},
-                            {"scaled", condition_numbers.scaled}};
+  j["condition_numbers"] = {{"all", NumberOrInf(condition_numbers.all)},
+                            {"identifiable", NumberOrInf(condition_numbers.identifiable)},
+                            {"scaled", NumberOrInf(condition_numbers.scaled)}};
   j["frames_used"] = frames_used;
   j["frames_rejected"] = frames_rejected;
   j["corner_precision_mm"] = corner_precision_mm;

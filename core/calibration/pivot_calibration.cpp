@@ -8,6 +8,7 @@
 
 #include "core/calibration/observations.h"
 #include "core/util/errors.h"
+#include "core/util/json_number.h"
 
 namespace uscal {
 namespace {
@@ -151,7 +152,7 @@ std::string PivotReport::ToJson() const {
   j["range_mm"] = {range_mm.x(), range_mm.y(), range_mm.z()};
   j["rms_uncertainty_mm"] = rms_uncertainty_mm;
   j["correlation"] = {{"xy", correlation.x()}, {"xz", correlation.y()}, {"yz", correlation.z()}};
-  j["condition_number"] = condition_number;
+  j["condition_number"] = NumberOrInf(condition_number);
   j["iterations"] = iterations;
   j["poses_used"] = poses_used;
   j["poses_rejected"] = poses_rejected;

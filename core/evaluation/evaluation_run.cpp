@@ -24,11 +24,13 @@ nlohmann::json CalibrationJson(const CalibrationFileSummary& c) {
   for (int r = 0; r < 4; ++r) {
     for (int k = 0; k < 4; ++k) numbers.push_back(m(r, k));
   }
-  return {{"source", c.source},
-          {"description", c.description},
-          {"computation_date", c.computation_date},
-          {"estimation_error_mm", c.estimation_error_mm},
-          {"probe_from_image", numbers}};
+  nlohmann::json j = {{"source", c.source},
+                      {"description", c.description},
+                      {"computation_date", c.computation_date},
+                      {"estimation_error_mm", c.estimation_error_mm},
+                      {"probe_from_image", numbers}};
+  if (!c.straightening_warning.empty()) j["straightened"] = c.straightening_warning;
+  return j;
 }
 
 void RunPrecision(const EvaluationOptions& options, EvaluationReport* report) {
@@ -139,7 +141,8 @@ EvaluationReport RunEvaluation(const EvaluationOptions& options, const JobContro
   for (int64_t i = 0; i < files; ++i) {
     ReportProgress(control, "reading the calibrations", i, files);
     const std::string& path = options.calibration_files[static_cast<size_t>(i)];
-    report.calibrations.push_back(ReadCalibrationForEvaluation(path));
+    report.calibrations.push_back(
+        ReadCalibrationForEvaluation(path, options.image_width, options.image_height));
     report.tables.sources.push_back(path);
   }
   ReportProgress(control, "evaluating", 0, 1);

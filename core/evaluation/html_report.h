@@ -39,6 +39,8 @@ struct CalibrationFileSummary {
   std::string computation_date;
   double estimation_error_mm = 0;
   ProbeFromImage probe_from_image;
+  // The straightening the reader did (calibration_straightening.h), "" when none.
+  std::string straightening_warning;
 };
 
 // What `uscal evaluate ... --html R.html` writes: the calibrations evaluated, then the tables.

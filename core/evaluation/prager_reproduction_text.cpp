@@ -3,6 +3,7 @@
 
 #include "core/evaluation/html_text.h"
 #include "core/evaluation/prager_reproduction.h"
+#include "core/util/json_number.h"
 
 namespace uscal {
 namespace {
@@ -145,8 +146,8 @@ nlohmann::json PragerReproductionReport::ToJson() const {
                              {"scans_used", p.scans_used},
                              {"scans_total", p.scans_total},
                              {"rms_mm", p.rms_mm},
-                             {"scaled_condition_mean", p.scaled_condition_mean},
-                             {"scaled_condition_max", p.scaled_condition_max},
+                             {"scaled_condition_mean", NumberOrInf(p.scaled_condition_mean)},
+                             {"scaled_condition_max", NumberOrInf(p.scaled_condition_max)},
                              {"calibration_precision", p.calibration_precision.ToJson()},
                              {"reconstruction_precision", p.reconstruction_precision.ToJson()},
                              {"reconstruction_accuracy", p.reconstruction_accuracy.ToJson()},

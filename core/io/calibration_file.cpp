@@ -1,18 +1,14 @@
 #include "core/io/calibration_file.h"
 
 #include "core/io/igstk_xml.h"
-#include "core/io/itk_tfm.h"
 #include "core/io/plus_transform.h"
+#include "core/io/slicer_transform_file.h"
 #include "core/util/atomic_file.h"
+#include "core/util/errors.h"
 
 namespace uscal {
 
 namespace {
-
-bool EndsWith(const std::string& text, const std::string& suffix) {
-  return text.size() >= suffix.size() &&
-         text.compare(text.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
 
 std::tm Now() {
   const std::time_t now = std::time(nullptr);
@@ -21,41 +17,86 @@ std::tm Now() {
   return local;
 }
 
-}  // namespace
-
-bool ParseCalibrationFormat(const std::string& name, CalibrationFormat* format) {
-  if (name == "igstk") *format = CalibrationFormat::kIgstk;
-  else if (name == "plus") *format = CalibrationFormat::kPlus;
-  else if (name == "tfm") *format = CalibrationFormat::kTfm;
-  else return false;
-  return true;
-}
-
-CalibrationRecord ReadCalibrationFile(const std::string& path) {
+// The file's matrix and what it says about it, before straightening.
+CalibrationRecord ReadAsFileHasIt(const std::string& path, const CalibrationReadOptions& options) {
   CalibrationRecord calibration;
-  if (EndsWith(path, ".tfm")) {
-    calibration.probe_from_image = ReadItkTfm(path);
+  if (IsItkTransformPath(path)) {
+    const SlicerTransformFile file = ReadSlicerTransformFile(path, options.unmarked_slicer_scene);
+    calibration.file_matrix = file.probe_from_image;
+    calibration.slicer_scene = file.scene;
+    calibration.slicer_scene_marked = file.scene_marked;
+    calibration.format = path.size() > 3 && path.substr(path.size() - 3) == ".h5"
+                             ? CalibrationFormat::kH5
+                             : CalibrationFormat::kTfm;
+    calibration.format_name =
+        "ITK transform for 3D Slicer (LPS, resampling direction; shown "
+        "as probe_from_image)";
     return calibration;
   }
   const std::string text = ReadWholeFile(path);
   if (text.find("precomputed_transform") != std::string::npos ||
       text.find("PRECOMPUTED_TRANSFORM") != std::string::npos) {
     const PrecomputedTransform transform = ParsePrecomputedTransformXml(text, path);
-    calibration.probe_from_image = transform.affine;
+    if (transform.kind != PrecomputedTransform::kAffine) {
+      ThrowInputError(path, 0,
+                      "a rigid transform has no pixel scales: an ultrasound calibration "
+                      "is affine (12 numbers)");
+    }
+    calibration.file_matrix = transform.affine;
     calibration.error_mm = transform.estimation_error;
     calibration.description = transform.description;
     calibration.date = ParseIgstkDate(transform.computation_date);
+    calibration.format = CalibrationFormat::kIgstk;
+    calibration.format_name = "IGSTK precomputed_transform XML (affine)";
     return calibration;
   }
   const PlusTransformElement transform = ParsePlusTransformXml(text, path);
-  calibration.probe_from_image = transform.matrix.topRows<3>();
+  calibration.file_matrix = transform.matrix.topRows<3>();
   calibration.error_mm = transform.error_mm;
   calibration.date = ParsePlusDate(transform.date);
+  calibration.format = CalibrationFormat::kPlus;
+  calibration.format_name = text.find("<ProbeCalibrationResult") != std::string::npos
+                                ? "PLUS fCal results (<CalibrationResults> Image -> Probe)"
+                                : "PLUS <Transform From=\"Image\" To=\"Probe\"> calibration";
+  return calibration;
+}
+
+}  // namespace
+
+bool ParseCalibrationFormat(const std::string& name, CalibrationFormat* format) {
+  if (name == "igstk")
+    *format = CalibrationFormat::kIgstk;
+  else if (name == "plus")
+    *format = CalibrationFormat::kPlus;
+  else if (name == "tfm")
+    *format = CalibrationFormat::kTfm;
+  else if (name == "h5")
+    *format = CalibrationFormat::kH5;
+  else
+    return false;
+  return true;
+}
+
+std::string CalibrationRecord::StraighteningWarning(const std::string& path) const {
+  return straightening ? straightening->WarningLine(path) : std::string();
+}
+
+CalibrationRecord ReadCalibrationFile(const std::string& path,
+                                      const CalibrationReadOptions& options) {
+  CalibrationRecord calibration = ReadAsFileHasIt(path, options);
+  const StraightenedCalibration straight = StraightenCalibration(
+      calibration.file_matrix, options.image_width, options.image_height, path);
+  // A matrix straight to the file's rounding is kept as it is, so conversions lose nothing.
+  calibration.probe_from_image = calibration.file_matrix;
+  if (straight.straightening.changed()) {
+    calibration.straightening = straight.straightening;
+    calibration.probe_from_image = straight.probe_from_image.Affine();
+  }
   return calibration;
 }
 
 void WriteCalibrationFile(const CalibrationRecord& calibration, CalibrationFormat format,
-                          const std::string& path) {
+                          const std::string& path, SlicerScene scene) {
   const std::tm date = calibration.date.value_or(Now());
   switch (format) {
     case CalibrationFormat::kIgstk: {
@@ -76,7 +117,15 @@ void WriteCalibrationFile(const CalibrationRecord& calibration, CalibrationForma
       return;
     }
     case CalibrationFormat::kTfm:
-      WriteItkTfm(calibration.probe_from_image, path);
+    case CalibrationFormat::kH5:
+      if ((format == CalibrationFormat::kH5) !=
+          (path.size() > 3 && path.substr(path.size() - 3) == ".h5")) {
+        ThrowInputError(path, 0,
+                        format == CalibrationFormat::kH5
+                            ? "an .h5 transform file must end in .h5"
+                            : "a text ITK transform file must end in .tfm or .txt");
+      }
+      WriteSlicerTransformFile(calibration.probe_from_image, scene, path);
       return;
   }
 }

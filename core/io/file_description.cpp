@@ -5,14 +5,15 @@
 #include <set>
 
 #include "core/geometry/probe_from_image.h"
+#include "core/io/calibration_file.h"
 #include "core/io/csv_table.h"
 #include "core/io/igstk_xml.h"
-#include "core/io/itk_tfm.h"
 #include "core/io/lines_csv.h"
 #include "core/io/phantom_json.h"
 #include "core/io/plus_transform.h"
 #include "core/io/points_csv.h"
 #include "core/io/sequence_summary.h"
+#include "core/io/slicer_transform_file.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
 
@@ -82,22 +83,48 @@ std::string DescribeLines(const std::string& path, const std::string& text) {
   return out + "\n";
 }
 
+// Any calibration file (calibration_file.h): what it says, the straightening when there was
+// one, and the calibration uscal uses.
+std::string DescribeCalibration(const std::string& path) {
+  const CalibrationRecord record = ReadCalibrationFile(path);
+  std::string out = "file: " + path + "\nformat: " + record.format_name + "\n";
+  if (record.format == CalibrationFormat::kIgstk) {
+    out += "description: " + record.description + "\ncomputation date: " +
+           (record.date ? IgstkDate(*record.date) : std::string("not given")) +
+           "\nestimation error: " + Number(record.error_mm) + " mm\n";
+  } else if (record.format == CalibrationFormat::kPlus) {
+    out += "error: " +
+           (record.error_mm > 0 ? Number(record.error_mm) + " mm" : std::string("not given")) +
+           "\ndate: " + (record.date ? PlusDate(*record.date) : std::string("not given")) + "\n";
+  } else {
+    out += std::string("slicer scene: ") + SlicerSceneName(*record.slicer_scene) +
+           (record.slicer_scene_marked ? " (uscal's marker in the file)"
+                                       : " (assumed: the file has no uscal marker)") +
+           "\n";
+  }
+  if (record.straightening) {
+    out += "warning: " + record.StraighteningWarning(path) + "\nmatrix as in the file:\n";
+    for (int row = 0; row < 3; ++row) {
+      for (int col = 0; col < 4; ++col)
+        out += (col > 0 ? " " : "  ") + Number(record.file_matrix(row, col));
+      out += "\n";
+    }
+  }
+  return out + CalibrationText(record.probe_from_image);
+}
+
 std::string DescribeXml(const std::string& path, const std::string& text) {
   if (text.find("precomputed_transform") != std::string::npos ||
       text.find("PRECOMPUTED_TRANSFORM") != std::string::npos) {
     const PrecomputedTransform transform = ParsePrecomputedTransformXml(text, path);
-    std::string out = "file: " + path + "\nformat: IGSTK precomputed_transform XML (" +
-                      (transform.kind == PrecomputedTransform::kAffine ? "affine" : "rigid") + ")\n";
+    if (transform.kind == PrecomputedTransform::kAffine) return DescribeCalibration(path);
+    std::string out = "file: " + path + "\nformat: IGSTK precomputed_transform XML (rigid)\n";
     out += "description: " + transform.description + "\n";
     out += "computation date: " + transform.computation_date + "\n";
     out += "estimation error: " + Number(transform.estimation_error) + " mm\n";
     return out + CalibrationText(transform.affine);
   }
-  const PlusTransformElement transform = ParsePlusTransformXml(text, path);
-  std::string out = "file: " + path + "\nformat: PLUS <Transform From=\"Image\" To=\"Probe\"> calibration\n";
-  out += "error: " + (transform.error_mm > 0 ? Number(transform.error_mm) + " mm" : std::string("not given")) + "\n";
-  out += "date: " + (transform.date.empty() ? std::string("not given") : transform.date) + "\n";
-  return out + CalibrationText(transform.matrix.topRows<3>());
+  return DescribeCalibration(path);
 }
 
 std::string DescribePhantom(const std::string& path, const std::string& text) {
@@ -115,16 +142,16 @@ std::string DescribePhantom(const std::string& path, const std::string& text) {
 }  // namespace
 
 std::string DescribeFile(const std::string& path) {
-  if (EndsWith(path, ".mha") || EndsWith(path, ".mhd")) return SummarizeSequence(path).FullReport();
-  if (EndsWith(path, ".tfm")) {
-    return "file: " + path + "\nformat: ITK transform (.tfm, LPS, resampling direction; shown inverted)\n" +
-           CalibrationText(ReadItkTfm(path));
-  }
+  if (EndsWith(path, ".mha") || EndsWith(path, ".mhd") || EndsWith(path, ".nrrd"))
+    return SummarizeSequence(path).FullReport();
+  if (IsItkTransformPath(path)) return DescribeCalibration(path);
   const bool csv = EndsWith(path, ".csv");
   const bool xml = EndsWith(path, ".xml");
   const bool json = EndsWith(path, ".json");
   if (!csv && !xml && !json) {
-    ThrowInputError(path, 0, "unknown kind of file (uscal info reads .igs.mha, .igs.mhd, .csv, .xml, .tfm, .json)");
+    ThrowInputError(path, 0,
+                    "unknown kind of file (uscal info reads .igs.mha, .igs.mhd, .igs.nrrd, .csv, "
+                    ".xml, .tfm, .txt, .h5, .json)");
   }
   const std::string text = ReadWholeFile(path);
   if (xml) return DescribeXml(path, text);

@@ -14,8 +14,6 @@ const MetafileHeaderEntry* MetafileHeader::Find(std::string_view key) const {
   return nullptr;
 }
 
-namespace {
-
 // One line without its '\n'; false at end of file with nothing read. Blanks are held back
 // until something else follows them, so trailing padding is never stored.
 bool ReadHeaderLine(std::FILE* file, const std::string& path, int line_number, std::string* line) {
@@ -41,8 +39,6 @@ bool ReadHeaderLine(std::FILE* file, const std::string& path, int line_number, s
   return any;
 }
 
-}  // namespace
-
 MetafileHeader ReadMetafileHeader(std::FILE* file, const std::string& path) {
   MetafileHeader header;
   std::unordered_map<std::string, int> line_of_key;
@@ -55,7 +51,11 @@ MetafileHeader ReadMetafileHeader(std::FILE* file, const std::string& path) {
     if (Trim(line).empty()) continue;
     const size_t equals = line.find('=');
     if (equals == std::string::npos) {
-      ThrowInputError(path, line_number, "expected 'Key = Value'");
+      ThrowInputError(path, line_number,
+                      header.entries.empty()
+                          ? "not a sequence file: line 1 is neither 'Key = Value' (MetaImage) "
+                            "nor NRRD000N"
+                          : "expected 'Key = Value'");
     }
     MetafileHeaderEntry entry{std::string(Trim(std::string_view(line).substr(0, equals))),
                               std::string(Trim(std::string_view(line).substr(equals + 1))),

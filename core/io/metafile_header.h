@@ -31,4 +31,8 @@ MetafileHeader ReadMetafileHeader(std::FILE* file, const std::string& path);
 
 inline constexpr size_t kMaxHeaderLineBytes = size_t{1} << 20;
 
+// One header line without its '\n' and trailing blanks; false at end of file with nothing
+// read. Throws InputError on a NUL byte or a line longer than kMaxHeaderLineBytes.
+bool ReadHeaderLine(std::FILE* file, const std::string& path, int line_number, std::string* line);
+
 }  // namespace uscal

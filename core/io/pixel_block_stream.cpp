@@ -24,7 +24,9 @@ PixelBlockStream::PixelBlockStream(std::FILE* file, std::string path, std::int64
     Fail("cannot seek to the pixel data");
   }
   if (compressed_) {
-    if (inflateInit(&zlib_) != Z_OK) Fail("cannot start zlib");
+    // 15 + 32: zlib or gzip framing, told apart by the stream's header (a metafile's
+    // CompressedData is zlib, an .igs.nrrd's "encoding: gz" is gzip).
+    if (inflateInit2(&zlib_, 15 + 32) != Z_OK) Fail("cannot start zlib");
     zlib_open_ = true;
     input_.resize(static_cast<std::size_t>(std::min<std::int64_t>(
         std::max<std::int64_t>(compressed_size, 1), kInputChunkBytes)));

@@ -69,7 +69,11 @@ PlusTransformElement ParsePlusTransformXml(std::string_view text, const std::str
     ThrowInputError(path, LineOfOffset(text, result.offset),
                     std::string("not well-formed XML: ") + result.description());
   }
-  const pugi::xml_node element = document.find_node([&](const pugi::xml_node& node) {
+  // fCal's results file (<ProbeCalibrationResult>) holds the calibration in
+  // <CalibrationResults>, and other Image->Probe transforms of its own elsewhere.
+  const pugi::xml_node results = document.child("ProbeCalibrationResult");
+  const pugi::xml_node scope = results ? results.child("CalibrationResults") : document;
+  const pugi::xml_node element = scope.find_node([&](const pugi::xml_node& node) {
     return std::string(node.name()) == "Transform" && from == node.attribute("From").value() &&
            to == node.attribute("To").value();
   });
@@ -94,6 +98,19 @@ PlusTransformElement ParsePlusTransformXml(std::string_view text, const std::str
     transform.error_mm = *value;
   }
   transform.date = element.attribute("Date").value();
+  // A results file keeps its error apart: the validation mean of the 3-D reprojection error.
+  const pugi::xml_attribute validation = results.child("ErrorReport")
+                                             .child("ReprojectionError3DStatistics")
+                                             .attribute("ValidationMeanMm");
+  if (transform.error_mm == 0 && validation) {
+    const std::optional<double> value = ParseFiniteDouble(Trim(validation.value()));
+    if (!value || *value < 0) {
+      ThrowInputError(path, 0,
+                      std::string("ValidationMeanMm '") + validation.value() +
+                          "' is not a non-negative number");
+    }
+    transform.error_mm = *value;
+  }
   return transform;
 }
 

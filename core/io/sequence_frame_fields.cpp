@@ -161,11 +161,13 @@ void FinishFrameFields(const FrameFieldsSeen& seen, int index, const std::string
   }
 }
 
-std::string FormatFrameFields(const TrackedFrame& frame, int index, const std::string& path) {
+std::vector<std::pair<std::string, std::string>> FrameFieldPairs(const TrackedFrame& frame,
+                                                                 int index,
+                                                                 const std::string& path) {
   const std::string prefix = FramePrefix(index);
-  std::string text;
+  std::vector<std::pair<std::string, std::string>> pairs;
   auto add = [&](const std::string& name, const std::string& value) {
-    text += prefix + name + " = " + value + "\n";
+    pairs.emplace_back(prefix + name, value);
   };
   if (frame.frame_number) add("FrameNumber", std::to_string(*frame.frame_number));
   for (const auto& [name, transform] : frame.transforms) {
@@ -187,6 +189,14 @@ std::string FormatFrameFields(const TrackedFrame& frame, int index, const std::s
       ThrowInputError(path, 0, prefix + name + ": field name or value cannot be written");
     }
     add(name, value);
+  }
+  return pairs;
+}
+
+std::string FormatFrameFields(const TrackedFrame& frame, int index, const std::string& path) {
+  std::string text;
+  for (const auto& [key, value] : FrameFieldPairs(frame, index, path)) {
+    text += key + " = " + value + "\n";
   }
   return text;
 }

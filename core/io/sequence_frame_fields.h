@@ -3,6 +3,8 @@
 // `Seq_Frame%04d_<Name> = value`, shared by the reader, the writer and the recorder.
 #include <set>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/data/tracked_frame.h"
 
@@ -39,5 +41,9 @@ void FinishFrameFields(const FrameFieldsSeen& seen, int index, const std::string
 // back exactly. Throws InputError naming `path` for a transform or field that cannot be
 // written (non-finite numbers, a name or value that would not read back).
 std::string FormatFrameFields(const TrackedFrame& frame, int index, const std::string& path);
+// The same as (full key, value) pairs, for the .igs.nrrd writer ("Seq_Frame0000_Timestamp").
+std::vector<std::pair<std::string, std::string>> FrameFieldPairs(const TrackedFrame& frame,
+                                                                 int index,
+                                                                 const std::string& path);
 
 }  // namespace uscal

@@ -12,11 +12,21 @@ namespace uscal {
 namespace {
 
 // ReservedHeaderSpace is the recorder's padding (sequence_recorder.h): read and dropped.
-const std::array<const char*, 13> kInterpretedKeys = {
-    "ObjectType",     "NDims",           "BinaryData",          "BinaryDataByteOrderMSB",
-    "CompressedData", "CompressedDataSize", "DimSize",          "ElementNumberOfChannels",
-    "ElementType",    "UltrasoundImageOrientation", "ElementDataFile", "HeaderSize",
-    "ReservedHeaderSpace"};
+// Kinds is rewritten by the writer from the sequence's shape.
+const std::array<const char*, 14> kInterpretedKeys = {"ObjectType",
+                                                      "NDims",
+                                                      "BinaryData",
+                                                      "BinaryDataByteOrderMSB",
+                                                      "CompressedData",
+                                                      "CompressedDataSize",
+                                                      "DimSize",
+                                                      "ElementNumberOfChannels",
+                                                      "ElementType",
+                                                      "UltrasoundImageOrientation",
+                                                      "ElementDataFile",
+                                                      "HeaderSize",
+                                                      "ReservedHeaderSpace",
+                                                      "Kinds"};
 
 // Written by PLUS, meaningless for a tracked sequence (formats.md 1.1): defaults unless the
 // sequence carries its own value.
@@ -35,11 +45,6 @@ const std::string* FindExtra(const TrackedSequence& sequence, const std::string&
   return nullptr;
 }
 
-bool IsGeometryKey(const std::string& key) {
-  return std::any_of(kGeometryDefaults.begin(), kGeometryDefaults.end(),
-                     [&](const auto& entry) { return key == entry.first; });
-}
-
 void CheckWritable(const std::string& key, const std::string& value, const std::string& path) {
   const bool key_ok = !key.empty() && key.find_first_of(std::string("= \t\r\n\0", 6)) ==
                                           std::string::npos;
@@ -51,6 +56,11 @@ void CheckWritable(const std::string& key, const std::string& value, const std::
 }
 
 }  // namespace
+
+bool IsGeometryKey(const std::string& key) {
+  return std::any_of(kGeometryDefaults.begin(), kGeometryDefaults.end(),
+                     [&](const auto& entry) { return key == entry.first; });
+}
 
 bool IsInterpretedHeaderKey(const std::string& key) {
   return std::find(kInterpretedKeys.begin(), kInterpretedKeys.end(), key) !=
@@ -79,6 +89,7 @@ HeaderKeys FixedHeaderKeys(const TrackedSequence& sequence, int frames, bool com
   }
   std::set<std::string> extra_keys;
   for (const auto& [key, value] : sequence.extra_header) {
+    if (key == "Kinds") continue;  // written from the shape below, whatever the sequence had
     CheckWritable(key, value, path);
     if (!extra_keys.insert(key).second) {
       ThrowInputError(path, 0, "header key '" + key + "' given twice in the extra keys");
@@ -100,13 +111,15 @@ HeaderKeys FixedHeaderKeys(const TrackedSequence& sequence, int frames, bool com
                      {"CompressedData", compressed ? "True" : "False"}};
   if (compressed_size >= 0) keys.emplace_back("CompressedDataSize", std::to_string(compressed_size));
   keys.emplace_back("DimSize", DimSizeValue(sequence, frames));
+  // PLUS writes the axes' kinds after DimSize (and warns when a file has none).
+  keys.emplace_back("Kinds", kSequenceKinds);
   keys.emplace_back("ElementSpacing", geometry("ElementSpacing"));
   keys.emplace_back("ElementType", "MET_UCHAR");
   keys.emplace_back("Offset", geometry("Offset"));
   keys.emplace_back("TransformMatrix", geometry("TransformMatrix"));
   keys.emplace_back("UltrasoundImageOrientation", sequence.orientation);
   for (const auto& [key, value] : sequence.extra_header) {
-    if (!IsGeometryKey(key)) keys.emplace_back(key, value);
+    if (!IsGeometryKey(key) && key != "Kinds") keys.emplace_back(key, value);
   }
   return keys;
 }

@@ -1,7 +1,8 @@
 #pragma once
 // PLUS tracked sequence metafiles (formats.md 1.1): .igs.mha (pixels after the header,
 // ElementDataFile = LOCAL) and .igs.mhd (+ .raw or .zraw beside it), compressed or not,
-// tracker-only (DimSize = 0 0 N). 8-bit grey (MET_UCHAR, one channel) only.
+// tracker-only (DimSize = 0 0 N); and PLUS's / 3D Slicer's .igs.nrrd (NRRD0004, per-frame
+// key:=value fields, gzip or raw), read into the same structures. 8-bit grey only.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -21,6 +22,7 @@ struct SequenceFileInfo {
   std::string element_type;  // "MET_UCHAR"
   std::string orientation;   // "MFA"; empty when the header has no UltrasoundImageOrientation
   bool compressed = false;
+  bool nrrd = false;         // an .igs.nrrd (NRRD header, gzip when compressed)
   std::string data_file;     // "LOCAL" or a file name (as written in the header)
   std::int64_t compressed_data_size = 0;  // CompressedDataSize, bytes; 0 when uncompressed
   std::int64_t data_offset = 0;           // where the pixels start in the data file
@@ -69,7 +71,8 @@ struct SequenceWriteOptions {
   bool IsValid(std::string* why) const;
 };
 
-// .igs.mha (LOCAL data) or .igs.mhd (+ .raw / .zraw beside it), atomic (AtomicFileWriter).
+// .igs.mha (LOCAL data), .igs.mhd (+ .raw / .zraw beside it) or .igs.nrrd (PLUS's NRRD
+// form, gzip or raw, pixels after the header), atomic (AtomicFileWriter).
 // Frames with an empty image get a blank pixel slot. Throws InputError on a path with another
 // extension, frames of the wrong size, or values that cannot be written.
 void WriteSequenceMetafile(const TrackedSequence& sequence, const std::string& path,

@@ -1,4 +1,5 @@
-// Reading of PLUS tracked sequence metafiles (formats.md 1.1). Every size the header claims is
+// Reading of PLUS tracked sequence metafiles (formats.md 1.1) and of their .igs.nrrd form,
+// whose header is read into the same keys (nrrd_sequence_header.h). Every size the header claims is
 // checked against the bytes that are really there before anything is allocated, so a header
 // that lies costs an error message, not gigabytes.
 #include <algorithm>
@@ -6,6 +7,7 @@
 #include <limits>
 
 #include "core/io/metafile_header.h"
+#include "core/io/nrrd_sequence_header.h"
 #include "core/io/pixel_block_stream.h"
 #include "core/io/sequence_frame_fields.h"
 #include "core/io/sequence_header_keys.h"
@@ -106,7 +108,9 @@ std::uint64_t SequenceMetafileReader::frame_bytes() const {
 
 void SequenceMetafileReader::ParseHeader() {
   const std::string& path = info_.path;
-  const MetafileHeader header = ReadMetafileHeader(header_file_.get(), path);
+  info_.nrrd = StartsWithNrrdMagic(header_file_.get());
+  const MetafileHeader header = info_.nrrd ? ReadNrrdSequenceHeader(header_file_.get(), path)
+                                           : ReadMetafileHeader(header_file_.get(), path);
   const HeaderView view(header, path);
 
   view.Expect("ObjectType", "Image", true);

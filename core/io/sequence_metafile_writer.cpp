@@ -1,9 +1,10 @@
-// Writing of PLUS tracked sequence metafiles (formats.md 1.1), in PLUS's key order, through
-// AtomicFileWriter so that a failed write never leaves a partial file.
+// Writing of PLUS tracked sequence metafiles (formats.md 1.1) and .igs.nrrd, in PLUS's key order,
+// through AtomicFileWriter so that a failed write never leaves a partial file.
 #include <zlib.h>
 
 #include <vector>
 
+#include "core/io/nrrd_sequence_header.h"
 #include "core/io/sequence_frame_fields.h"
 #include "core/io/sequence_header_keys.h"
 #include "core/io/sequence_metafile.h"
@@ -46,11 +47,14 @@ class FramePixels {
   std::vector<std::uint8_t> blank_;
 };
 
-// All frames as ONE zlib stream (what PLUS and MetaIO expect), frame by frame.
-std::vector<std::uint8_t> Deflate(const FramePixels& pixels, size_t frames, int level,
+// All frames as ONE zlib stream (what PLUS and MetaIO expect), frame by frame; a gzip stream
+// for NRRD's "encoding: gz".
+std::vector<std::uint8_t> Deflate(const FramePixels& pixels, size_t frames, int level, bool gzip,
                                   const std::string& path) {
   z_stream zlib{};
-  if (deflateInit(&zlib, level) != Z_OK) ThrowInputError(path, 0, "cannot start zlib");
+  if (deflateInit2(&zlib, level, Z_DEFLATED, gzip ? 15 + 16 : 15, 8, Z_DEFAULT_STRATEGY) != Z_OK) {
+    ThrowInputError(path, 0, "cannot start zlib");
+  }
   std::vector<std::uint8_t> out(std::max<size_t>(1024, pixels.frame_bytes() / 4));
   size_t used = 0;
   for (size_t i = 0; i <= frames; ++i) {
@@ -95,9 +99,10 @@ void WriteSequenceMetafile(const TrackedSequence& sequence, const std::string& p
                            const SequenceWriteOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) ThrowInputError(path, 0, why);
-  const bool local = EndsWith(path, ".mha");
+  const bool nrrd = EndsWith(path, ".nrrd");
+  const bool local = EndsWith(path, ".mha") || nrrd;
   if (!local && !EndsWith(path, ".mhd")) {
-    ThrowInputError(path, 0, "a sequence metafile must end in .igs.mha or .igs.mhd");
+    ThrowInputError(path, 0, "a tracked sequence must end in .igs.mha, .igs.mhd or .igs.nrrd");
   }
   if (sequence.width < 0 || sequence.height < 0 || (sequence.width == 0) != (sequence.height == 0)) {
     ThrowInputError(path, 0, "image size " + std::to_string(sequence.width) + " x " +
@@ -114,7 +119,14 @@ void WriteSequenceMetafile(const TrackedSequence& sequence, const std::string& p
   }
   const bool compress = options.compress && sequence.has_images();
   std::vector<std::uint8_t> compressed;
-  if (compress) compressed = Deflate(pixels, frames, options.compression_level, path);
+  if (compress) compressed = Deflate(pixels, frames, options.compression_level, nrrd, path);
+  if (nrrd) {
+    AtomicFileWriter writer(path);
+    writer.Write(NrrdSequenceHeaderText(sequence, compress, path));
+    WritePixels(pixels, frames, compress ? &compressed : nullptr, &writer);
+    writer.Commit();
+    return;
+  }
 
   std::string header;
   for (const auto& [key, value] :

@@ -34,7 +34,8 @@ SequenceRecorder::SequenceRecorder(const std::string& path, int width, int heigh
   }
   header_.width = width;
   header_.height = height;
-  header_.orientation = std::move(orientation);
+  // PLUS writes XX for a tracker-only file, whatever orientation the (absent) video had.
+  header_.orientation = width == 0 ? "XX" : std::move(orientation);
   for (const auto& [key, value] : FixedHeaderKeys(header_, 0, false, -1, path)) {
     if (key != "DimSize") fixed_text_ += HeaderLine(key, value);
   }

@@ -39,8 +39,9 @@ SequenceSummaryReport SummarizeSequence(const std::string& path) {
 std::string SequenceSummaryReport::FullReport() const {
   char buffer[256];
   std::string text = "file: " + file.path + "\n";
-  text += "format: PLUS tracked sequence metafile, " +
-          std::string(file.compressed ? "compressed" : "uncompressed") + ", pixels in " +
+  text += std::string("format: PLUS tracked sequence ") +
+          (file.nrrd ? "NRRD (.igs.nrrd)" : "metafile") + ", " +
+          (file.compressed ? "compressed" : "uncompressed") + ", pixels in " +
           (file.data_file == "LOCAL" ? std::string("the same file") : file.data_file) + "\n";
   text += "frames: " + std::to_string(file.frames) + "\n";
   if (file.width > 0) {

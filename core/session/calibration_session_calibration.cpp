@@ -6,9 +6,10 @@
 #include <utility>
 
 #include "core/calibration/calibrate.h"
+#include "core/io/calibration_file.h"
 #include "core/io/igstk_xml.h"
-#include "core/io/itk_tfm.h"
 #include "core/io/plus_transform.h"
+#include "core/io/slicer_transform_file.h"
 #include "core/session/calibration_session_component.h"
 #include "core/session/calibration_session_internal.h"
 #include "core/util/atomic_file.h"
@@ -85,7 +86,7 @@ void CalibrationSessionComponent::FinishCalibration(const JobOutcome& outcome,
     case JobOutcome::Kind::kSucceeded:
       report_ = std::move(*report);
       document_.result =
-          SessionCalibration{report_->probe_from_image.Matrix4(), report_->rms_mm, ""};
+          SessionCalibration{report_->probe_from_image.Matrix4(), report_->rms_mm, "", ""};
       machine_.Process(I::kCalibrationSucceeded);
       break;
     case JobOutcome::Kind::kCancelled: machine_.Process(I::kCalibrationCancelled); break;
@@ -139,40 +140,27 @@ bool CalibrationSessionComponent::CalibrationInput(CalibrationData* data, std::s
 
 namespace {
 
-bool EndsWith(const std::string& text, const std::string& end) {
-  return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
-}
-
-// probe_from_image and its error from any of the three calibration files.
-SessionCalibration ReadCalibrationFile(const std::string& path) {
+// probe_from_image and its error from any calibration file (core/io/calibration_file.h),
+// measured against the session's image size when frames are loaded.
+SessionCalibration ImportCalibration(const std::string& path, const TrackedSequence* sequence) {
+  CalibrationReadOptions options;
+  if (sequence != nullptr && sequence->has_images()) {
+    options.image_width = sequence->width;
+    options.image_height = sequence->height;
+  }
+  const CalibrationRecord record = ReadCalibrationFile(path, options);
   SessionCalibration calibration;
   calibration.imported_from = path;
-  if (EndsWith(path, ".tfm")) {
-    calibration.probe_from_image.topRows<3>() = ReadItkTfm(path);
-    return calibration;
-  }
-  const std::string text = ReadWholeFile(path);
-  if (text.find("precomputed_transform") != std::string::npos ||
-      text.find("PRECOMPUTED_TRANSFORM") != std::string::npos) {
-    const PrecomputedTransform transform = ParsePrecomputedTransformXml(text, path);
-    if (transform.kind != PrecomputedTransform::kAffine) {
-      ThrowInputError(path, 0, "a rigid transform has no pixel scales: an ultrasound calibration "
-                               "is affine (12 numbers)");
-    }
-    calibration.probe_from_image.topRows<3>() = transform.affine;
-    calibration.rms_mm = transform.estimation_error;
-    return calibration;
-  }
-  const PlusTransformElement element = ParsePlusTransformXml(text, path);
-  calibration.probe_from_image = element.matrix;
-  calibration.rms_mm = element.error_mm;
+  calibration.probe_from_image.topRows<3>() = record.probe_from_image;
+  calibration.rms_mm = record.error_mm;
+  calibration.straightening_warning = record.StraighteningWarning(path);
   return calibration;
 }
 
 }  // namespace
 
 bool CalibrationSessionComponent::RequestExport(const std::string& path,
-                                                CalibrationFileFormat format) {
+                                                CalibrationFileFormat format, SlicerScene scene) {
   if (!machine_.Process(I::kRequestExport)) return false;
   const SessionCalibration& result = *document_.result;
   const ProbeFromImage probe_from_image =
@@ -195,7 +183,10 @@ bool CalibrationSessionComponent::RequestExport(const std::string& path,
         WritePlusTransformXml(element, path);
         break;
       }
-      case CalibrationFileFormat::kItkTfm: WriteItkTfm(probe_from_image.Affine(), path); break;
+      case CalibrationFileFormat::kItkTfm:
+      case CalibrationFileFormat::kItkH5:
+        WriteSlicerTransformFile(probe_from_image.Affine(), scene, path);
+        break;
     }
   } catch (const InputError& e) {
     machine_.Process(I::kExportFailed);
@@ -211,7 +202,7 @@ bool CalibrationSessionComponent::RequestImportCalibration(const std::string& pa
   if (!machine_.Process(I::kRequestImportCalibration)) return false;
   SessionCalibration imported;
   try {
-    imported = ReadCalibrationFile(path);
+    imported = ImportCalibration(path, sequence_.get());
   } catch (const InputError& e) {
     machine_.Process(I::kImportFailed);
     Changed();

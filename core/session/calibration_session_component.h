@@ -34,6 +34,7 @@
 #include "core/calibration/calibrate.h"
 #include "core/calibration/calibration_report.h"
 #include "core/data/tracked_frame.h"
+#include "core/io/slicer_scene.h"
 #include "core/segmentation/line_detection.h"
 #include "core/segmentation/point_target_detector.h"
 #include "core/session/annotated_points.h"
@@ -102,8 +103,9 @@ enum class SessionInput {
 };
 
 // Calibration files the session writes and reads (formats.md 1.2-1.4): IGSTK's
-// precomputed_transform XML, PLUS's <Transform From="Image" To="Probe">, ITK's .tfm.
-enum class CalibrationFileFormat { kIgstkXml, kPlusTransform, kItkTfm };
+// precomputed_transform XML, PLUS's <Transform From="Image" To="Probe">, ITK's .tfm and .h5
+// for 3D Slicer (in a Slicer scene convention, core/io/slicer_scene.h).
+enum class CalibrationFileFormat { kIgstkXml, kPlusTransform, kItkTfm, kItkH5 };
 
 // A request the current state does not accept, with what to do instead.
 struct SessionRejection {
@@ -192,10 +194,13 @@ class CalibrationSessionComponent {
   // Calibrates from the accepted features in the background.
   bool RequestCalibrate();
   // Writes the calibration (atomically); a failure returns to Calibrated with an error.
-  bool RequestExport(const std::string& path, CalibrationFileFormat format);
-  // Reads a calibration (IGSTK or PLUS XML, or ITK .tfm, told apart by name and content)
-  // to view it (3-D view, parameters) against the session's data; it replaces the
-  // session's calibration. A bad file is an error (back to FeaturesReady).
+  // `scene` matters for the ITK formats only.
+  bool RequestExport(const std::string& path, CalibrationFileFormat format,
+                     SlicerScene scene = SlicerScene::kPlus);
+  // Reads a calibration (IGSTK or PLUS XML, or ITK .tfm/.txt/.h5, told apart by name and
+  // content) to view it (3-D view, parameters) against the session's data; it replaces the
+  // session's calibration. A bad file is an error (back to FeaturesReady). A PLUS matrix is
+  // straightened (the result's straightening_warning says by how much).
   bool RequestImportCalibration(const std::string& path);
   // --- Point targets (annotation, issue 8). Each edit is one undoable command and is
   // autosaved. `label` is the wire's name for wire phantoms and empty otherwise; (u, v) are

@@ -36,6 +36,8 @@ struct SessionCalibration {
   Eigen::Matrix4d probe_from_image = Eigen::Matrix4d::Identity();  // pixel -> mm, scales in
   double rms_mm = 0;
   std::string imported_from;  // empty when the session computed it
+  // What the import straightened (calibration_straightening.h); not saved in the session.
+  std::string straightening_warning;
 };
 
 struct SessionDocument {

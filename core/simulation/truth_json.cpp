@@ -258,7 +258,7 @@ SimulationTruth ReadSimulationTruth(const std::string& path) {
 }
 
 std::string TruthPathForSequence(const std::string& sequence_path) {
-  for (const char* suffix : {".igs.mha", ".igs.mhd", ".mha", ".mhd"}) {
+  for (const char* suffix : {".igs.mha", ".igs.mhd", ".igs.nrrd", ".mha", ".mhd", ".nrrd"}) {
     const std::string ending(suffix);
     if (sequence_path.size() > ending.size() &&
         sequence_path.compare(sequence_path.size() - ending.size(), ending.size(), ending) == 0) {

@@ -22,7 +22,8 @@ std::string SimulationTruthJson(const SimulationTruth& truth);
 // options keeps the settings stored under "noise" (and phantom, seed, image size).
 SimulationTruth ReadSimulationTruth(const std::string& path);
 
-// "S.truth.json" for "S.igs.mha" (also for .igs.mhd, .mha, .mhd; else path + ".truth.json").
+// "S.truth.json" for "S.igs.mha" (also .igs.mhd, .igs.nrrd, .mha, .mhd, .nrrd; else path +
+// ".truth.json").
 std::string TruthPathForSequence(const std::string& sequence_path);
 
 }  // namespace uscal

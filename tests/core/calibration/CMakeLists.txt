@@ -5,7 +5,8 @@ uscal_add_gtest(core_calibration_tests LABELS unit SOURCES
   calibrate_cli_test.cpp
   closed_form_test.cpp
   cost_functions_test.cpp
-  pivot_test.cpp)
+  pivot_test.cpp
+  report_json_infinity_test.cpp)
 # calibrate_cli_test.cpp runs the built CLI.
 add_dependencies(core_calibration_tests uscal)
 

@@ -16,7 +16,10 @@ uscal_add_gtest(core_io_tests LABELS unit SOURCES
   igstk_xml_test.cpp
   plus_transform_test.cpp
   itk_tfm_test.cpp
+  slicer_simpleitk_test.cpp
+  nrrd_sequence_test.cpp
   uscal_cli_test.cpp
+  uscal_cli_slicer_test.cpp
   regression_inputs_test.cpp
   LIBS VTK::IOImage VTK::CommonCore)
 # uscal_cli_test.cpp runs the built CLI.

@@ -16,7 +16,7 @@ TrackedSequence MakeTestSequence(int width, int height, int frames, unsigned see
   sequence.width = width;
   sequence.height = height;
   sequence.orientation = width > 0 ? "MF" : "XX";
-  sequence.extra_header = {{"UltrasoundImageType", "BRIGHTNESS"}, {"Kinds", "domain domain list"}};
+  sequence.extra_header = {{"UltrasoundImageType", "BRIGHTNESS"}};
   for (int i = 0; i < frames; ++i) {
     TrackedFrame frame;
     if (width > 0) {

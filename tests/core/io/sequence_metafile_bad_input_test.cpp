@@ -177,7 +177,7 @@ TEST_F(SequenceMetafileBadInputTest, NotAFileAtAll) {
   ExpectInputError([&] { ReadSequenceMetafile(dir_ + "/absent.igs.mha"); }, dir_ + "/absent.igs.mha",
                    "cannot open file");
   ExpectInputError([&] { ReadSequenceMetafile(dir_); }, dir_, "is a folder");
-  ExpectRejected("\x89PNG\r\n\x1a\n", "expected 'Key = Value'");
+  ExpectRejected("\x89PNG\r\n\x1a\n", "is neither 'Key = Value' (MetaImage) nor NRRD000N");
 }
 
 }  // namespace

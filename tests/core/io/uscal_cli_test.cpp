@@ -62,9 +62,12 @@ TEST(UscalCliTest, InfoOnBadFilesIsExitTwoWithOneLine) {
   testing::WriteBytes(truncated, content.substr(0, content.size() - 20));
   ExpectOneLineError(RunUscal("info " + truncated), truncated);
   ExpectOneLineError(RunUscal("info " + dir + "/absent.igs.mha"), "cannot open file");
-  const std::string text = dir + "/notes.txt";
+  const std::string text = dir + "/notes.doc";
   testing::WriteBytes(text, "hello");
   ExpectOneLineError(RunUscal("info " + text), "unknown kind of file");
+  // .txt is an ITK transform (3D Slicer reads and writes them).
+  testing::WriteBytes(dir + "/notes.txt", "hello");
+  ExpectOneLineError(RunUscal("info " + dir + "/notes.txt"), "not an ITK transform file");
   const std::string csv = dir + "/bad.csv";
   testing::WriteBytes(csv, "u,v\n1,2\n");
   ExpectOneLineError(RunUscal("info " + csv), "missing columns ProbeToTracker_00");
