@@ -75,8 +75,9 @@ DataSourceWidget::DataSourceWidget(SessionController* controller, QWidget* paren
 
   connect(simulate_, &QPushButton::clicked, this, &DataSourceWidget::LoadSimulated);
   connect(open_sequence_, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getOpenFileName(this, "Open a tracked sequence", {},
-                                                      "PLUS sequences (*.igs.mha *.igs.mhd *.mha *.mhd)");
+    const QString path = QFileDialog::getOpenFileName(
+        this, "Open a tracked sequence", {},
+        "PLUS sequences (*.igs.mha *.igs.mhd *.igs.nrrd *.mha *.mhd *.nrrd)");
     if (!path.isEmpty()) OpenSequence(path);
   });
   connect(open_session_, &QPushButton::clicked, this, [this] {

@@ -226,7 +226,7 @@ QWidget* EvaluationPanel::BuildInputs() {
   });
   connect(add, &QPushButton::clicked, this, [this] {
     const QStringList paths = QFileDialog::getOpenFileNames(
-        this, "Add calibrations", {}, "Calibrations (*.xml *.tfm);;All files (*)");
+        this, "Add calibrations", {}, "Calibrations (*.xml *.tfm *.txt *.h5);;All files (*)");
     AddCalibrationFiles(paths);
   });
   connect(remove, &QPushButton::clicked, this,

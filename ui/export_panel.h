@@ -1,7 +1,7 @@
 #pragma once
 // Step 4: write the calibration (IGSTK precomputed_transform XML, PLUS <Transform>, ITK
-// .tfm; formats.md 1.2-1.4), or read one back to view it against the session's data.
-// Enabled from the session's state.
+// .tfm or .h5 in a Slicer scene convention; formats.md 1.2-1.4), or read one back to view it
+// against the session's data. Enabled from the session's state.
 #include <QComboBox>
 #include <QLabel>
 #include <QPushButton>
@@ -24,6 +24,7 @@ class ExportPanel : public QWidget {
 
   SessionController* controller_;
   QComboBox* format_;
+  QComboBox* scene_;
   QPushButton* export_;
   QPushButton* import_;
   QLabel* exported_;

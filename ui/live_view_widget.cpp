@@ -164,8 +164,9 @@ LiveViewWidget::LiveViewWidget(LiveController* controller, QWidget* parent)
   connect(capture_, &QPushButton::clicked, controller_, &LiveController::RequestCapture);
   connect(stop_, &QPushButton::clicked, controller_, &LiveController::RequestStop);
   connect(choose_path_, &QPushButton::clicked, this, [this] {
-    const QString path = QFileDialog::getSaveFileName(this, "Record to", recording_path_->text(),
-                                                      "Tracked sequences (*.igs.mha)");
+    const QString path =
+        QFileDialog::getSaveFileName(this, "Record to", recording_path_->text(),
+                                     "Tracked sequences (*.igs.mha *.igs.mhd *.igs.nrrd)");
     if (!path.isEmpty()) SetRecordingPath(path);
   });
   connect(open_recording_, &QPushButton::clicked, this,

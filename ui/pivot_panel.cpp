@@ -107,7 +107,8 @@ PivotPanel::PivotPanel(EvaluationController* controller, SessionController* sess
 
   connect(browse_, &QPushButton::clicked, this, [this] {
     const QString path = QFileDialog::getOpenFileName(
-        this, "Pivot recording", {}, "Recordings and poses (*.mha *.mhd *.csv);;All files (*)");
+        this, "Pivot recording", {},
+        "Recordings and poses (*.mha *.mhd *.nrrd *.csv);;All files (*)");
     if (!path.isEmpty()) path_->setText(path);
   });
   connect(run_, &QPushButton::clicked, this, [this] { CalibrateFile(path_->text()); });
