@@ -111,6 +111,24 @@ TEST(NrrdSequenceTest, BrokenFilesAreRefusedWithOneLine) {
   rejected(raw_bytes.substr(0, raw_bytes.size() - 10), "truncated");
 }
 
+TEST(NrrdSequenceTest, ReadsPixelsFromADataFileBesideTheHeader) {
+  const std::string dir = testing::TempDir("NrrdDataFile");
+  const TrackedSequence sequence = testing::MakeTestSequence(12, 9, 3, 5);
+  SequenceWriteOptions raw;
+  raw.compress = false;
+  WriteSequenceMetafile(sequence, dir + "/whole.igs.nrrd", raw);
+  const std::string bytes = ReadWholeFile(dir + "/whole.igs.nrrd");
+  const size_t data = bytes.find("\n\n") + 2;
+  testing::WriteBytes(dir + "/pixels.raw", bytes.substr(data));
+  // A detached header: "data file:" names the pixels, the header may end without a blank line.
+  testing::WriteBytes(dir + "/detached.igs.nrrd",
+                      bytes.substr(0, data - 1) + "data file: pixels.raw\n");
+  testing::ExpectSameSequence(sequence, ReadSequenceMetafile(dir + "/detached.igs.nrrd"));
+  testing::WriteBytes(dir + "/missing.igs.nrrd", bytes.substr(0, data - 1) + "data file: none.raw\n");
+  ExpectInputError([&] { ReadSequenceMetafile(dir + "/missing.igs.nrrd"); },
+                   dir + "/missing.igs.nrrd", "cannot open");
+}
+
 TEST(NrrdSequenceTest, MetafileMessagesNoLongerMisleadOnOtherFiles) {
   const std::string path = testing::TempDir("NrrdNotAMetafile") + "/notes.igs.mha";
   testing::WriteBytes(path, "just some text\n");
