@@ -1,8 +1,8 @@
 #pragma once
 // Step 4: write the calibration (IGSTK precomputed_transform XML, PLUS <Transform>, ITK
-// .tfm; formats.md 1.2-1.4), or read one back to view it against the session's data, or
-// send it to 3D Slicer live over OpenIGTLink (ui/send_to_slicer_widget.h).
-// Enabled from the session's state.
+// .tfm or .h5 in a Slicer scene convention; docs/formats.md 1.2-1.4), or read one back to view
+// it against the session's data, or send it to 3D Slicer live over OpenIGTLink
+// (ui/send_to_slicer_widget.h). Enabled from the session's state.
 #include <QComboBox>
 #include <QLabel>
 #include <QPushButton>
@@ -27,6 +27,7 @@ class ExportPanel : public QWidget {
 
   SessionController* controller_;
   QComboBox* format_;
+  QComboBox* scene_;
   QPushButton* export_;
   QPushButton* import_;
   QLabel* exported_;

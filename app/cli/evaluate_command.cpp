@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/cli/calibration_flags.h"
 #include "app/cli/commands.h"
 #include "app/cli/exit_codes.h"
 #include "core/evaluation/evaluation_run.h"
@@ -83,6 +84,9 @@ std::string JsonPathFor(const ReportFlags& flags) {
 // Prints the report and writes the files the flags ask for, all or none: every text is made
 // (the HTML and the JSON, either may fail) before any file is written.
 int PrintAndWrite(const EvaluationReport& report, const ReportFlags& flags) {
+  for (const CalibrationFileSummary& calibration : report.calibrations) {
+    PrintStraighteningWarning(calibration.straightening_warning);
+  }
   std::vector<std::pair<std::string, std::string>> files;
   if (!flags.html.empty()) files.emplace_back(flags.html, report.ToHtml());
   if (const std::string json_path = JsonPathFor(flags); !json_path.empty()) {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/calibration/calibrate.h"
+#include "core/io/slicer_scene.h"
 #include "core/session/batch_job_component.h"
 #include "core/session/calibration_scene.h"
 #include "core/session/session_context.h"
@@ -13,8 +14,9 @@
 namespace uscal {
 
 // Calibration files the session writes and reads (docs/formats.md 1.2-1.4): IGSTK's
-// precomputed_transform XML, PLUS's <Transform From="Image" To="Probe">, ITK's .tfm.
-enum class CalibrationFileFormat { kIgstkXml, kPlusTransform, kItkTfm };
+// precomputed_transform XML, PLUS's <Transform From="Image" To="Probe">, ITK's .tfm and .h5
+// for 3D Slicer (in a Slicer scene convention, core/io/slicer_scene.h).
+enum class CalibrationFileFormat { kIgstkXml, kPlusTransform, kItkTfm, kItkH5 };
 
 class CalibrationStep {
  public:
@@ -28,10 +30,13 @@ class CalibrationStep {
   // Calibrates from the accepted features in the background.
   bool RequestCalibrate();
   // Writes the calibration (atomically); a failure returns to Calibrated with an error.
-  bool RequestExport(const std::string& path, CalibrationFileFormat format);
-  // Reads a calibration (IGSTK or PLUS XML, or ITK .tfm, told apart by name and content)
-  // to view it (3-D view, parameters) against the session's data; it replaces the
-  // session's calibration. A bad file is an error (back to FeaturesReady).
+  // `scene` matters for the ITK formats only.
+  bool RequestExport(const std::string& path, CalibrationFileFormat format,
+                     SlicerScene scene = SlicerScene::kPlus);
+  // Reads a calibration (IGSTK or PLUS XML, or ITK .tfm/.txt/.h5, told apart by name and
+  // content) to view it (3-D view, parameters) against the session's data; it replaces the
+  // session's calibration. A bad file is an error (back to FeaturesReady). A PLUS matrix is
+  // straightened (the result's straightening_warning says by how much).
   bool RequestImportCalibration(const std::string& path);
 
   const BatchJobComponent& calibration_job() const { return calibration_job_; }
