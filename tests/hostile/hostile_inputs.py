@@ -527,8 +527,10 @@ def build_cases(clean, work):
 
 
 def description(stdout, path):
-    """The description without the line naming the file."""
-    return [line for line in stdout.decode().splitlines() if not line.startswith("file: ")]
+    """The description without the line naming the file, and the file's name elsewhere (a
+    straightening warning names it) replaced by FILE."""
+    return [line.replace(path, "FILE") for line in stdout.decode().splitlines()
+            if not line.startswith("file: ")]
 
 
 def judge(case, uscal, work, clean_descriptions):
