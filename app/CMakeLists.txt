@@ -26,6 +26,7 @@ add_executable(uscal
   uscal_main.cpp
   cli/exit_codes.cpp
   cli/global_flags.cpp
+  cli/calibration_flags.cpp
   cli/bench_command.cpp
   cli/bench_io.cpp
   cli/info_command.cpp

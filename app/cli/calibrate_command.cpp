@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/cli/calibration_flags.h"
 #include "app/cli/commands.h"
 #include "app/cli/exit_codes.h"
 #include "app/cli/phantom_definition_flag.h"
@@ -30,6 +31,7 @@
 #include "core/io/points_csv.h"
 #include "core/io/sequence_metafile.h"
 #include "core/segmentation/wire_recording_segmentation.h"
+#include "core/io/slicer_transform_file.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
 
@@ -60,6 +62,8 @@ struct CalibrateArguments {
   bool estimate_pose = false;
   int folds = NWireSelectionOptions().folds;
   std::string plus_config_out;
+  std::string slicer;  // an ITK transform for 3D Slicer (.tfm/.txt/.h5)
+  std::string slicer_scene = "plus";
 };
 
 // The labelled dots of an N-wire recording (segmented) or of a points CSV, with
@@ -235,6 +239,11 @@ int RunCalibrate(const CalibrateArguments& args) {
                                                         args.solver + ")",
                                                     args.out));
   if (!args.report.empty()) outputs.emplace_back(args.report, report.ToJson());
+  if (!args.slicer.empty()) {
+    outputs.emplace_back(
+        args.slicer, SlicerTransformFileBytes(report.probe_from_image.Affine(),
+                                              SlicerSceneFromFlag(args.slicer_scene), args.slicer));
+  }
   if (!args.html.empty()) {
     EvaluationTables tables;
     tables.sources = from_points ? std::vector<std::string>{args.points}
@@ -258,7 +267,8 @@ void AddCalibrateCommand(CLI::App& app, int* exit_code) {
       "--phantom", args->phantom,
       "cross-wire|pointer|three-wire|wire|single-wall|cambridge (required without --plus-config)");
   cmd->add_option("--points", args->points, "tracked points CSV (formats.md 2.1)");
-  cmd->add_option("--sequence", args->sequence, "tracked sequence (.igs.mha / .igs.mhd), with --lines");
+  cmd->add_option("--sequence", args->sequence,
+                  "tracked sequence (.igs.mha / .igs.mhd / .igs.nrrd), with --lines");
   cmd->add_option("--lines", args->lines, "lines CSV from uscal detect-lines (formats.md 2.2)");
   cmd->add_option("--phantom-def", args->phantom_def,
                   "phantom definition JSON (formats.md 2.3), or a built-in one's name (n-wire)");
@@ -294,6 +304,9 @@ void AddCalibrateCommand(CLI::App& app, int* exit_code) {
   cmd->add_option(
       "--plus-config-out", args->plus_config_out,
       "--plus-config: copy of the device set with Image->Probe set (Error = validation mean)");
+  cmd->add_option("--slicer", args->slicer,
+                  "also write the calibration for 3D Slicer (.tfm, .txt or .h5)");
+  AddSlicerSceneOption(cmd, &args->slicer_scene);
   cmd->callback([args, exit_code] { *exit_code = RunReportingErrors([&] { return RunCalibrate(*args); }); });
 }
 

@@ -13,6 +13,7 @@
 #include <utility>
 #include <vector>
 
+#include "app/cli/calibration_flags.h"
 #include "app/cli/commands.h"
 #include "app/cli/exit_codes.h"
 #include "app/cli/phantom_definition_flag.h"
@@ -90,6 +91,9 @@ int EvaluateAndWrite(const EvaluationOptions& options, const ReportFlags& flags)
   const JobControl control(progress.Callback());
   const EvaluationReport report = RunEvaluation(options, &control);
   progress.Finish();
+  for (const CalibrationFileSummary& calibration : report.calibrations) {
+    PrintStraighteningWarning(calibration.straightening_warning);
+  }
   std::vector<std::pair<std::string, std::string>> files;
   if (!flags.html.empty()) files.emplace_back(flags.html, report.ToHtml());
   if (const std::string json_path = JsonPathFor(flags); !json_path.empty()) {

@@ -8,13 +8,12 @@
 #include <utility>
 
 #include "core/calibration/calibration_data.h"
+#include "core/io/calibration_file.h"
 #include "core/io/igstk_xml.h"
-#include "core/io/itk_tfm.h"
 #include "core/io/plus_transform.h"
+#include "core/io/slicer_transform_file.h"
 #include "core/session/annotated_points.h"
-#include "core/util/atomic_file.h"
 #include "core/util/errors.h"
-#include "core/util/input_file.h"
 
 namespace uscal {
 
@@ -93,7 +92,7 @@ void CalibrationStep::FinishCalibration(const JobOutcome& outcome, CalibrationRe
     case JobOutcome::Kind::kSucceeded:
       context_->report = std::move(*report);
       context_->document.result = SessionCalibration{context_->report->probe_from_image.Matrix4(),
-                                                     context_->report->rms_mm, ""};
+                                                     context_->report->rms_mm, "", ""};
       context_->Process(I::kCalibrationSucceeded);
       break;
     case JobOutcome::Kind::kCancelled: context_->Process(I::kCalibrationCancelled); break;
@@ -158,39 +157,27 @@ bool CalibrationStep::CalibrationInput(CalibrationData* data, std::string* why) 
 
 namespace {
 
-bool EndsWith(const std::string& text, const std::string& end) {
-  return text.size() >= end.size() && text.compare(text.size() - end.size(), end.size(), end) == 0;
-}
-
-// probe_from_image and its error from any of the three calibration files.
-SessionCalibration ReadCalibrationFile(const std::string& path) {
+// probe_from_image and its error from any calibration file (core/io/calibration_file.h),
+// measured against the session's image size when frames are loaded.
+SessionCalibration ImportCalibration(const std::string& path, const TrackedSequence* sequence) {
+  CalibrationReadOptions options;
+  if (sequence != nullptr && sequence->has_images()) {
+    options.image_width = sequence->width;
+    options.image_height = sequence->height;
+  }
+  const CalibrationRecord record = ReadCalibrationFile(path, options);
   SessionCalibration calibration;
   calibration.imported_from = path;
-  if (EndsWith(path, ".tfm")) {
-    calibration.probe_from_image.topRows<3>() = ReadItkTfm(path);
-    return calibration;
-  }
-  const std::string text = ReadTextFile(path);
-  if (text.find("precomputed_transform") != std::string::npos ||
-      text.find("PRECOMPUTED_TRANSFORM") != std::string::npos) {
-    const PrecomputedTransform transform = ParsePrecomputedTransformXml(text, path);
-    if (transform.kind != PrecomputedTransform::kAffine) {
-      ThrowInputError(path, 0, "a rigid transform has no pixel scales: an ultrasound calibration "
-                               "is affine (12 numbers)");
-    }
-    calibration.probe_from_image.topRows<3>() = transform.affine;
-    calibration.rms_mm = transform.estimation_error;
-    return calibration;
-  }
-  const PlusTransformElement element = ParsePlusTransformXml(text, path);
-  calibration.probe_from_image = element.matrix;
-  calibration.rms_mm = element.error_mm;
+  calibration.probe_from_image.topRows<3>() = record.probe_from_image;
+  calibration.rms_mm = record.error_mm;
+  calibration.straightening_warning = record.StraighteningWarning(path);
   return calibration;
 }
 
 }  // namespace
 
-bool CalibrationStep::RequestExport(const std::string& path, CalibrationFileFormat format) {
+bool CalibrationStep::RequestExport(const std::string& path, CalibrationFileFormat format,
+                                    SlicerScene scene) {
   if (!context_->Request(I::kRequestExport)) return false;
   SessionDocument& document = context_->document;
   const SessionCalibration& result = *document.result;
@@ -214,7 +201,10 @@ bool CalibrationStep::RequestExport(const std::string& path, CalibrationFileForm
         WritePlusTransformXml(element, path);
         break;
       }
-      case CalibrationFileFormat::kItkTfm: WriteItkTfm(probe_from_image.Affine(), path); break;
+      case CalibrationFileFormat::kItkTfm:
+      case CalibrationFileFormat::kItkH5:
+        WriteSlicerTransformFile(probe_from_image.Affine(), scene, path);
+        break;
     }
   } catch (const InputError& e) {
     context_->Process(I::kExportFailed);
@@ -232,7 +222,7 @@ bool CalibrationStep::RequestImportCalibration(const std::string& path) {
   SessionDocument& document = context_->document;
   SessionCalibration imported;
   try {
-    imported = ReadCalibrationFile(path);
+    imported = ImportCalibration(path, context_->sequence.get());
   } catch (const InputError& e) {
     context_->Process(I::kImportFailed);
     context_->Changed();

@@ -1,5 +1,5 @@
-// libFuzzer target: the ITK .tfm reader (formats.md 1.4): it returns an invertible affine
-// with a translation within 10 m, or throws InputError.
+// libFuzzer target: the ITK .tfm reader (docs/formats.md 1.4) and the conversion to
+// probe_from_image: an invertible affine with a translation within 10 m, or InputError.
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
@@ -13,7 +13,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   uscal::Matrix34 probe_from_image;
   try {
-    probe_from_image = uscal::ParseItkTfm(text, "fuzz.tfm");
+    const uscal::ItkAffineFile file = uscal::ParseItkTfm(text, "fuzz.tfm");
+    probe_from_image = uscal::ProbeFromImageFromItkResampling(
+        file.resampling, file.scene.value_or(uscal::SlicerScene::kPlus), "fuzz.tfm");
   } catch (const uscal::InputError&) {
     return 0;
   }

@@ -7,7 +7,9 @@ uscal_add_gtest(core_calibration_tests LABELS unit SOURCES
   cost_functions_test.cpp
   pivot_test.cpp
   landmark_registration_test.cpp
-  register_phantom_cli_test.cpp)
+  register_phantom_cli_test.cpp
+
+  report_json_infinity_test.cpp)
 # calibrate_cli_test.cpp runs the built CLI.
 add_dependencies(core_calibration_tests uscal)
 
