@@ -209,8 +209,10 @@ TEST(AcquisitionComponentTest, PosesOnlyRecordsAFrameForEverySampleOfTheTool) {
   AcquisitionOptions options;
   options.poses_only_tool = "ProbeToTracker";
   AcquisitionComponent component(
-      options, {Play("video", VideoSequence(40, 20), 2, true),
-                Play("tracker", TrackerSequence(0, 0.8, 50), 2, false)});
+      options, {Play("video", VideoSequence(200, 20), 2, true),
+                // 4 s of samples played at twice real time (the video lasts longer): long
+                // enough that the recording starts before the tracker ends on a loaded machine.
+                Play("tracker", TrackerSequence(0, 4, 50), 2, false)});
   component.RequestConnect();
   ASSERT_EQ(component.WaitForState({S::kConnected, S::kConnectionFailed}, 10), S::kConnected);
   const RecordingOptions recording = Recording("acquisition_poses_only");
@@ -220,7 +222,7 @@ TEST(AcquisitionComponentTest, PosesOnlyRecordsAFrameForEverySampleOfTheTool) {
   const TrackedSequence written = ReadSequenceMetafile(recording.path);
   EXPECT_EQ(written.width, 0);
   EXPECT_EQ(written.height, 0);
-  ASSERT_GE(written.frames.size(), 20u) << "41 samples, less those before the recording started";
+  ASSERT_GE(written.frames.size(), 100u) << "201 samples, less those before the recording started";
   for (size_t i = 0; i < written.frames.size(); ++i) {
     const TrackedFrame& frame = written.frames[i];
     EXPECT_TRUE(frame.image.empty());
@@ -232,7 +234,7 @@ TEST(AcquisitionComponentTest, PosesOnlyRecordsAFrameForEverySampleOfTheTool) {
     ASSERT_TRUE(frame.Pose(kTrackerFromProbe)) << frame.timestamp;
     EXPECT_MATRIX_NEAR(*frame.Pose(kTrackerFromProbe), TrueProbePose(frame.timestamp), 1e-9);
   }
-  EXPECT_EQ(component.stats().frames_received, 41) << "every sample, no video frame";
+  EXPECT_EQ(component.stats().frames_received, 201) << "every sample, no video frame";
 }
 
 TEST(AcquisitionComponentTest, ThePosesOnlyToolMustBeARequiredTool) {
