@@ -118,12 +118,15 @@ void WriteCalibrationFile(const CalibrationRecord& calibration, CalibrationForma
     }
     case CalibrationFormat::kTfm:
     case CalibrationFormat::kH5:
-      if ((format == CalibrationFormat::kH5) !=
-          (path.size() > 3 && path.substr(path.size() - 3) == ".h5")) {
+      if (path != "-" && (format == CalibrationFormat::kH5) !=
+                             (path.size() > 3 && path.substr(path.size() - 3) == ".h5")) {
         ThrowInputError(path, 0,
                         format == CalibrationFormat::kH5
                             ? "an .h5 transform file must end in .h5"
                             : "a text ITK transform file must end in .tfm or .txt");
+      }
+      if (path == "-" && format == CalibrationFormat::kH5) {
+        ThrowInputError(path, 0, "an .h5 transform is binary and cannot go to standard output");
       }
       WriteSlicerTransformFile(calibration.probe_from_image, scene, path);
       return;

@@ -17,6 +17,9 @@ bool EndsWith(const std::string& text, const std::string& suffix) {
 
 bool IsH5(const std::string& path) { return EndsWith(path, ".h5"); }
 
+// "-" is standard output (core/util/atomic_file.h): the text format, as for a .tfm.
+bool IsStandardOutput(const std::string& path) { return path == "-"; }
+
 }  // namespace
 
 bool IsItkTransformPath(const std::string& path) {
@@ -25,7 +28,7 @@ bool IsItkTransformPath(const std::string& path) {
 
 std::string SlicerTransformFileBytes(const Matrix34& probe_from_image, SlicerScene scene,
                                      const std::string& path) {
-  if (!IsItkTransformPath(path)) {
+  if (!IsItkTransformPath(path) && !IsStandardOutput(path)) {
     ThrowInputError(path, 0, "an ITK transform file must end in .tfm, .txt or .h5");
   }
   const Matrix34 resampling = ItkResamplingFromProbeFromImage(probe_from_image, scene, path);

@@ -102,7 +102,8 @@ TEST(UscalProgramTest, OutDashWritesTextToStandardOutput) {
       EXPECT_EQ(to_stdout.out.substr(0, 40), written.substr(0, 40));
       EXPECT_NE(to_stdout.out.find("</"), std::string::npos) << to_stdout.out;
     }
-    EXPECT_EQ(to_stdout.err, "wrote - (" + format + ")\n");
+    const std::string scene = format == "tfm" ? ", slicer scene plus" : "";
+    EXPECT_EQ(to_stdout.err, "wrote - (" + format + scene + ")\n");
   }
   EXPECT_FALSE(std::filesystem::exists(std::filesystem::current_path() / "-"));
 }
