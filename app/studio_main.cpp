@@ -1,6 +1,6 @@
 // uscal-studio: the desktop application (cli.md):
 //   uscal-studio [--version] [--demo] [--session FILE] [--read-only]
-//                [--screenshot FILE.png [--screenshot-step STEP]]
+//                [--screenshot FILE.png [--screenshot-step STEP] [--plus-data DIR]]
 // The session (--session FILE, default: the user's data folder) is restored when it exists,
 // autosaved into once data is loaded, and locked against a second window; --read-only opens
 // a locked one without asking. --demo opens on the embedded default, a simulated Cambridge
@@ -99,7 +99,10 @@ int main(int argc, char** argv) {
                                 "STEP", "load");
   const QCommandLineOption export_path("export", "Where the demo's export step writes (default: "
                                        "beside the screenshot).", "FILE.xml");
-  parser.addOptions({demo, session, read_only, screenshot, step, export_path});
+  const QCommandLineOption plus_data("plus-data", "Where the plus-* screenshot steps find PLUS's "
+                                     "fCal 2.0 test data (default ../shared/data).", "DIR",
+                                     "../shared/data");
+  parser.addOptions({demo, session, read_only, screenshot, step, export_path, plus_data});
   parser.process(application);
 
   const auto target = uscal::ui::ParseDemoStep(parser.value(step));
@@ -135,6 +138,7 @@ int main(int argc, char** argv) {
                             ? parser.value(export_path)
                             : QFileInfo(png).absolutePath() + "/demo_probe_from_image.xml";
     auto* workflow = new uscal::ui::DemoWorkflow(&window, *target, xml, &window);
+    workflow->SetPlusDataFolder(parser.value(plus_data));
     QObject::connect(workflow, &uscal::ui::DemoWorkflow::finished, &window,
                      [&window, png](bool ok, const QString& message) {
                        const bool saved = window.grab().save(png);

@@ -17,6 +17,13 @@ AnnotationPanel::AnnotationPanel(SessionController* controller, AnnotationWorksp
   progress_->setStyleSheet("QLabel { font-weight: bold; }");
   suggestions_ = new QLabel(this);
   suggestions_->setObjectName("suggestionStatus");
+  segmentation_ = new JobProgressBar(this);
+  segmentation_->setObjectName("segmentationProgress");
+  segmentation_summary_ = new QLabel(this);
+  segmentation_summary_->setObjectName("segmentationSummary");
+  segmentation_summary_->setWordWrap(true);
+  cancel_segmentation_ = new QPushButton("Cancel", this);
+  cancel_segmentation_->setObjectName("cancelSegmentationButton");
   wire_label_ = new QLabel("wire from this frame on", this);
   wire_ = new QComboBox(this);
   wire_->setObjectName("annotationWire");
@@ -78,6 +85,11 @@ AnnotationPanel::AnnotationPanel(SessionController* controller, AnnotationWorksp
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(progress_);
   layout->addWidget(suggestions_);
+  auto* segmentation_row = new QHBoxLayout;
+  segmentation_row->addWidget(segmentation_, 1);
+  segmentation_row->addWidget(cancel_segmentation_);
+  layout->addLayout(segmentation_row);
+  layout->addWidget(segmentation_summary_);
   layout->addLayout(suggestion_row);
   layout->addLayout(wire_row);
   layout->addLayout(grid);
@@ -96,6 +108,8 @@ AnnotationPanel::AnnotationPanel(SessionController* controller, AnnotationWorksp
     }
     workspace_->view()->setFocus();
   });
+  connect(cancel_segmentation_, &QPushButton::clicked, this,
+          [this] { controller_->session().points().RequestCancelSegmentation(); });
   connect(export_, &QPushButton::clicked, this, [this] {
     const QString path = QFileDialog::getSaveFileName(this, "Export the annotated points",
                                                       "points.csv", "Tracked points CSV (*.csv)");
@@ -112,6 +126,7 @@ AnnotationPanel::AnnotationPanel(SessionController* controller, AnnotationWorksp
           &AnnotationPanel::Refresh);
   connect(controller_, &SessionController::progressChanged, this,
           [this](const QString& stage, qint64 done, qint64 total) {
+            if (stage == "segmenting wires") segmentation_->Show(stage, done, total);
             if (stage == "finding suggestions") {
               suggestions_->setText(
                   QString("Suggestions: %1 of %2 frames").arg(done).arg(total));
@@ -181,6 +196,17 @@ void AnnotationPanel::Refresh() {
     box->setEnabled(tunable);
   }
   progress_->setText(QString::fromStdString(session.points().Progress().Text()));
+  suggestions_->setVisible(!session.points().SegmentsAutomatically());
+  const bool segmenting = session.points().segmentation_busy();
+  const std::string& summary = session.points().segmentation_summary();
+  segmentation_->SetRunning(segmenting);
+  segmentation_->setVisible(segmenting);
+  cancel_segmentation_->setVisible(segmenting);
+  segmentation_summary_->setVisible(!segmenting && !summary.empty());
+  segmentation_summary_->setText(
+      "Automatic segmentation: " + QString::fromStdString(summary) +
+      ". Amber dots are automatic: drag one to correct it, or click with a wire chosen in "
+      "\"next dot is wire\"; S rejects a frame.");
   const int count = session.frame_count();
   if (session.points().suggested_frame_count() == count && count > 0) {
     int with = 0;

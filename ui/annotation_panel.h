@@ -11,6 +11,7 @@
 #include <QWidget>
 
 #include "ui/annotation_workspace.h"
+#include "ui/job_progress_bar.h"
 #include "ui/session_controller.h"
 
 namespace uscal::ui {
@@ -38,6 +39,10 @@ class AnnotationPanel : public QWidget {
   AnnotationWorkspace* workspace_;
   QLabel* progress_;
   QLabel* suggestions_;
+  // N-wire recordings: the automatic segmentation's progress or summary, and its cancel.
+  JobProgressBar* segmentation_;
+  QLabel* segmentation_summary_;
+  QPushButton* cancel_segmentation_;
   QLabel* wire_label_;
   QComboBox* wire_;
   std::vector<QPushButton*> command_buttons_;

@@ -1,5 +1,6 @@
 #include "ui/annotation_view.h"
 
+#include <QLineF>
 #include <QMouseEvent>
 #include <QPainter>
 #include <algorithm>
@@ -73,7 +74,8 @@ void AnnotationView::PaintMarks(QPainter* painter, const QTransform& image_to_wi
     painter->drawPoint(at);
   }
   for (const AnnotatedPoint& point : overlay_.annotation.points) {
-    const QPointF at = image_to_widget.map(QPointF(point.u, point.v));
+    const bool dragged = drag_ && drag_->moved && drag_->label == point.label && cursor_;
+    const QPointF at = dragged ? *cursor_ : image_to_widget.map(QPointF(point.u, point.v));
     // A residual that stands out is what a wrong click looks like: red.
     const PointResidual* residual = nullptr;
     for (const PointResidual& r : overlay_.residuals) {
@@ -81,7 +83,9 @@ void AnnotationView::PaintMarks(QPainter* painter, const QTransform& image_to_wi
     }
     const bool suspicious = residual && overlay_.stands_out_above_mm > 0 &&
                             residual->residual_mm > overlay_.stands_out_above_mm;
-    const QColor colour = suspicious ? QColor(255, 70, 70) : QColor(120, 255, 90);
+    const QColor colour = suspicious               ? QColor(255, 70, 70)
+                          : point.from_suggestion ? QColor(255, 200, 40)
+                                                  : QColor(120, 255, 90);
     painter->setPen(QPen(QColor(0, 0, 0, 160), 4));
     painter->drawLine(at + QPointF(-8, 0), at + QPointF(8, 0));
     painter->drawLine(at + QPointF(0, -8), at + QPointF(0, 8));
@@ -142,13 +146,22 @@ void AnnotationView::paintEvent(QPaintEvent* event) {
   if (overlay_.annotation.skipped) {
     painter.setPen(QColor(255, 190, 60));
     painter.drawText(rect().adjusted(10, 10, -10, -10), Qt::AlignBottom | Qt::AlignLeft,
-                     "skipped: no target visible");
+                     overlay_.skipped_reason.isEmpty() ? QString("skipped: no target visible")
+                                                       : overlay_.skipped_reason);
   }
   PaintMagnifier(&painter);
 }
 
 void AnnotationView::mousePressEvent(QMouseEvent* event) {
   if (event->button() == Qt::LeftButton && !shown_image().isNull()) {
+    const QTransform view = ImageToWidget();
+    for (const AnnotatedPoint& point : overlay_.annotation.points) {
+      const QPointF mark = view.map(QPointF(point.u, point.v));
+      if (QLineF(mark, event->position()).length() <= kGrabPx) {
+        drag_ = Drag{point.label, event->position(), false};
+        return;
+      }
+    }
     // Not rounded: the click's own position in image coordinates.
     const Eigen::Vector2d at = WidgetToImage(event->position());
     emit pointClicked(at.x(), at.y());
@@ -159,7 +172,22 @@ void AnnotationView::mousePressEvent(QMouseEvent* event) {
 
 void AnnotationView::mouseMoveEvent(QMouseEvent* event) {
   cursor_ = event->position();
+  if (drag_ && QLineF(drag_->pressed, event->position()).length() > 2) drag_->moved = true;
+  if (drag_) update();
   ImageView::mouseMoveEvent(event);
+}
+
+void AnnotationView::mouseReleaseEvent(QMouseEvent* event) {
+  if (event->button() != Qt::LeftButton || !drag_) return ImageView::mouseReleaseEvent(event);
+  const Drag drag = *drag_;
+  drag_.reset();
+  const Eigen::Vector2d at = WidgetToImage(drag.moved ? event->position() : drag.pressed);
+  // A press on a point without moving is a click there, as before.
+  if (drag.moved) {
+    emit pointDragged(QString::fromStdString(drag.label), at.x(), at.y());
+  } else {
+    emit pointClicked(at.x(), at.y());
+  }
 }
 
 void AnnotationView::leaveEvent(QEvent* event) {

@@ -3,8 +3,9 @@
 // window/level) where the left button places the target at the click's sub-pixel image
 // position, with a magnifier inset around the cursor, the detector's suggestion drawn as a
 // dashed cyan ring, the clicked points as crosses with their wire and their residual in the
-// running calibration, and the annotation keys (AnnotationCommandForKey). The view only
-// reports clicks and keys; AnnotationWorkspace turns them into session requests.
+// running calibration (automatic ones, not yet edited, in amber), and the annotation keys
+// (AnnotationCommandForKey). A press on a point and a drag moves it. The view only reports
+// clicks, drags and keys; AnnotationWorkspace turns them into session requests.
 #include <QKeyEvent>
 #include <optional>
 #include <vector>
@@ -35,6 +36,8 @@ struct AnnotationOverlay {
   FrameAnnotation annotation;
   std::vector<PointResidual> residuals;  // this frame's, from the running calibration
   double stands_out_above_mm = 0;        // RunningCalibration::stands_out_above_mm()
+  // Why a skipped frame is skipped when the automatic segmentation rejected it.
+  QString skipped_reason;
 };
 
 class AnnotationView : public ImageView {
@@ -53,12 +56,15 @@ class AnnotationView : public ImageView {
 
  signals:
   void pointClicked(double u, double v);
+  // A point of `label` dragged to (u, v).
+  void pointDragged(const QString& label, double u, double v);
   void commandRequested(AnnotationCommand command);
 
  protected:
   void paintEvent(QPaintEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
   void leaveEvent(QEvent* event) override;
   void keyPressEvent(QKeyEvent* event) override;
   // Tab is an annotation key here, not a focus change.
@@ -71,6 +77,15 @@ class AnnotationView : public ImageView {
 
   AnnotationOverlay overlay_;
   std::optional<QPointF> cursor_;  // widget coordinates
+  // The point under the left button's press, while it is held: dragged when it moves.
+  struct Drag {
+    std::string label;
+    QPointF pressed;  // widget coordinates
+    bool moved = false;
+  };
+  std::optional<Drag> drag_;
+  // A point grabbed within this many widget pixels of its mark.
+  static constexpr double kGrabPx = 8;
 };
 
 }  // namespace uscal::ui

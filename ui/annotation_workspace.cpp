@@ -21,6 +21,10 @@ AnnotationWorkspace::AnnotationWorkspace(SessionController* controller, QWidget*
   layout->addWidget(strip_);
   layout->addWidget(frame_line_);
   connect(view_, &AnnotationView::pointClicked, this, &AnnotationWorkspace::Click);
+  connect(view_, &AnnotationView::pointDragged, this,
+          [this](const QString& label, double u, double v) {
+            controller_->session().points().RequestAnnotate(frame_, u, v, label.toStdString());
+          });
   connect(view_, &AnnotationView::commandRequested, this, &AnnotationWorkspace::Execute);
   connect(strip_, &FrameStatusStrip::frameClicked, this, &AnnotationWorkspace::SetCurrentFrame);
   connect(controller_, &SessionController::documentChanged, this, &AnnotationWorkspace::Refresh);
@@ -149,6 +153,11 @@ void AnnotationWorkspace::Refresh() {
     overlay.annotation = it->second;
   }
   overlay.stands_out_above_mm = running.stands_out_above_mm();
+  const std::string segmentation = session.points().SegmentationOf(frame_);
+  if (!segmentation.empty() && segmentation.rfind("ok", 0) != 0) {
+    overlay.skipped_reason =
+        "the automatic segmentation rejected this frame: " + QString::fromStdString(segmentation);
+  }
   std::vector<bool> stands_out(count, false);
   for (const PointResidual& residual : running.residuals) {
     if (residual.frame == frame_) overlay.residuals.push_back(residual);
@@ -165,10 +174,21 @@ void AnnotationWorkspace::Refresh() {
   QString line = QString("Frame %1 of %2: ").arg(frame_).arg(count);
   switch (StatusOf(document.annotations, frame_)) {
     case FrameStatus::kLeft: line += "not annotated yet"; break;
-    case FrameStatus::kSkipped: line += "skipped"; break;
+    case FrameStatus::kSkipped:
+      line += segmentation.empty() || segmentation.rfind("ok", 0) == 0
+                  ? QString("skipped")
+                  : "rejected by the automatic segmentation (" +
+                        QString::fromStdString(segmentation) + ")";
+      break;
     case FrameStatus::kAnnotated: {
       const FrameAnnotation& annotation = document.annotations.at(frame_);
       line += QString("%1 point(s)").arg(annotation.points.size());
+      if (!segmentation.empty()) {
+        const auto automatic = std::count_if(annotation.points.begin(), annotation.points.end(),
+                                             [](const AnnotatedPoint& p) { return p.from_suggestion; });
+        line += QString(", %1 automatic, %2 edited").arg(automatic).arg(
+                    static_cast<qlonglong>(annotation.points.size()) - automatic);
+      }
       if (annotation.points.size() == 1) {
         line += QString(" at (%1, %2)%3")
                     .arg(annotation.points[0].u, 0, 'f', 2)
@@ -192,7 +212,9 @@ void AnnotationWorkspace::Refresh() {
     line += wire.empty() ? " | no wire chosen for this frame"
                          : QString(" | wire %1").arg(QString::fromStdString(wire));
   }
-  if (const auto suggestion = session.points().Suggestion(frame_)) {
+  if (session.points().SegmentsAutomatically()) {
+    if (session.points().segmentation_busy()) line += " | the automatic segmentation is running";
+  } else if (const auto suggestion = session.points().Suggestion(frame_)) {
     line += QString(" | suggestion (%1, %2), score %3: Enter accepts")
                 .arg(suggestion->u, 0, 'f', 1)
                 .arg(suggestion->v, 0, 'f', 1)

@@ -1,5 +1,7 @@
 #include "ui/calibrate_panel.h"
 
+#include <QFileDialog>
+#include <QFileInfo>
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QVBoxLayout>
@@ -30,6 +32,12 @@ CalibratePanel::CalibratePanel(SessionController* controller, QWidget* parent)
   seed_->setObjectName("calibrationSeed");
   seed_->setRange(0, 1 << 30);
   seed_->setKeyboardTracking(false);
+  validation_ = new QPushButton("Validation recording...", this);
+  validation_->setObjectName("validationRecordingButton");
+  validation_->setToolTip("N-wire: a second recording of the phantom, segmented and measured "
+                          "with PLUS's validation measure; the calibration never sees it");
+  validation_label_ = new ElidedLabel(this);
+  validation_label_->setObjectName("validationRecordingLabel");
   calibrate_ = new QPushButton("Calibrate", this);
   calibrate_->setObjectName("calibrateButton");
   cancel_ = new QPushButton("Cancel", this);
@@ -43,6 +51,12 @@ CalibratePanel::CalibratePanel(SessionController* controller, QWidget* parent)
   form->addRow(ransac_);
   form->addRow("RANSAC threshold", threshold_);
   form->addRow("RANSAC seed", seed_);
+  validation_row_ = new QWidget(this);
+  auto* validation = new QHBoxLayout(validation_row_);
+  validation->setContentsMargins(0, 0, 0, 0);
+  validation->addWidget(validation_);
+  validation->addWidget(validation_label_, 1);
+  form->addRow(validation_row_);
   auto* run = new QHBoxLayout;
   run->addWidget(calibrate_, 1);
   run->addWidget(cancel_);
@@ -57,6 +71,11 @@ CalibratePanel::CalibratePanel(SessionController* controller, QWidget* parent)
   connect(threshold_, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
           &CalibratePanel::SendOptions);
   connect(seed_, qOverload<int>(&QSpinBox::valueChanged), this, &CalibratePanel::SendOptions);
+  connect(validation_, &QPushButton::clicked, this, [this] {
+    const QString path = QFileDialog::getOpenFileName(
+        this, "Open the validation recording", {}, "Tracked sequences (*.mha *.mhd *.nrrd)");
+    if (!path.isEmpty()) SetValidationRecording(path);
+  });
   connect(calibrate_, &QPushButton::clicked, this, [this] { controller_->session().calibration().RequestCalibrate(); });
   connect(cancel_, &QPushButton::clicked, this, [this] { controller_->session().RequestCancel(); });
   connect(controller_, &SessionController::documentChanged, this, &CalibratePanel::ShowDocument);
@@ -66,11 +85,28 @@ CalibratePanel::CalibratePanel(SessionController* controller, QWidget* parent)
   ShowState();
 }
 
+bool CalibratePanel::SetValidationRecording(const QString& path) {
+  return controller_->session().calibration().RequestSetValidationRecording(path.toStdString());
+}
+
 void CalibratePanel::ShowDocument() {
   const CalibrationOptions options =
       controller_->session().calibration().EffectiveCalibrationOptions();
-  method_->setText(QString("%1 (%2 phantom)")
-                       .arg(MethodName(options.method), QString::fromStdString(options.phantom_name)));
+  const SessionDocument& document = controller_->session().document();
+  const bool n_wire = controller_->session().points().SegmentsAutomatically();
+  method_->setText(n_wire ? QString("N-wire, as PLUS fCal")
+                          : QString("%1 (%2 phantom)")
+                                .arg(MethodName(options.method),
+                                     QString::fromStdString(options.phantom_name)));
+  method_->setToolTip(n_wire ? QString("uscal calibrate --plus-config: the cost chosen by "
+                                       "cross-validation within the recording, the phantom's "
+                                       "pose from the device set's Phantom->Reference")
+                             : QString());
+  validation_row_->setVisible(n_wire);
+  validation_label_->SetFullText(
+      document.validation_path.empty()
+          ? QString("none (optional)")
+          : QFileInfo(QString::fromStdString(document.validation_path)).fileName());
   const QSignalBlocker b1(solver_), b2(ransac_), b3(threshold_), b4(seed_);
   solver_->setCurrentIndex(solver_->findData(static_cast<int>(options.solver)));
   ransac_->setChecked(options.use_ransac);
@@ -83,6 +119,7 @@ void CalibratePanel::ShowDocument() {
 void CalibratePanel::ShowState() {
   const bool editable = controller_->Accepts(SessionInput::kRequestSetCalibrationOptions);
   solver_->setEnabled(editable);
+  validation_->setEnabled(editable);
   ransac_->setEnabled(editable);
   calibrate_->setEnabled(controller_->Accepts(SessionInput::kRequestCalibrate));
   const bool calibrating = controller_->session().state() == SessionState::kCalibrating;

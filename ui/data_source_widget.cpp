@@ -33,7 +33,9 @@ DataSourceWidget::DataSourceWidget(SessionController* controller, QWidget* paren
   phantom_definition_ = new QPushButton("Phantom definition...", this);
   phantom_definition_->setObjectName("phantomDefinitionButton");
   phantom_definition_->setToolTip("The wires of the phantom a recorded sequence shows, in the "
-                                  "Phantom frame (a JSON file: docs/formats-conventions.md, Phantom definition JSON)");
+                                  "Phantom frame: a JSON file (docs/formats-conventions.md, Phantom "
+                                  "definition JSON) or a PLUS device set (PlusDeviceSet_*.xml), "
+                                  "whose N-wire recordings are segmented automatically");
   phantom_definition_label_ = new ElidedLabel(this);
   phantom_definition_label_->setObjectName("phantomDefinitionLabel");
   source_ = new QLabel(this);
@@ -76,7 +78,7 @@ DataSourceWidget::DataSourceWidget(SessionController* controller, QWidget* paren
   });
   connect(phantom_definition_, &QPushButton::clicked, this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, "Open a phantom definition", {},
-                                                      "Phantom definitions (*.json)");
+                                                      "Phantom definitions and PLUS device sets (*.json *.xml)");
     if (!path.isEmpty()) SetPhantomDefinition(path);
   });
   connect(phantom_, qOverload<int>(&QComboBox::currentIndexChanged), this, [this] {
@@ -128,6 +130,7 @@ void DataSourceWidget::ShowPhantomDefinition() {
                  .arg(QFileInfo(QString::fromStdString(document.phantom_definition_path))
                           .fileName())
                  .arg(document.phantom_definition->wires.size());
+      if (!document.plus_configuration.empty()) text += ", PLUS device set";
       break;
     case WireSource::kDefault: text = "the built-in three-wire phantom"; break;
     case WireSource::kMissing:

@@ -51,7 +51,9 @@ ExportPanel::ExportPanel(SessionController* controller, QWidget* parent)
     const QString path = QFileDialog::getSaveFileName(this, "Export the calibration",
                                                       tfm  ? "probe_from_image.tfm"
                                                       : h5 ? "probe_from_image.h5"
-                                                           : "probe_from_image.xml",
+                                                      : format == CalibrationFileFormat::kPlusConfiguration
+                                                          ? "PlusDeviceSet.calibrated.xml"
+                                                          : "probe_from_image.xml",
                                                       tfm  ? "ITK transform (*.tfm)"
                                                       : h5 ? "ITK transform, HDF5 (*.h5)"
                                                            : "XML (*.xml)");
@@ -79,6 +81,15 @@ bool ExportPanel::ImportFrom(const QString& path) {
 }
 
 void ExportPanel::ShowState() {
+  // The device set with Image->Probe set is offered when the phantom came from one.
+  const int device_set = format_->findData(static_cast<int>(CalibrationFileFormat::kPlusConfiguration));
+  const bool has_device_set = !controller_->session().document().plus_configuration.empty();
+  if (has_device_set && device_set < 0) {
+    format_->addItem("PLUS device set with Image->Probe set (.xml)",
+                     static_cast<int>(CalibrationFileFormat::kPlusConfiguration));
+  } else if (!has_device_set && device_set >= 0) {
+    format_->removeItem(device_set);
+  }
   export_->setEnabled(controller_->Accepts(SessionInput::kRequestExport));
   import_->setEnabled(controller_->Accepts(SessionInput::kRequestImportCalibration));
   const auto format = static_cast<CalibrationFileFormat>(format_->currentData().toInt());

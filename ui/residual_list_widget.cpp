@@ -59,6 +59,11 @@ void ResidualListWidget::SetRunningCalibration(const RunningCalibration& running
   const int sort_column = table_->horizontalHeader()->sortIndicatorSection();
   const Qt::SortOrder order = table_->horizontalHeader()->sortIndicatorOrder();
   table_->setSortingEnabled(false);  // filling a sorted table reorders rows under our feet
+  // Sized once when filled: resizing to the contents on every item costs the square of the
+  // rows (an N-wire recording has 1,710 dots).
+  QHeaderView* header = table_->horizontalHeader();
+  header->setSectionResizeMode(QHeaderView::Interactive);
+  table_->setUpdatesEnabled(false);
   table_->setRowCount(static_cast<int>(residuals_.size()));
   const double stands_out = running.stands_out_above_mm();
   for (int row = 0; row < static_cast<int>(residuals_.size()); ++row) {
@@ -74,6 +79,8 @@ void ResidualListWidget::SetRunningCalibration(const RunningCalibration& running
   }
   table_->setSortingEnabled(true);
   table_->sortByColumn(sort_column, order);
+  header->setSectionResizeMode(QHeaderView::ResizeToContents);
+  table_->setUpdatesEnabled(true);
 }
 
 int ResidualListWidget::WorstFrame() const {

@@ -124,6 +124,25 @@ ResultsPanel::ResultsPanel(SessionController* controller, QWidget* parent)
   Refresh();
 }
 
+// PLUS's figures first for an N-wire recording: they are what a PLUS user compares.
+QString ResultsPanel::NWireHtml(const std::optional<NWireWorkflowReport>& n_wire) {
+  if (!n_wire) return {};
+  QString html = QString("<p><b>N-wire (PLUS's measure, best 95 %)</b><br>method: %1<br>"
+                         "calibration recording: %2 +- %3 mm")
+                     .arg(QString::fromStdString(n_wire->method.Name()))
+                     .arg(n_wire->on_calibration.mean_mm(), 0, 'f', 3)
+                     .arg(n_wire->on_calibration.std_mm(), 0, 'f', 3);
+  if (n_wire->validation) {
+    html += QString("<br><b>validation recording: %1 +- %2 mm</b> (%3 frames)")
+                .arg(n_wire->validation->mean_mm(), 0, 'f', 3)
+                .arg(n_wire->validation->std_mm(), 0, 'f', 3)
+                .arg(n_wire->validation->frames);
+  } else {
+    html += "<br>no validation recording (step 3, \"Validation recording...\")";
+  }
+  return html + "</p>";
+}
+
 void ResultsPanel::Refresh() {
   const CalibrationSessionComponent& session = controller_->session();
   const SessionState state = session.state();
@@ -138,8 +157,10 @@ void ResultsPanel::Refresh() {
     failure_->hide();
     stale_ = *report;
     stale_data_ = session.sequence().get();
-    summary_->setText(ReportHtml(*report));
-    full_report_->setPlainText(QString::fromStdString(report->FullReport()));
+    const auto& n_wire = session.calibration().n_wire_report();
+    summary_->setText(NWireHtml(n_wire) + ReportHtml(*report));
+    full_report_->setPlainText(
+        QString::fromStdString(n_wire ? n_wire->FullReport() : report->FullReport()));
     full_report_->setEnabled(true);
     full_report_->setVisible(true);
     chart_->SetResiduals(report->residuals);

@@ -28,6 +28,7 @@ class ResultsPanel : public QWidget {
 
  private:
   void Refresh();
+  static QString NWireHtml(const std::optional<NWireWorkflowReport>& n_wire);
   void ShowFailure(const QString& message);
 
   SessionController* controller_;

@@ -6,6 +6,7 @@
 #include "app/demo/studio_demo_files.h"
 #include "core/simulation/demo_scans.h"
 #include "app/studio_demo/annotation_demo.h"
+#include "app/studio_demo/plus_demo.h"
 #include "app/studio_demo/window_parts.h"
 #include "ui/evaluation_panel.h"
 #include "ui/live_view_widget.h"
@@ -22,7 +23,14 @@ const std::pair<DemoStep, const char*> kStepNames[] = {
     {DemoStep::kLive, "live"},           {DemoStep::kPivot, "pivot"}, {DemoStep::kEvaluate, "evaluate"},
     {DemoStep::kAnnotate, "annotate"},   {DemoStep::kResiduals, "residuals"},
     {DemoStep::kWalkthrough, "walkthrough"}, {DemoStep::kCrossWireResults, "crosswire-results"},
-    {DemoStep::kCrossWireCalibrated, "crosswire-calibrated"}};
+    {DemoStep::kCrossWireCalibrated, "crosswire-calibrated"},
+    {DemoStep::kPlusSegmented, "plus-segmented"}, {DemoStep::kPlusCorrected, "plus-corrected"},
+    {DemoStep::kPlusCalibrated, "plus-calibrated"}};
+
+bool IsPlusStep(DemoStep step) {
+  return step == DemoStep::kPlusSegmented || step == DemoStep::kPlusCorrected ||
+         step == DemoStep::kPlusCalibrated;
+}
 
 bool IsAnnotationStep(DemoStep step) {
   return step == DemoStep::kAnnotate || step == DemoStep::kResiduals ||
@@ -61,6 +69,7 @@ void DemoWorkflow::Start() {
   if (target_ == DemoStep::kPivot) return StartPivot();
   if (target_ == DemoStep::kEvaluate) return StartEvaluate();
   if (IsAnnotationStep(target_)) return StartAnnotation();
+  if (IsPlusStep(target_)) return StartPlus();
   CalibrationSessionComponent& session = window_->controller()->session();
   if (session.state() == SessionState::kNoData) {
     session.RequestLoadSimulated(DemoOptions(Phantom::kCambridge));
@@ -70,7 +79,7 @@ void DemoWorkflow::Start() {
 }
 
 void DemoWorkflow::Advance(SessionState state) {
-  if (done_ || IsAnnotationStep(target_)) return;  // AnnotationDemo drives those
+  if (done_ || IsAnnotationStep(target_) || IsPlusStep(target_)) return;  // their drivers do
   CalibrationSessionComponent& session = window_->controller()->session();
   switch (state) {
     case SessionState::kFramesLoaded:
@@ -171,6 +180,19 @@ void DemoWorkflow::StartAnnotation() {
                                                                 : Goal::kWalkthrough;
   auto* demo = new AnnotationDemo(window_, goal, this);
   connect(demo, &AnnotationDemo::finished, this, [this](bool ok, const QString& message) {
+    done_ = true;
+    emit finished(ok, message);
+  });
+  demo->Start();
+}
+
+void DemoWorkflow::StartPlus() {
+  using Goal = PlusDemo::Goal;
+  const Goal goal = target_ == DemoStep::kPlusSegmented   ? Goal::kSegmented
+                    : target_ == DemoStep::kPlusCorrected ? Goal::kCorrected
+                                                          : Goal::kCalibrated;
+  auto* demo = new PlusDemo(window_, goal, plus_data_, this);
+  connect(demo, &PlusDemo::finished, this, [this](bool ok, const QString& message) {
     done_ = true;
     emit finished(ok, message);
   });

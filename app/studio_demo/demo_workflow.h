@@ -18,9 +18,11 @@ namespace uscal::ui {
 // temporary folder (app/demo/studio_demo_files.h).
 // kAnnotate, kResiduals, kWalkthrough, kCrossWireResults (Results before calibrating),
 // kCrossWireCalibrated (after): the simulated cross-wire scan annotated (AnnotationDemo).
+// kPlusSegmented, kPlusCorrected, kPlusCalibrated: PLUS's fCal 2.0 recordings (PlusDemo).
 enum class DemoStep {
   kLoad, kRoi, kDetect, kCalibrate, kScene, kExport, kLive, kPivot, kEvaluate,
-  kAnnotate, kResiduals, kWalkthrough, kCrossWireResults, kCrossWireCalibrated
+  kAnnotate, kResiduals, kWalkthrough, kCrossWireResults, kCrossWireCalibrated,
+  kPlusSegmented, kPlusCorrected, kPlusCalibrated
 };
 
 // "load", "roi", "detect", "calibrate", "scene", "export", "live", "pivot", "evaluate";
@@ -34,6 +36,8 @@ class DemoWorkflow : public QObject {
   // `export_path` is where the export step writes the IGSTK XML.
   DemoWorkflow(MainWindow* window, DemoStep target, QString export_path, QObject* parent = nullptr);
 
+  // Where the PLUS steps find PLUS's fCal 2.0 files (default ../shared/data).
+  void SetPlusDataFolder(const QString& folder) { plus_data_ = folder; }
   // Loads the demo scan (or starts from the state a restored session reached).
   void Start();
 
@@ -47,11 +51,13 @@ class DemoWorkflow : public QObject {
   void StartPivot();
   void StartEvaluate();
   void StartAnnotation();
+  void StartPlus();
   void Finish(bool ok, const QString& message);
 
   MainWindow* window_;
   DemoStep target_;
   QString export_path_;
+  QString plus_data_ = "../shared/data";
   bool done_ = false;
   std::unique_ptr<QTemporaryDir> demo_files_;  // the pivot and evaluation steps' inputs
 };

@@ -15,6 +15,8 @@ target_sources(uscal_core PRIVATE
   point_target_background.cpp
   point_target_workflow_component.cpp
   machine_diagrams.cpp
+  n_wire_session.cpp
+  point_target_segmentation.cpp
   roi_shape.cpp
   session_context.cpp
   session_document.cpp

@@ -6,7 +6,8 @@ namespace uscal {
 
 AnnotatedTrackedPoints TrackedPointsFromAnnotations(
     const TrackedSequence& sequence, const FrameAnnotations& annotations,
-    const std::optional<Eigen::Vector3d>& tip_in_stylus) {
+    const std::optional<Eigen::Vector3d>& tip_in_stylus,
+    const std::optional<Eigen::Matrix4d>& reference_from_phantom) {
   AnnotatedTrackedPoints result;
   for (const auto& [frame, annotation] : annotations) {
     if (annotation.skipped || annotation.points.empty()) continue;
@@ -24,6 +25,12 @@ AnnotatedTrackedPoints TrackedPointsFromAnnotations(
       result.frames_without_pose.push_back(frame);
       continue;
     }
+    std::optional<Eigen::Matrix4d> tracker_from_phantom = tracked.Pose(kTrackerFromPhantom);
+    if (!tracker_from_phantom && reference_from_phantom) {
+      if (const auto tracker_from_reference = tracked.Pose(kTrackerFromReference)) {
+        tracker_from_phantom = *tracker_from_reference * *reference_from_phantom;
+      }
+    }
     for (const AnnotatedPoint& clicked : annotation.points) {
       TrackedPoint point;
       point.frame = frame;
@@ -31,7 +38,7 @@ AnnotatedTrackedPoints TrackedPointsFromAnnotations(
       point.u = clicked.u;
       point.v = clicked.v;
       point.tracker_from_probe = *tracker_from_probe;
-      point.tracker_from_phantom = tracked.Pose(kTrackerFromPhantom);
+      point.tracker_from_phantom = tracker_from_phantom;
       point.tip_in_tracker = tip_in_tracker;
       result.points.push_back(std::move(point));
     }

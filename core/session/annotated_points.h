@@ -21,10 +21,13 @@ struct AnnotatedTrackedPoints {
 // ProbeToTracker of each frame; PhantomToTracker where the frame has it (a phantom with a
 // sensor); with `tip_in_stylus` (the pointer method, from a pivot calibration) TipInTracker =
 // tracker_from_stylus * tip_in_stylus, for frames whose StylusToTracker is OK (a frame
-// without it is left out like one without a probe pose).
+// without it is left out like one without a probe pose). With `reference_from_phantom` (a
+// PLUS device set's Phantom->Reference), a frame without PhantomToTracker takes
+// ReferenceToTracker x Phantom->Reference when it has the reference's pose.
 AnnotatedTrackedPoints TrackedPointsFromAnnotations(
     const TrackedSequence& sequence, const FrameAnnotations& annotations,
-    const std::optional<Eigen::Vector3d>& tip_in_stylus);
+    const std::optional<Eigen::Vector3d>& tip_in_stylus,
+    const std::optional<Eigen::Matrix4d>& reference_from_phantom = std::nullopt);
 
 // Reads points back as annotations of `sequence`: every row needs a frame the sequence has,
 // with the ProbeToTracker that frame has (within 1e-6 mm: a CSV of other data is refused),

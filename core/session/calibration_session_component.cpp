@@ -6,7 +6,7 @@
 #include <string>
 #include <utility>
 
-#include "core/io/phantom_json.h"
+#include "core/session/n_wire_session.h"
 #include "core/session/session_file.h"
 #include "core/util/errors.h"
 
@@ -102,6 +102,7 @@ bool CalibrationSessionComponent::RequestSetPhantom(Phantom phantom) {
   // The RANSAC threshold follows the residual's dimension (calibration_options.h).
   document.calibration.ransac.max_error = DefaultRansacThreshold(MethodOf(phantom));
   if (points_.suggested_frame_count() == 0) points_.StartSuggestions();
+  points_.StartSegmentation();
   points_.AnnotationsChanged();
   return true;
 }
@@ -159,18 +160,21 @@ bool CalibrationSessionComponent::RequestSetStylusTip(const Eigen::Vector3d& tip
 }
 
 bool CalibrationSessionComponent::RequestSetPhantomDefinition(const std::string& path) {
-  std::optional<PhantomDefinition> definition;
+  SessionPhantomDefinition definition;
   const bool done = context_.Request(I::kRequestSetPhantomDefinition, [&] {
     try {
-      definition = ReadPhantomDefinition(path);
+      definition = ReadSessionPhantomDefinition(path);
       return true;
     } catch (const InputError& e) {
       return context_.Fail(e.what());
     }
   });
   if (!done) return false;
-  context_.document.phantom_definition = std::move(definition);
+  context_.document.phantom_definition = std::move(definition.definition);
   context_.document.phantom_definition_path = path;
+  context_.document.plus_configuration = std::move(definition.plus_configuration);
+  points_.StartSuggestions();  // none for a recording segmented automatically
+  points_.StartSegmentation();
   points_.AnnotationsChanged();  // the wire names, and the running calibration's phantom
   return true;
 }

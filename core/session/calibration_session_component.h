@@ -59,9 +59,10 @@ class CalibrationSessionComponent {
   bool RequestRandomSampleFrame();
   // The pointer method's stylus tip (mm, Stylus frame), e.g. from a pivot calibration.
   bool RequestSetStylusTip(const Eigen::Vector3d& tip_in_stylus);
-  // The wire phantom's definition (docs/formats.md 2.3) for recorded sequences: read from
-  // `path`, kept in the session and carried over to the next sequence. A simulated scan
-  // keeps its own; a malformed file is refused with the file's message.
+  // The wire phantom's definition (docs/formats.md 2.3, or a PLUS device set's
+  // <PhantomDefinition>) for recorded sequences: read from `path`, kept in the session and
+  // carried over to the next sequence. A simulated scan keeps its own; a malformed file is
+  // refused with the file's message. An N-wire definition starts the automatic segmentation.
   bool RequestSetPhantomDefinition(const std::string& path);
   // Cancels the running detection or calibration.
   bool RequestCancel() { return context_.Request(SessionInput::kRequestCancel); }

@@ -124,6 +124,7 @@ void CalibrationSessionComponent::FinishLoad(const JobOutcome& outcome) {
   if (loaded->source.kind == DataSourceKind::kSequenceFile) {
     document.phantom_definition = old.phantom_definition;
     document.phantom_definition_path = old.phantom_definition_path;
+    document.plus_configuration = old.plus_configuration;
   }
   if (pending_restore_) document = std::move(*pending_restore_);
   pending_restore_.reset();
@@ -140,6 +141,7 @@ void CalibrationSessionComponent::FinishLoad(const JobOutcome& outcome) {
   EnterWorkflow();
   context_.Process(I::kLoadSucceeded);
   points_.StartSuggestions();
+  points_.StartSegmentation();
   points_.AnnotationsChanged();
   if (state() == SessionState::kFeaturesReady && had_result) calibration_.RequestCalibrate();
 }

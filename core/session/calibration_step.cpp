@@ -2,7 +2,7 @@
 // background run, and the calibration files it exports and imports (docs/formats.md 1.2-1.4).
 #include "core/session/calibration_step.h"
 
-#include <ctime>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <utility>
@@ -13,6 +13,10 @@
 #include "core/io/plus_transform.h"
 #include "core/io/slicer_transform_file.h"
 #include "core/session/annotated_points.h"
+#include "core/session/n_wire_session.h"
+#include "core/segmentation/wire_recording_segmentation.h"
+#include "core/io/plus_config.h"
+#include "core/util/atomic_file.h"
 #include "core/util/errors.h"
 
 namespace uscal {
@@ -76,6 +80,12 @@ bool CalibrationStep::RequestCalibrate() {
     return CalibrationInput(&data, &why) || context_->Fail(why);
   });
   if (!done) return false;
+  const std::optional<WirePhantomSetup> n_wire = SessionWireSetup(context_->document);
+  if (n_wire && n_wire->reference_from_phantom) {
+    StartNWireCalibration(data, options);
+    context_->Changed();
+    return true;
+  }
   auto report = std::make_shared<CalibrationReport>();
   calibration_job_.RequestStart(
       [data = std::move(data), options, report](JobControl* control) {
@@ -84,6 +94,63 @@ bool CalibrationStep::RequestCalibrate() {
       },
       [this, report](const JobOutcome& outcome) { FinishCalibration(outcome, report.get()); });
   context_->Changed();
+  return true;
+}
+
+void CalibrationStep::StartNWireCalibration(const CalibrationData& data,
+                                            const CalibrationOptions& options) {
+  const WirePhantomSetup setup = *SessionWireSetup(context_->document);
+  const std::string validation_path = context_->document.validation_path;
+  NWireWorkflowOptions workflow;
+  workflow.base.calibration = options;
+  auto n_wire = std::make_shared<NWireWorkflowReport>();
+  auto report = std::make_shared<CalibrationReport>();
+  calibration_job_.RequestStart(
+      [points = data.points, setup, validation_path, workflow, n_wire,
+       report](JobControl* control) {
+        std::optional<TrackedPoints> validation;
+        if (!validation_path.empty()) {
+          ReportProgress(control, "segmenting the validation recording", 0, 0);
+          const SegmentedRecording recording =
+              SegmentWireRecording(validation_path, setup, WireSegmentationJobOptions{}, control);
+          if (recording.report.cancelled) return JobOutcome::Cancelled();
+          validation = recording.report.ToTrackedPoints(setup.reference_from_phantom);
+        }
+        *n_wire = RunNWireWorkflow(points, validation ? &*validation : nullptr, setup.phantom,
+                                   workflow, control);
+        if (Cancelled(control)) return JobOutcome::Cancelled();
+        *report = n_wire->calibration.report;
+        return JobOutcome::Succeeded();
+      },
+      [this, n_wire, report](const JobOutcome& outcome) {
+        FinishCalibration(outcome, report.get());
+        if (outcome.kind == JobOutcome::Kind::kSucceeded) {
+          context_->n_wire_report = std::move(*n_wire);
+          context_->Changed();
+        }
+      });
+}
+
+double CalibrationStep::ExportedErrorMm() const {
+  const SessionDocument& document = context_->document;
+  if (context_->n_wire_report && document.result->imported_from.empty()) {
+    return context_->n_wire_report->error_mm();
+  }
+  return document.result->rms_mm;
+}
+
+bool CalibrationStep::RequestSetValidationRecording(const std::string& path) {
+  const bool done = context_->Request(I::kRequestSetCalibrationOptions, [&] {
+    if (!SessionWireSetup(context_->document)) {
+      return context_->Fail("a validation recording is for N-wire recordings (a wire phantom "
+                            "whose definition has N patterns)");
+    }
+    return path.empty() || std::filesystem::exists(path) ||
+           context_->Fail(path + ": cannot open file: no such file");
+  });
+  if (!done) return false;
+  context_->document.validation_path = path;
+  context_->CalibrationInputsChanged();
   return true;
 }
 
@@ -136,7 +203,8 @@ bool CalibrationStep::CalibrationInput(CalibrationData* data, std::string* why) 
       points = TrackedPointsFromAnnotations(*context_->sequence, document.annotations,
                                             options.method == CalibrationMethod::kPointer
                                                 ? document.tip_in_stylus
-                                                : std::nullopt)
+                                                : std::nullopt,
+                                            SessionReferenceFromPhantom(document))
                    .points;
       features.points = &points;
       features.source = "the annotated points";
@@ -195,10 +263,23 @@ bool CalibrationStep::RequestExport(const std::string& path, CalibrationFileForm
       case CalibrationFileFormat::kPlusTransform: {
         PlusTransformElement element;
         element.matrix = result.probe_from_image;
-        element.error_mm = result.rms_mm;
-        const std::time_t now = std::time(nullptr);
-        element.date = PlusDate(*std::localtime(&now));
+        element.error_mm = ExportedErrorMm();
+        element.date = PlusDateNow();
         WritePlusTransformXml(element, path);
+        break;
+      }
+      case CalibrationFileFormat::kPlusConfiguration: {
+        if (document.plus_configuration.empty()) {
+          throw InputError("the phantom's definition did not come from a PLUS device set: "
+                           "choose the PLUS <Transform> element instead");
+        }
+        PlusTransformElement element;
+        element.matrix = result.probe_from_image;
+        element.error_mm = ExportedErrorMm();
+        element.date = PlusDateNow();
+        WriteFileAtomically(path, PlusConfigurationWithTransform(document.plus_configuration,
+                                                                 document.phantom_definition_path,
+                                                                 element));
         break;
       }
       case CalibrationFileFormat::kItkTfm:

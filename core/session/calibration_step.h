@@ -16,7 +16,9 @@ namespace uscal {
 // Calibration files the session writes and reads (docs/formats.md 1.2-1.4): IGSTK's
 // precomputed_transform XML, PLUS's <Transform From="Image" To="Probe">, ITK's .tfm and .h5
 // for 3D Slicer (in a Slicer scene convention, core/io/slicer_scene.h).
-enum class CalibrationFileFormat { kIgstkXml, kPlusTransform, kItkTfm, kItkH5 };
+// kPlusConfiguration: a copy of the session's PLUS device set with its Image->Probe set (only
+// when the phantom's definition came from one).
+enum class CalibrationFileFormat { kIgstkXml, kPlusTransform, kItkTfm, kItkH5, kPlusConfiguration };
 
 class CalibrationStep {
  public:
@@ -39,6 +41,17 @@ class CalibrationStep {
   // straightened (the result's straightening_warning says by how much).
   bool RequestImportCalibration(const std::string& path);
 
+  // N-wire recordings: the second recording to validate on (docs/plus-workflow.md); empty
+  // removes it. Makes a calibration stale (it is validated when it is computed).
+  bool RequestSetValidationRecording(const std::string& path);
+  // The N-wire calibration and its validation (set with the report), PLUS's measure.
+  const std::optional<NWireWorkflowReport>& n_wire_report() const {
+    return context_->n_wire_report;
+  }
+  // The error written with an export: PLUS's validation mean for an N-wire recording
+  // calibrated with a validation recording, else the RMS residual.
+  double ExportedErrorMm() const;
+
   const BatchJobComponent& calibration_job() const { return calibration_job_; }
   void CancelCalibration() { calibration_job_.RequestCancel(); }
   // The calibration's full report (set in Calibrated and Exported when the session computed it).
@@ -52,6 +65,9 @@ class CalibrationStep {
 
  private:
   void FinishCalibration(const JobOutcome& outcome, CalibrationReport* report);
+  // The PLUS fCal chain on the annotated dots (RunNWireWorkflow, as `uscal calibrate
+  // --plus-config` runs it), the validation recording segmented in the same job.
+  void StartNWireCalibration(const CalibrationData& data, const CalibrationOptions& options);
 
   SessionContext* context_;
   BatchJobComponent calibration_job_;

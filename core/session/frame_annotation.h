@@ -13,7 +13,9 @@ namespace uscal {
 struct AnnotatedPoint {
   std::string label;  // the wire's name for wire phantoms; empty for a cross or a tip
   double u = 0, v = 0;  // pixels, origin at the top-left pixel centre (TrackedPoint's)
-  bool from_suggestion = false;  // accepted from the point-target detector, not clicked
+  // Found automatically, not clicked: the point-target detector's suggestion accepted, or a
+  // dot of the N-wire segmentation not edited yet.
+  bool from_suggestion = false;
 };
 
 struct FrameAnnotation {

@@ -24,7 +24,8 @@ void PointTargetWorkflowComponent::StartSuggestions() {
   suggestions_.assign(context_->frame_count(), std::nullopt);
   suggested_frames_ = 0;
   ++suggestion_request_;
-  if (!context_->sequence || !context_->point_targets() || !context_->document.roi) {
+  if (!context_->sequence || !context_->point_targets() || !context_->document.roi ||
+      SegmentsAutomatically()) {
     suggestion_job_.Cancel();
     return;
   }

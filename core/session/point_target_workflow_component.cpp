@@ -8,6 +8,7 @@
 
 #include "core/io/points_csv.h"
 #include "core/session/calibration_step.h"
+#include "core/session/n_wire_session.h"
 #include "core/util/errors.h"
 #include "core/util/log.h"
 
@@ -47,11 +48,14 @@ PointTargetWorkflowComponent::PointTargetWorkflowComponent(SessionContext* conte
       calibration_(calibration),
       suggestion_job_("SuggestionJob", context->runner, /*cancel_running=*/true),
       running_job_("RunningCalibrationJob", context->runner, /*cancel_running=*/false),
+      segmentation_job_("WireSegmentationJob", context->runner, /*cancel_running=*/true),
       machine_("PointTargetWorkflow", S::kNoData, WorkflowStateNames(/*with_detecting=*/false),
                SessionInputNames(), Table()) {
-  suggestion_job_.SetProgressObserver([this](const JobProgress& progress) {
-    if (context_->events.progress) context_->events.progress(progress);
-  });
+  for (CoalescedJob* job : {&suggestion_job_, &segmentation_job_}) {
+    job->SetProgressObserver([this](const JobProgress& progress) {
+      if (context_->events.progress) context_->events.progress(progress);
+    });
+  }
 }
 
 std::vector<std::string> PointTargetWorkflowComponent::WireNames() const {
@@ -73,7 +77,8 @@ AnnotatedTrackedPoints PointTargetWorkflowComponent::AnnotatedPoints() const {
   const SessionDocument& document = context_->document;
   const bool pointer = MethodOf(document.phantom) == CalibrationMethod::kPointer;
   return TrackedPointsFromAnnotations(*context_->sequence, document.annotations,
-                                      pointer ? document.tip_in_stylus : std::nullopt);
+                                      pointer ? document.tip_in_stylus : std::nullopt,
+                                      SessionReferenceFromPhantom(document));
 }
 
 bool PointTargetWorkflowComponent::CheckFrame(int frame) {

@@ -5,14 +5,16 @@
 // FeaturesReady; each is one undoable command and is autosaved. The point-target
 // detector's suggestions are computed for every frame in the background, and once enough
 // points exist a running calibration after each change (in the background, coalesced)
-// gives every point its residual, so a wrong click stands out. The automatic wire
-// segmentation will join this workflow.
+// gives every point its residual, so a wrong click stands out. An N-wire recording
+// (n_wire_session.h) is segmented automatically in the background: its labelled dots become
+// the annotations, marked automatic until edited, for the user to review.
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/calibration/calibration_report.h"
 #include "core/segmentation/point_target_detector.h"
+#include "core/segmentation/wire_segmentation_job.h"
 #include "core/session/annotated_points.h"
 #include "core/session/annotation_history.h"
 #include "core/session/coalesced_job.h"
@@ -74,8 +76,21 @@ class PointTargetWorkflowComponent {
   // are searched again. Changes no state: suggestions are not features.
   bool RequestSetSuggestionOptions(const PointTargetDetectorOptions& options);
 
+  // N-wire recordings: stops the automatic segmentation (the frames stay as they are).
+  bool RequestCancelSegmentation();
+
   // --- What the UI shows. ---
   const WorkflowMachine& machine() const { return machine_; }
+  // The automatic segmentation (N-wire recordings only): whether it runs, and what it found
+  // on `frame` ("ok: 9 dots, ..." or why not, "no_pattern: 12 candidates, 5 triplets"; empty
+  // before it has run).
+  bool segmentation_busy() const { return segmentation_job_.busy(); }
+  // An N-wire recording whose dots the segmentation finds (then there are no suggestions:
+  // every dot is found already).
+  bool SegmentsAutomatically() const;
+  std::string SegmentationOf(int frame) const;
+  // "190 frames: 190 segmented, 0 not", or empty before it has run.
+  const std::string& segmentation_summary() const { return segmentation_summary_; }
   WorkflowMachine& machine() { return machine_; }
   // The wires a dot may lie on (wire phantoms; empty otherwise).
   std::vector<std::string> WireNames() const;
@@ -107,6 +122,9 @@ class PointTargetWorkflowComponent {
   void ResetForNewData();
   // The suggestions are searched again (new data, ROI, phantom).
   void StartSuggestions();
+  // N-wire recordings: the automatic segmentation runs (new data, a new definition); the first
+  // run's dots fill the frames with nothing yet and frames it rejects are skipped.
+  void StartSegmentation();
   // The annotations or what their calibration uses changed: the running calibration is
   // scheduled, then the document is saved and the observers told.
   void AnnotationsChanged();
@@ -120,11 +138,18 @@ class PointTargetWorkflowComponent {
   bool Edit(int frame, const FrameAnnotation& after, const std::function<bool()>& valid);
   FrameAnnotation AnnotationOf(int frame) const;
   void ScheduleRunningCalibration();
+  // The first segmentation of the recording becomes the annotations (frames without any
+  // yet and untouched by the history, so undo stays consistent).
+  void ApplySegmentation(const WireSegmentationJobReport& report);
 
   SessionContext* context_;
   CalibrationStep* calibration_;
   CoalescedJob suggestion_job_;
   CoalescedJob running_job_;
+  CoalescedJob segmentation_job_;
+  std::vector<std::string> segmentation_reports_;  // by frame, WireSegmentation::BriefReport
+  std::string segmentation_summary_;
+  uint64_t segmentation_request_ = 0;
   WorkflowMachine machine_;
   int last_edited_frame_ = -1;
   std::vector<std::optional<PointTargetCandidate>> suggestions_;  // by frame

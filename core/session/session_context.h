@@ -10,6 +10,7 @@
 
 #include "core/calibration/calibration_report.h"
 #include "core/data/tracked_frame.h"
+#include "core/evaluation/n_wire_workflow.h"
 #include "core/session/session_document.h"
 #include "core/session/session_machine.h"
 #include "core/simulation/simulator.h"
@@ -44,6 +45,7 @@ class SessionContext {
   // A calibration made stale: no result, no report.
   void ClearResult() {
     report.reset();
+    n_wire_report.reset();
     document.result.reset();
   }
   // New suggestions or a new running calibration.
@@ -64,6 +66,9 @@ class SessionContext {
   std::optional<SimulationTruth> truth;
   // The calibration's full report (when the session computed it).
   std::optional<CalibrationReport> report;
+  // An N-wire recording's calibration (n_wire_session.h): the method chosen, PLUS's measure
+  // on the calibration recording and, with a validation recording, on it.
+  std::optional<NWireWorkflowReport> n_wire_report;
   SessionEvents events;
   std::string last_error;
   // Counts loads: a background result computed for older data is dropped.

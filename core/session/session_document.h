@@ -69,6 +69,15 @@ struct SessionDocument {
   // three-wire phantom a built-in one). Carried over to new sequences.
   std::optional<PhantomDefinition> phantom_definition;
   std::string phantom_definition_path;
+  // When the definition came from a PLUS device set (core/io/plus_config.h): the file's
+  // text, for its <Segmentation> parameters, its Phantom->Reference and the copy exported
+  // with Image->Probe set. Empty for a definition JSON.
+  std::string plus_configuration;
+  // N-wire recordings: the automatic segmentation has put its dots into the annotations
+  // (once, when the recording was first loaded; later edits are the user's).
+  bool wires_segmented = false;
+  // N-wire recordings: the second recording the calibration is validated on (empty: none).
+  std::string validation_path;
   // Solver, RANSAC and its seed; method, phantom name and image size are set from the
   // session when a calibration starts.
   CalibrationOptions calibration;

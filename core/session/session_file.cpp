@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/phantom_json.h"
+#include "core/io/plus_config.h"
 #include "core/session/session_json_parts.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
@@ -76,7 +77,10 @@ std::string SessionToJson(const SessionDocument& d) {
   if (d.phantom_definition) {
     const std::string text = PhantomDefinitionText(*d.phantom_definition, d.phantom_definition_path);
     json["phantom_definition"] = {{"path", d.phantom_definition_path}, {"definition", Json::parse(text)}};
+    if (!d.plus_configuration.empty()) json["phantom_definition"]["plus_configuration"] = d.plus_configuration;
   }
+  if (d.wires_segmented) json["wires_segmented"] = true;
+  if (!d.validation_path.empty()) json["validation_path"] = d.validation_path;
   json["calibration"] = CalibrationOptionsToJson(d.calibration);
   if (d.result) json["result"] = ResultToJson(*d.result);
   json["exported_path"] = d.exported_path;
@@ -180,7 +184,14 @@ SessionDocument SessionFromJson(const std::string& text, const std::string& file
     // Errors name the session file and the key; the definition's own checks apply.
     d.phantom_definition = ParsePhantomDefinition(definition.Get("definition").dump(),
                                                   file + ": phantom_definition.definition");
+    if (definition.Has("plus_configuration")) {
+      d.plus_configuration = definition.String("plus_configuration");
+      // Its own checks, naming the session's key.
+      ParsePlusConfiguration(d.plus_configuration, file + ": phantom_definition.plus_configuration");
+    }
   }
+  if (root.Has("wires_segmented")) d.wires_segmented = root.Boolean("wires_segmented");
+  if (root.Has("validation_path")) d.validation_path = root.String("validation_path");
   d.calibration = CalibrationOptionsFromJson(root.Object("calibration"));
   if (root.Has("result")) d.result = ResultFromJson(root.Object("result"));
   d.exported_path = root.String("exported_path");

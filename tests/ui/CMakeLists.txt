@@ -9,6 +9,7 @@ uscal_add_gtest(ui_tests LABELS gui RESOURCE_LOCK x_display SOURCES
   invalid_request_test.cpp
   live_view_test.cpp
   phantom_definition_test.cpp
+  plus_n_wire_test.cpp
   suggestion_options_test.cpp
   pivot_evaluation_test.cpp
   plane_workflow_test.cpp
