@@ -7,6 +7,7 @@ uscal_add_gtest(core_session_tests LABELS unit LIBS uscal_demo_files SOURCES
   pivot_calibration_component_test.cpp
   previous_session_test.cpp
   machine_diagrams_test.cpp
+  n_wire_session_test.cpp
   roi_shape_test.cpp
   session_file_test.cpp
   session_machine_test.cpp)
