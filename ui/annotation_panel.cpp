@@ -71,12 +71,10 @@ AnnotationPanel::AnnotationPanel(SessionController* controller, AnnotationWorksp
                                         "Least roundness: 1 a round blob, 0 a ridge (a wire seen "
                                         "lengthwise, a wall)");
   auto* suggestion_row = new QHBoxLayout;
-  suggestion_row->addWidget(new QLabel("suggest: size", this));
-  suggestion_row->addWidget(suggestion_sigma_);
-  suggestion_row->addWidget(new QLabel("score", this));
-  suggestion_row->addWidget(suggestion_score_);
-  suggestion_row->addWidget(new QLabel("round", this));
-  suggestion_row->addWidget(suggestion_roundness_);
+  suggestion_row_widgets_ = {new QLabel("suggest: size", this), suggestion_sigma_,
+                             new QLabel("score", this),         suggestion_score_,
+                             new QLabel("round", this),         suggestion_roundness_};
+  for (QWidget* widget : suggestion_row_widgets_) suggestion_row->addWidget(widget);
 
   auto* wire_row = new QHBoxLayout;
   wire_row->addWidget(wire_label_);
@@ -196,7 +194,10 @@ void AnnotationPanel::Refresh() {
     box->setEnabled(tunable);
   }
   progress_->setText(QString::fromStdString(session.points().Progress().Text()));
-  suggestions_->setVisible(!session.points().SegmentsAutomatically());
+  // A recording segmented automatically has no suggestions to tune or to accept.
+  const bool automatic = session.points().SegmentsAutomatically();
+  suggestions_->setVisible(!automatic);
+  for (QWidget* widget : suggestion_row_widgets_) widget->setVisible(!automatic);
   const bool segmenting = session.points().segmentation_busy();
   const std::string& summary = session.points().segmentation_summary();
   segmentation_->SetRunning(segmenting);

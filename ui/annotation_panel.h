@@ -9,6 +9,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QWidget>
+#include <vector>
 
 #include "ui/annotation_workspace.h"
 #include "ui/job_progress_bar.h"
@@ -39,6 +40,7 @@ class AnnotationPanel : public QWidget {
   AnnotationWorkspace* workspace_;
   QLabel* progress_;
   QLabel* suggestions_;
+  std::vector<QWidget*> suggestion_row_widgets_;  // the suggestions' detector, tunable
   // N-wire recordings: the automatic segmentation's progress or summary, and its cancel.
   JobProgressBar* segmentation_;
   QLabel* segmentation_summary_;

@@ -138,6 +138,8 @@ void CalibratePanel::SendOptions() {
 }
 
 void CalibratePanel::ShowProgress(const QString& stage, qint64 done, qint64 total) {
+  // The automatic segmentation of the recording (step 2 shows it) may run meanwhile.
+  if (stage == "segmenting wires") return;
   if (controller_->session().state() == SessionState::kCalibrating) progress_->Show(stage, done, total);
 }
 

@@ -110,9 +110,14 @@ void CalibrationStep::StartNWireCalibration(const CalibrationData& data,
        report](JobControl* control) {
         std::optional<TrackedPoints> validation;
         if (!validation_path.empty()) {
-          ReportProgress(control, "segmenting the validation recording", 0, 0);
-          const SegmentedRecording recording =
-              SegmentWireRecording(validation_path, setup, WireSegmentationJobOptions{}, control);
+          // Its progress under its own name (the calibration recording may be segmented
+          // at the same time); the calibration's cancel reaches it at the next frame.
+          JobControl validation_control([&validation_control, control](const JobProgress& p) {
+            if (Cancelled(control)) validation_control.RequestCancel();
+            ReportProgress(control, "segmenting the validation recording", p.done, p.total);
+          });
+          const SegmentedRecording recording = SegmentWireRecording(
+              validation_path, setup, WireSegmentationJobOptions{}, &validation_control);
           if (recording.report.cancelled) return JobOutcome::Cancelled();
           validation = recording.report.ToTrackedPoints(setup.reference_from_phantom);
         }

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <QComboBox>
+#include <QLabel>
 #include <QPushButton>
 #include <QTest>
 #include <cmath>
@@ -21,6 +22,7 @@
 #include "ui/annotation_workspace.h"
 #include "ui/calibrate_panel.h"
 #include "ui/data_source_widget.h"
+#include "ui/elided_label.h"
 #include "ui/export_panel.h"
 
 namespace uscal::ui {
@@ -78,6 +80,13 @@ TEST(PlusNWireTest, SegmentsOnLoadingThenACorrectedDotCalibratesValidatesAndExpo
   window.ShowTab(MainWindow::Tab::kFrames);
   auto* workspace = Find<AnnotationWorkspace>(window, "annotationWorkspace");
   workspace->SetCurrentFrame(0);
+  EXPECT_TRUE(Find<QLabel>(window, "segmentationSummary")
+                  ->text()
+                  .startsWith("Automatic segmentation: 190 frames: "))
+      << Find<QLabel>(window, "segmentationSummary")->text().toStdString();
+  auto* frame_line = Find<ElidedLabel>(window, "annotationFrameLine");
+  EXPECT_TRUE(frame_line->full_text().contains("9 automatic, 0 edited"))
+      << frame_line->full_text().toStdString();
   auto* view = Find<AnnotationView>(window, "annotationView");
   const AnnotatedPoint before = automatic.points[0];
   const QPoint from = WidgetPoint(view, before.u, before.v);
@@ -95,6 +104,8 @@ TEST(PlusNWireTest, SegmentsOnLoadingThenACorrectedDotCalibratesValidatesAndExpo
   EXPECT_NEAR(moved->v, expected.y(), 1e-9);
   EXPECT_NEAR(moved->u - before.u, 8, 1.5);  // widget pixels are whole
   EXPECT_EQ(session.document().annotations.at(0).points.size(), 9u) << "moved, not added";
+  EXPECT_TRUE(frame_line->full_text().contains("8 automatic, 1 edited"))
+      << frame_line->full_text().toStdString();
   // Undo puts the automatic dot back, redo the correction; the autosave has it.
   ASSERT_TRUE(session.points().RequestUndo());
   EXPECT_TRUE(session.document().annotations.at(0).Find(before.label)->from_suggestion);
