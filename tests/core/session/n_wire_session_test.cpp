@@ -15,6 +15,7 @@
 #include "core/session/session_file.h"
 #include "core/simulation/demo_scans.h"
 #include "core/util/errors.h"
+#include "tests/core/session/stepped_job_runner.h"
 #include "tests/test_support.h"
 
 namespace uscal {
@@ -103,6 +104,34 @@ TEST(NWireSessionTest, SegmentsOnLoadingRejectsABlankFrameWithItsReasonAndKeepsE
             session.points().SegmentationOf(kBlankFrame));
   EXPECT_TRUE(reopened.points().CanUndo());
   EXPECT_EQ(reopened.document().validation_path, recording);
+}
+
+TEST(NWireSessionTest, ACancelledSegmentationLeavesTheFramesToTheUserAndCanBeRestarted) {
+  USCAL_REQUIRE_SHARED_DATA(config, kConfig);
+  const std::string dir = testing::TempDir("NWireSessionCancel");
+  const std::string recording = ShortRecordingWithABlankFrame(dir);
+  testing::SteppedJobRunner runner;
+  CalibrationSessionComponent session(&runner);
+  ASSERT_TRUE(session.RequestSetPhantomDefinition(config)) << session.last_error();
+  ASSERT_TRUE(session.RequestLoadSequence(recording, Phantom::kWire));
+  runner.Finish();  // loaded; the segmentation waits to run
+  ASSERT_EQ(session.state(), SessionState::kFramesLoaded) << session.last_error();
+  ASSERT_TRUE(session.points().segmentation_busy());
+  EXPECT_TRUE(session.points().RequestCancelSegmentation());
+  while (!runner.idle()) runner.Finish();
+  EXPECT_FALSE(session.points().segmentation_busy());
+  EXPECT_FALSE(session.document().wires_segmented);
+  EXPECT_TRUE(session.document().annotations.empty());
+  EXPECT_EQ(session.state(), SessionState::kFramesLoaded);
+  EXPECT_NE(session.points().segmentation_summary().find("cancelled"), std::string::npos);
+  EXPECT_FALSE(session.points().RequestCancelSegmentation()) << "nothing to cancel";
+
+  // Giving the definition again segments again.
+  ASSERT_TRUE(session.RequestSetPhantomDefinition(config)) << session.last_error();
+  while (!runner.idle()) runner.Finish();
+  EXPECT_TRUE(session.document().wires_segmented);
+  EXPECT_EQ(session.points().Progress().annotated, kFrames - 1);
+  EXPECT_EQ(session.state(), SessionState::kFeaturesReady);
 }
 
 TEST(NWireSessionTest, AValidationRecordingIsForNWireRecordings) {
