@@ -10,12 +10,12 @@
 #include "core/calibration/calibration_data.h"
 #include "core/io/calibration_file.h"
 #include "core/io/igstk_xml.h"
+#include "core/io/plus_config.h"
 #include "core/io/plus_transform.h"
 #include "core/io/slicer_transform_file.h"
+#include "core/segmentation/wire_recording_segmentation.h"
 #include "core/session/annotated_points.h"
 #include "core/session/n_wire_session.h"
-#include "core/segmentation/wire_recording_segmentation.h"
-#include "core/io/plus_config.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
 
@@ -134,6 +134,14 @@ void CalibrationStep::StartNWireCalibration(const CalibrationData& data,
           context_->Changed();
         }
       });
+}
+
+PlusTransformElement CalibrationStep::ImageToProbeElement() const {
+  PlusTransformElement element;  // From="Image" To="Probe"
+  element.matrix = context_->document.result->probe_from_image;
+  element.error_mm = ExportedErrorMm();
+  element.date = PlusDateNow();
+  return element;
 }
 
 double CalibrationStep::ExportedErrorMm() const {
@@ -265,28 +273,18 @@ bool CalibrationStep::RequestExport(const std::string& path, CalibrationFileForm
                                 document.source.Description(),
                             path);
         break;
-      case CalibrationFileFormat::kPlusTransform: {
-        PlusTransformElement element;
-        element.matrix = result.probe_from_image;
-        element.error_mm = ExportedErrorMm();
-        element.date = PlusDateNow();
-        WritePlusTransformXml(element, path);
+      case CalibrationFileFormat::kPlusTransform:
+        WritePlusTransformXml(ImageToProbeElement(), path);
         break;
-      }
-      case CalibrationFileFormat::kPlusConfiguration: {
+      case CalibrationFileFormat::kPlusConfiguration:
         if (document.plus_configuration.empty()) {
           throw InputError("the phantom's definition did not come from a PLUS device set: "
                            "choose the PLUS <Transform> element instead");
         }
-        PlusTransformElement element;
-        element.matrix = result.probe_from_image;
-        element.error_mm = ExportedErrorMm();
-        element.date = PlusDateNow();
         WriteFileAtomically(path, PlusConfigurationWithTransform(document.plus_configuration,
                                                                  document.phantom_definition_path,
-                                                                 element));
+                                                                 ImageToProbeElement()));
         break;
-      }
       case CalibrationFileFormat::kItkTfm:
       case CalibrationFileFormat::kItkH5:
         WriteSlicerTransformFile(probe_from_image.Affine(), scene, path);

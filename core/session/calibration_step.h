@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/calibration/calibrate.h"
+#include "core/io/plus_transform.h"
 #include "core/io/slicer_scene.h"
 #include "core/session/batch_job_component.h"
 #include "core/session/calibration_scene.h"
@@ -65,6 +66,8 @@ class CalibrationStep {
 
  private:
   void FinishCalibration(const JobOutcome& outcome, CalibrationReport* report);
+  // The session's calibration as PLUS's Image->Probe <Transform>, dated now.
+  PlusTransformElement ImageToProbeElement() const;
   // The PLUS fCal chain on the annotated dots (RunNWireWorkflow, as `uscal calibrate
   // --plus-config` runs it), the validation recording segmented in the same job.
   void StartNWireCalibration(const CalibrationData& data, const CalibrationOptions& options);
