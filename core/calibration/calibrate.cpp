@@ -277,6 +277,10 @@ CalibrationReport SolveProblem(Problem problem, const CalibrationOptions& option
   report.reference_is_phantom_sensor = problem.reference_is_phantom_sensor;
 
   CalibrationState state = problem.start;
+  if (options.warm_start &&
+      ConsensusRms(model, model.Rebase(*options.warm_start)) < ConsensusRms(model, model.Rebase(state))) {
+    state = *options.warm_start;
+  }
   ParameterVector phi = model.Rebase(state);
   if (options.solver == CalibrationSolver::kLevenbergMarquardt) {
     ReportProgress(control, "refining", 0, 0);
@@ -330,8 +334,13 @@ CalibrationReport SolveProblem(Problem problem, const CalibrationOptions& option
   }
   const MotionCoverage coverage = MeasureMotion(model, state.probe_from_image.rotation(), options.image_width,
                                                 options.image_height, axes_known);
-  CheckIdentifiable(model, jacobian, report.condition_numbers, options.max_scaled_condition,
-                    options.warn_scaled_condition, coverage);
+  report.coverage = coverage;
+  report.unidentifiable = IdentifiabilityProblem(model, jacobian, report.condition_numbers,
+                                                 options.max_scaled_condition,
+                                                 options.warn_scaled_condition, coverage);
+  if (!report.unidentifiable.empty() && !options.report_unidentifiable) {
+    throw UnidentifiableError(report.unidentifiable);
+  }
   if (report.condition_numbers.scaled > options.warn_scaled_condition) {
     std::string text = "the scaled condition number is above " + std::to_string(static_cast<int>(options.warn_scaled_condition)) +
                        ": some parameters are poorly determined";

@@ -4,6 +4,7 @@
 #include <optional>
 #include <string>
 
+#include "core/calibration/calibration_model.h"
 #include "core/data/phantom.h"
 #include "core/robust/ransac.h"
 
@@ -54,6 +55,13 @@ struct CalibrationOptions {
   double max_scaled_condition = 1e3;
   // Above this (Schroeer's rule of thumb quoted in Prager 1998) a warning is given.
   double warn_scaled_condition = 100;
+  // A solution to start from besides the closed form (a live calibration's previous one):
+  // Levenberg-Marquardt starts from whichever of the two fits the data better.
+  std::optional<CalibrationState> warm_start;
+  // True: data that cannot determine the calibration give a report whose `unidentifiable`
+  // says why, instead of UnidentifiableError (a live calibration shows its coverage and
+  // advice while the scan goes on). Too few observations still throw.
+  bool report_unidentifiable = false;
 
   bool IsValid(std::string* why) const;
 };

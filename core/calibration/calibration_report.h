@@ -47,6 +47,12 @@ struct CalibrationReport {
   bool converged = true;
   bool cancelled = false;
   ConditionNumbers condition_numbers;
+  // How much the probe turned and where the features fell (identifiability.h).
+  MotionCoverage coverage;
+  // With CalibrationOptions::report_unidentifiable: the line UnidentifiableError would carry
+  // when the data cannot determine the calibration (the figures above are then of an
+  // undetermined solution); empty when determined.
+  std::string unidentifiable;
   int frames_used = 0;
   int frames_rejected = 0;
   Eigen::Vector2d corner = Eigen::Vector2d::Zero();  // (u_max, v_max)

@@ -165,15 +165,37 @@ MotionCoverage MeasureMotion(const CalibrationModel& model, const Eigen::Matrix3
   return coverage;
 }
 
-std::vector<std::string> MotionAdvice(const MotionCoverage& c) {
-  // Prager 1998, Table 2: every protocol tilted the probe by 19 to 69 degrees and twisted it by
-  // about 90 degrees; 10 degrees is far below what any of them used.
-  constexpr double kSmallFraction = 0.25;
+// Prager 1998, Table 2: every protocol tilted the probe by 19 to 69 degrees and twisted it by
+// about 90 degrees; 10 degrees is far below what any of them used.
+constexpr double kSmallFraction = 0.25;
+
+std::string MotionAdviceFor(ProbeMotion motion, const MotionCoverage& c) {
   // The range needed beside the range measured (issue 18): the least this check accepts,
   // and what the paper's protocols used.
   const std::string needed = "; at least " + Number(kSmallRotationDeg) +
                               " are needed, and the protocols of Prager et al. 1998 (Table 2) "
                               "turned the probe by 19 to 90";
+  switch (motion) {
+    case ProbeMotion::kTilt:
+      return "tilt the probe about its long axis, fanning the scan plane forwards and "
+             "backwards (tilt range was " + Number(c.rotation_about_lateral_deg) + " degrees" +
+             needed + ")";
+    case ProbeMotion::kRock:
+      return "rock the probe from side to side within the scan plane (rocking range was " +
+             Number(c.rotation_about_elevation_deg) + " degrees" + needed + ")";
+    case ProbeMotion::kTwist:
+      return "rotate the probe about the beam axis (twist) (twist range was " +
+             Number(c.rotation_about_beam_deg) + " degrees" + needed + ")";
+    case ProbeMotion::kDepth:
+      return "scan from more depths, so the target appears near the top and near the "
+             "bottom of the image";
+    case ProbeMotion::kLateral:
+      return "move the probe sideways, so the target appears near both sides of the image";
+  }
+  return "";
+}
+
+std::vector<std::string> MotionAdvice(const MotionCoverage& c) {
   std::vector<std::string> advice;
   if (!c.axes_known && c.axes_turned == 1) {
     // Which image axis it was is not known; a single axis is nearly always the twist or
@@ -182,38 +204,31 @@ std::vector<std::string> MotionAdvice(const MotionCoverage& c) {
                      " degrees): also tilt the probe about its long axis and rock it from side to side");
   } else {
     if (c.rotation_about_lateral_deg < kSmallRotationDeg) {
-      advice.push_back("tilt the probe about its long axis, fanning the scan plane forwards and "
-                       "backwards (tilt range was " + Number(c.rotation_about_lateral_deg) + " degrees" +
-                       needed + ")");
+      advice.push_back(MotionAdviceFor(ProbeMotion::kTilt, c));
     }
     if (c.rotation_about_elevation_deg < kSmallRotationDeg) {
-      advice.push_back("rock the probe from side to side within the scan plane (rocking range was " +
-                       Number(c.rotation_about_elevation_deg) + " degrees" +
-                       needed + ")");
+      advice.push_back(MotionAdviceFor(ProbeMotion::kRock, c));
     }
     if (c.rotation_about_beam_deg < kSmallRotationDeg) {
-      advice.push_back("rotate the probe about the beam axis (twist) (twist range was " +
-                       Number(c.rotation_about_beam_deg) + " degrees" +
-                       needed + ")");
+      advice.push_back(MotionAdviceFor(ProbeMotion::kTwist, c));
     }
   }
   if (c.depth_fraction > 0 && c.depth_fraction < kSmallFraction) {
-    advice.push_back("scan from more depths, so the target appears near the top and near the "
-                     "bottom of the image");
+    advice.push_back(MotionAdviceFor(ProbeMotion::kDepth, c));
   }
   if (c.lateral_fraction > 0 && c.lateral_fraction < kSmallFraction) {
-    advice.push_back("move the probe sideways, so the target appears near both sides of the image");
+    advice.push_back(MotionAdviceFor(ProbeMotion::kLateral, c));
   }
   return advice;
 }
 
-void CheckIdentifiable(const CalibrationModel& model, const JacobianMatrix& jacobian,
-                       const ConditionNumbers& condition, double max_condition,
-                       double warn_condition, const MotionCoverage& coverage) {
+std::string IdentifiabilityProblem(const CalibrationModel& model, const JacobianMatrix& jacobian,
+                                   const ConditionNumbers& condition, double max_condition,
+                                   double warn_condition, const MotionCoverage& coverage) {
   const std::vector<std::string> advice = MotionAdvice(coverage);
   // Between the two thresholds, a motion that missed a rotation is what made kappa large
   // (the tracker's noise alone then separates the parameters).
-  if (condition.scaled <= max_condition && (condition.scaled <= warn_condition || advice.empty())) return;
+  if (condition.scaled <= max_condition && (condition.scaled <= warn_condition || advice.empty())) return "";
   max_condition = std::min(max_condition, warn_condition);
   std::string names;
   for (int p : UnidentifiableParameters(model, jacobian, max_condition)) {
@@ -227,7 +242,7 @@ void CheckIdentifiable(const CalibrationModel& model, const JacobianMatrix& jaco
   } else {
     for (size_t i = 0; i < advice.size(); ++i) text += (i > 0 ? "; " : "") + advice[i];
   }
-  throw UnidentifiableError(text);
+  return text;
 }
 
 CalibrationUncertainty ComputeUncertainty(const CalibrationModel& model,

@@ -51,16 +51,26 @@ struct MotionCoverage {
 MotionCoverage MeasureMotion(const CalibrationModel& model, const Eigen::Matrix3d& probe_rotation,
                              int image_width, int image_height, bool axes_known = true);
 
-// Advice in the words of the scanning room for each motion that was too small, e.g.
-// "twist the probe about the beam axis (twist range was 0.2 degrees)".
+// The motions the advice speaks of: turns about the image's lateral axis (tilt), its
+// elevational axis (rocking within the plane) and the beam (twist); the ranges of depth and
+// lateral position the features covered.
+enum class ProbeMotion { kTilt, kRock, kTwist, kDepth, kLateral };
+
+// The advice for one motion in the words of the scanning room, with the range measured, e.g.
+// "rotate the probe about the beam axis (twist) (twist range was 0.2 degrees; ...)".
+std::string MotionAdviceFor(ProbeMotion motion, const MotionCoverage& coverage);
+
+// The advice for each motion that was too small (below 10 degrees, or a quarter of the
+// image), in ProbeMotion order; with the image axes unknown and one axis turned, one line
+// that asks for tilt and rocking.
 std::vector<std::string> MotionAdvice(const MotionCoverage& coverage);
 
-// Throws UnidentifiableError when the scaled condition number exceeds max_condition, or
-// exceeds warn_condition while the motion missed a rotation (MotionAdvice not empty): one
-// line naming the undetermined parameters and the motion to add.
-void CheckIdentifiable(const CalibrationModel& model, const JacobianMatrix& jacobian,
-                       const ConditionNumbers& condition, double max_condition,
-                       double warn_condition, const MotionCoverage& coverage);
+// Empty when the data determine the calibration; else one line naming the undetermined
+// parameters and the motion to add: the scaled condition number exceeds max_condition, or
+// exceeds warn_condition while the motion missed a rotation (MotionAdvice not empty).
+std::string IdentifiabilityProblem(const CalibrationModel& model, const JacobianMatrix& jacobian,
+                                   const ConditionNumbers& condition, double max_condition,
+                                   double warn_condition, const MotionCoverage& coverage);
 
 // Covariance = residual variance * (J^T J)^-1 over the identifiable parameters, and from it
 // standard deviations and the predicted precision of an image point in the Probe frame (the

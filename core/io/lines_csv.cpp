@@ -73,19 +73,23 @@ LineRecords ParseLinesCsv(std::string_view text, const std::string& path) {
 
 LineRecords ReadLinesCsv(const std::string& path) { return ParseLinesCsv(ReadTextFile(path, InputKind::kCsv), path); }
 
-std::string LinesCsvText(const LineRecords& lines, const std::string& path) {
-  std::string text = "frame,accepted,x1,y1,x2,y2,consensus,m,reason\n";
-  for (const LineRecord& record : lines) {
-    const std::string what = "line of frame " + std::to_string(record.frame);
-    if (!IsSingleLine(record.reason)) ThrowInputError(path, 0, what + ": reason holds a line break");
-    if (record.accepted && !record.has_line) ThrowInputError(path, 0, what + ": accepted without a line");
-    text += std::to_string(record.frame) + "," + (record.accepted ? "1" : "0");
-    for (const double end : {record.x1, record.y1, record.x2, record.y2}) {
-      text += "," + (record.has_line ? FormatFinite(end, path, what) : std::string());
-    }
-    text += "," + std::to_string(record.consensus) + "," + std::to_string(record.m) + "," +
-            CsvCell(record.reason) + "\n";
+std::string LinesCsvHeader() { return "frame,accepted,x1,y1,x2,y2,consensus,m,reason\n"; }
+
+std::string LinesCsvRow(const LineRecord& record, const std::string& path) {
+  const std::string what = "line of frame " + std::to_string(record.frame);
+  if (!IsSingleLine(record.reason)) ThrowInputError(path, 0, what + ": reason holds a line break");
+  if (record.accepted && !record.has_line) ThrowInputError(path, 0, what + ": accepted without a line");
+  std::string text = std::to_string(record.frame) + "," + (record.accepted ? "1" : "0");
+  for (const double end : {record.x1, record.y1, record.x2, record.y2}) {
+    text += "," + (record.has_line ? FormatFinite(end, path, what) : std::string());
   }
+  return text + "," + std::to_string(record.consensus) + "," + std::to_string(record.m) + "," +
+         CsvCell(record.reason) + "\n";
+}
+
+std::string LinesCsvText(const LineRecords& lines, const std::string& path) {
+  std::string text = LinesCsvHeader();
+  for (const LineRecord& record : lines) text += LinesCsvRow(record, path);
   return text;
 }
 

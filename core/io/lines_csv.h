@@ -15,5 +15,8 @@ LineRecords ParseLinesCsv(std::string_view text, const std::string& path);
 // Atomic. The line's ends are empty cells for a record without a line.
 void WriteLinesCsv(const LineRecords& lines, const std::string& path);
 std::string LinesCsvText(const LineRecords& lines, const std::string& path);
+// The header line and one row (with its line break), for files written row by row.
+std::string LinesCsvHeader();
+std::string LinesCsvRow(const LineRecord& record, const std::string& path);
 
 }  // namespace uscal

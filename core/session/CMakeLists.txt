@@ -14,10 +14,16 @@ target_sources(uscal_core PRIVATE
   plane_workflow_component.cpp
   point_target_background.cpp
   point_target_workflow_component.cpp
+  live_calibration_component.cpp
+  live_calibration_machine.cpp
+  live_calibration_options.cpp
+  live_calibration_status.cpp
+  live_coverage.cpp
   machine_diagrams.cpp
   roi_shape.cpp
   session_context.cpp
   session_document.cpp
   session_file.cpp
   session_json_parts.cpp
-  session_machine.cpp)
+  session_machine.cpp
+  thread_job_runner.cpp)

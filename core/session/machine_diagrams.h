@@ -14,7 +14,7 @@ struct MachineDiagram {
 };
 
 // The calibration session's machines (its shell's and one per workflow) and the batch job
-// machine (every job of the session has that machine).
+// machine (every job of the session has that machine), and the live calibration's.
 std::vector<MachineDiagram> SessionMachineDiagrams();
 
 }  // namespace uscal

@@ -29,7 +29,7 @@ TEST(MachineDiagramsTest, EveryMachineIsExportedByName) {
     EXPECT_NE(diagram.scxml.find("name=\"" + diagram.name + "\""), std::string::npos);
   }
   EXPECT_EQ(names, (std::vector<std::string>{"CalibrationSession", "PlaneWorkflow",
-                                             "PointTargetWorkflow", "BatchJob"}));
+                                             "PointTargetWorkflow", "BatchJob", "LiveCalibration"}));
 }
 
 }  // namespace

@@ -1,0 +1,48 @@
+#pragma once
+// Coverage and guidance of a live calibration (issue 20): how much of each motion the
+// identifiability analysis names (core/calibration/identifiability.h, Prager 1998 Fig. 4
+// and 6) the observations hold, against what a well-posed scan of the phantom needs, and the
+// one piece of advice that helps most now, in the words `uscal calibrate` uses.
+#include <string>
+#include <vector>
+
+#include "core/calibration/identifiability.h"
+#include "core/data/phantom.h"
+
+namespace uscal {
+
+// The motions, in the order the status lists them (the engine's, identifiability.h).
+using LiveMotion = ProbeMotion;
+
+// What a scan needs of each motion: rotation ranges in degrees, ranges of the features'
+// image position as fractions of the image. The values come from a simulator sweep
+// (docs/live-calibration.md, `uscal bench coverage`).
+struct CoverageNeeds {
+  double tilt_deg = 0;
+  double rock_deg = 0;
+  double twist_deg = 0;
+  double depth_fraction = 0;
+  double lateral_fraction = 0;
+};
+
+CoverageNeeds CoverageNeedsFor(Phantom phantom);
+
+struct MotionCoverageItem {
+  LiveMotion motion = LiveMotion::kTilt;
+  std::string name;     // "tilt", "rock", "twist", "depth", "lateral"
+  std::string unit;     // "deg" or "%"
+  double measured = 0;  // degrees, or percent of the image
+  double needed = 0;
+  bool met() const { return measured >= needed; }
+  // measured / needed, at most 1 (a coverage bar's fill).
+  double fill() const;
+};
+
+// One item per motion, in LiveMotion order.
+std::vector<MotionCoverageItem> CompareCoverage(const MotionCoverage& coverage,
+                                                const CoverageNeeds& needs);
+
+// The motion whose coverage is furthest below its need; none when every need is met.
+const MotionCoverageItem* MostLacking(const std::vector<MotionCoverageItem>& items);
+
+}  // namespace uscal
