@@ -47,6 +47,7 @@ add_executable(uscal
   cli/evaluate_command.cpp
   cli/reproduce_command.cpp
   cli/record_command.cpp
+  cli/record_live.cpp
   cli/temporal_calibrate_command.cpp
   cli/diagrams_command.cpp
   cli/serve_calibration_command.cpp

@@ -410,6 +410,7 @@ void AcquisitionComponent::Record(const TrackedFrame& frame) {
   }
   if (!first_recorded_time_) first_recorded_time_ = frame.timestamp;
   ++working_stats_.frames_recorded;
+  if (observer_.on_recorded) observer_.on_recorded(frame, working_stats_.frames_recorded - 1);
   if (on_trigger_) {
     capture_after_sequence_ = -1;  // one frame per trigger
     Message("captured frame " + std::to_string(working_stats_.frames_recorded));

@@ -48,6 +48,9 @@ struct AcquisitionObserver {
   std::function<void(const std::string& line)> on_message;
   // Every paired frame, recorded or not (the live view).
   std::function<void(const TrackedFrame& frame)> on_frame;
+  // Every frame written to the recording, with its index in the file (a live calibration
+  // keeps the observations of exactly the recorded frames).
+  std::function<void(const TrackedFrame& frame, long long index)> on_recorded;
 };
 
 class AcquisitionComponent {

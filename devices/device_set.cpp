@@ -63,15 +63,7 @@ std::vector<std::shared_ptr<Device>> MakeFrameGrabberSet(const DeviceSetOptions&
 
 std::shared_ptr<Device> MakeSimulatedPair(const DeviceSetOptions& options,
                                           const PlaybackOptions& playback) {
-  SimulationOptions simulation = options.simulation;
-  const auto phantom = ParsePhantom(options.simulated);
-  if (!phantom) throw InputError("--simulated: '" + options.simulated + "' is not one of " + AllPhantomNames());
-  const auto protocol = ParseScanProtocol(options.protocol);
-  if (!protocol) throw InputError("--protocol: '" + options.protocol + "' is not one of " + AllProtocolNames());
-  simulation.phantom = *phantom;
-  simulation.protocol = *protocol;
-  std::string why;
-  if (!simulation.IsValid(&why)) throw InputError("--simulated: " + why);
+  const SimulationOptions simulation = SimulationFor(options);
   if (simulation.phantom != Phantom::kPivot) {
     return MakeSimulatedUltrasound(simulation, playback);
   }
@@ -84,6 +76,23 @@ std::shared_ptr<Device> MakeSimulatedPair(const DeviceSetOptions& options,
   tracker.deliver_images = false;
   return MakeSimulatedUltrasound(simulation, tracker);
 }
+
+}  // namespace
+
+SimulationOptions SimulationFor(const DeviceSetOptions& options) {
+  SimulationOptions simulation = options.simulation;
+  const auto phantom = ParsePhantom(options.simulated);
+  if (!phantom) throw InputError("--simulated: '" + options.simulated + "' is not one of " + AllPhantomNames());
+  const auto protocol = ParseScanProtocol(options.protocol);
+  if (!protocol) throw InputError("--protocol: '" + options.protocol + "' is not one of " + AllProtocolNames());
+  simulation.phantom = *phantom;
+  simulation.protocol = *protocol;
+  std::string why;
+  if (!simulation.IsValid(&why)) throw InputError("--simulated: " + why);
+  return simulation;
+}
+
+namespace {
 
 std::vector<std::shared_ptr<Device>> MakeSources(const DeviceSetOptions& options) {
   const int given = !options.igtl.empty() + !options.video.empty() + !options.simulated.empty() +

@@ -41,6 +41,10 @@ struct DeviceSetOptions {
 // a bad header is an InputError too.
 std::vector<std::shared_ptr<Device>> MakeDeviceSet(const DeviceSetOptions& options);
 
+// The simulated scan of `--simulated PHANTOM --protocol NAME` (its phantom and protocol set
+// from the names). Throws InputError naming the flag for an unknown name or invalid options.
+SimulationOptions SimulationFor(const DeviceSetOptions& options);
+
 // The acquisition settings that go with the source: with `poses_only`, a frame for every
 // sample of that tool, which is then the one tool every frame must carry; with an
 // OpenIGTLink tracker, the probe's transform under the sender's name.

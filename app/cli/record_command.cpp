@@ -22,6 +22,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/exit_codes.h"
 #include "app/cli/progress_line.h"
+#include "app/cli/record_live.h"
 #include "app/cli/standard_output.h"
 #include "core/util/errors.h"
 #include "devices/acquisition_component.h"
@@ -41,6 +42,7 @@ struct RecordArguments {
   bool on_trigger = false;
   bool list_hid = false;
   AcquisitionOptions acquisition;
+  LiveRecordArguments live;  // --live-calibrate
 };
 
 std::atomic<bool> g_interrupted{false};
@@ -178,10 +180,23 @@ int RunRecord(const RecordArguments& args) {
     devices.push_back(enter_key);
   }
 
+  if (!args.live.phantom.empty() && args.on_trigger) {
+    throw InputError("--live-calibrate calibrates a continuous recording: drop --on-trigger");
+  }
+  AcquisitionComponent* acquiring = nullptr;
+  std::unique_ptr<LiveRecording> live;
+  if (!args.live.phantom.empty()) {
+    live = std::make_unique<LiveRecording>(args.live, args.out,
+                                           [&acquiring] { acquiring->RequestStop(); });
+  }
+
   g_interrupted.store(false);
   const auto previous_handler = std::signal(SIGINT, OnInterrupt);
   RecordingWatch watch;
-  AcquisitionComponent component(acquisition, devices, watch.Observer());
+  AcquisitionObserver observer = watch.Observer();
+  if (live) live->Attach(&observer);
+  AcquisitionComponent component(acquisition, devices, observer);
+  acquiring = &component;
   component.RequestConnect();
   while (!component.WaitForState({AcquisitionState::kConnected, AcquisitionState::kConnectionFailed}, 0.1)) {
     if (g_interrupted.load()) {
@@ -205,7 +220,10 @@ int RunRecord(const RecordArguments& args) {
   ProgressLine progress("frames");
   watch.WaitUntil(
       [&] { return watch.finished_ || watch.refused_; }, [&] { component.RequestStop(); },
-      [&] { progress.Show({"recording", component.stats().frames_recorded, args.frames}); });
+      [&] {
+        if (live) live->Pump();
+        progress.Show({"recording", component.stats().frames_recorded, args.frames});
+      });
   progress.Finish();
   keyboard.reset();
   std::signal(SIGINT, previous_handler);
@@ -232,6 +250,7 @@ int RunRecord(const RecordArguments& args) {
   if (args.frames > 0 && recorded < args.frames && watch.source_ended_) {
     std::printf("note: the source ended after %lld of the %d frames requested\n", recorded, args.frames);
   }
+  if (live) return live->Finish(args.devices);
   return kExitOk;
 }
 
@@ -294,6 +313,19 @@ void AddRecordCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--max-pose-gap", acq.max_pose_gap_s,
                   "a pose farther than this in time from the image is INVALID, s")
       ->capture_default_str();
+  LiveRecordArguments& live = args->live;
+  cmd->add_option("--live-calibrate", live.phantom,
+                  "calibrate while recording: single-wall or cambridge (docs/live-calibration.md)");
+  cmd->add_option("--target-mm", live.target_mm,
+                  "live: good enough below this predicted corner precision, mm")
+      ->capture_default_str();
+  cmd->add_flag("--stop-when-good", live.stop_when_good, "live: stop the recording when good enough");
+  cmd->add_option("--solve-every", live.solve_every, "live: solve after this many new frames with lines")
+      ->capture_default_str();
+  cmd->add_option("--solve-every-s", live.solve_every_s, "live: ... or after this many seconds")
+      ->capture_default_str();
+  cmd->add_option("--calibration-out", live.calibration_out, "live: the final calibration, CAL.xml");
+  cmd->add_option("--report", live.report, "live: the final status and calibration report, R.json");
   cmd->callback([args, exit_code] {
     *exit_code = RunReportingErrors([&] { return RunRecord(*args); });
   });

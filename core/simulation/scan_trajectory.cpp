@@ -13,6 +13,10 @@ namespace {
 
 // Cross-wire: about one frame in 25 misses the crossing by 1.5-3 mm (Prager 1998, Table 3:
 // 51 of 53 B-scans used); it shows two dots and has no feature.
+// The operator protocols (simulation_options.h): the poor part of the scan, and how long the
+// rotations take to fade in after it, as fractions of the scan.
+constexpr double kPoorFraction = 1.0 / 3;
+constexpr double kFadeFraction = 0.05;
 constexpr double kOffCentreProbability = 0.04;
 constexpr double kOffCentreMin_mm = 1.5, kOffCentreMax_mm = 3.0;
 // Planes: the line stays at least this far below the face across the whole image (the face
@@ -206,6 +210,14 @@ double ScanTrajectory::Value(int group, Channel channel, double t) const {
       return tilt || channel == kTwist ? 0 : signal;
     case ScanProtocol::kNoTilt:
       return tilt ? 0 : signal;
+    case ScanProtocol::kOperatorTranslationFirst:
+    case ScanProtocol::kOperatorNoTiltFirst: {
+      const bool held = tilt || (channel == kTwist &&
+                                 protocol_ == ScanProtocol::kOperatorTranslationFirst);
+      if (!held) return signal;
+      const double scan_fraction = t * frame_rate_hz_ / frame_count_;
+      return signal * std::clamp((scan_fraction - kPoorFraction) / kFadeFraction, 0.0, 1.0);
+    }
     case ScanProtocol::kMinimal: {
       if (stylus) return signal;
       const auto it = std::find(minimal_sequence_.begin(), minimal_sequence_.end(), channel);

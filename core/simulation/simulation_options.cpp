@@ -7,11 +7,13 @@
 namespace uscal {
 namespace {
 
-constexpr std::array<std::pair<ScanProtocol, const char*>, 4> kProtocolNames = {{
+constexpr std::array<std::pair<ScanProtocol, const char*>, 6> kProtocolNames = {{
     {ScanProtocol::kPaper, "paper"},
     {ScanProtocol::kMinimal, "minimal"},
     {ScanProtocol::kTranslationOnly, "translation-only"},
     {ScanProtocol::kNoTilt, "no-tilt"},
+    {ScanProtocol::kOperatorTranslationFirst, "operator-translation-first"},
+    {ScanProtocol::kOperatorNoTiltFirst, "operator-no-tilt-first"},
 }};
 constexpr std::array<std::pair<ProbeGeometry, const char*>, 2> kProbeNames = {{
     {ProbeGeometry::kLinear, "linear"},

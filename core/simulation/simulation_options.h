@@ -10,10 +10,21 @@
 
 namespace uscal {
 
-enum class ScanProtocol { kPaper, kMinimal, kTranslationOnly, kNoTilt };
+// The operator protocols scan like a person at a live calibration: the first third of the
+// scan translation only (or without tilt), then, as if following the advice, the paper's
+// motion, its rotations faded in over a twentieth of the scan.
+enum class ScanProtocol {
+  kPaper,
+  kMinimal,
+  kTranslationOnly,
+  kNoTilt,
+  kOperatorTranslationFirst,
+  kOperatorNoTiltFirst,
+};
 enum class ProbeGeometry { kLinear, kCurvilinear };
 
-// CLI names (cli.md): "paper", "minimal", "translation-only", "no-tilt"; "linear",
+// CLI names (cli.md): "paper", "minimal", "translation-only", "no-tilt",
+// "operator-translation-first", "operator-no-tilt-first"; "linear",
 // "curvilinear". Parse* return nullopt for any other text. The phantom's are core/data's.
 const char* ProtocolName(ScanProtocol protocol);
 const char* ProbeGeometryName(ProbeGeometry probe);

@@ -314,15 +314,19 @@ SimulationTruth ReadSimulationTruth(const std::string& path) {
   return truth;
 }
 
-std::string TruthPathForSequence(const std::string& sequence_path) {
-  for (const char* suffix : {".igs.mha", ".igs.mhd", ".igs.nrrd", ".mha", ".mhd", ".nrrd"}) {
-    const std::string ending(suffix);
+std::string PathBesideSequence(const std::string& sequence_path, const std::string& suffix) {
+  for (const char* extension : {".igs.mha", ".igs.mhd", ".igs.nrrd", ".mha", ".mhd", ".nrrd"}) {
+    const std::string ending(extension);
     if (sequence_path.size() > ending.size() &&
         sequence_path.compare(sequence_path.size() - ending.size(), ending.size(), ending) == 0) {
-      return sequence_path.substr(0, sequence_path.size() - ending.size()) + ".truth.json";
+      return sequence_path.substr(0, sequence_path.size() - ending.size()) + suffix;
     }
   }
-  return sequence_path + ".truth.json";
+  return sequence_path + suffix;
+}
+
+std::string TruthPathForSequence(const std::string& sequence_path) {
+  return PathBesideSequence(sequence_path, ".truth.json");
 }
 
 }  // namespace uscal

@@ -44,5 +44,8 @@ SimulationTruth ReadSimulationTruth(const std::string& path);
 // "S.truth.json" for "S.igs.mha" (also .igs.mhd, .igs.nrrd, .mha, .mhd, .nrrd; else path +
 // ".truth.json").
 std::string TruthPathForSequence(const std::string& sequence_path);
+// The sequence's path with its extension (.igs.mha, ...) replaced by `suffix`
+// (".lines.csv" for a live calibration's observations).
+std::string PathBesideSequence(const std::string& sequence_path, const std::string& suffix);
 
 }  // namespace uscal
