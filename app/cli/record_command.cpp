@@ -324,6 +324,7 @@ void AddRecordCommand(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   cmd->add_option("--solve-every-s", live.solve_every_s, "live: ... or after this many seconds")
       ->capture_default_str();
+  AddRoiFlags(cmd, &live.roi);
   cmd->add_option("--calibration-out", live.calibration_out, "live: the final calibration, CAL.xml");
   cmd->add_option("--report", live.report, "live: the final status and calibration report, R.json");
   cmd->callback([args, exit_code] {

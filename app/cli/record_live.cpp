@@ -27,6 +27,7 @@ LiveRecording::LiveRecording(const LiveRecordArguments& args, const std::string&
   options.target_mm = args.target_mm;
   options.solve_every_frames = args.solve_every;
   options.solve_every_s = args.solve_every_s;
+  options.detector.roi = ParseRoi(args.roi);
   options.observations_path = PathBesideSequence(recording_path, ".lines.csv");
   options.calibration.source = options.observations_path;
   std::string why;

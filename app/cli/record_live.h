@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "app/cli/roi_flags.h"
 #include "core/session/live_calibration_component.h"
 #include "core/session/thread_job_runner.h"
 #include "devices/acquisition_component.h"
@@ -22,6 +23,7 @@ struct LiveRecordArguments {
   double solve_every_s = LiveCalibrationOptions().solve_every_s;
   std::string calibration_out;
   std::string report;
+  RoiFlags roi;  // none: the middle 80 % of the image
 };
 
 class LiveRecording {

@@ -246,7 +246,10 @@ void LiveCalibrationComponent::Segment() {
         run->lines.push_back(frame.detection.ToLineRecord(static_cast<int>(frame.index)));
         ++me.status_.frames_segmented;
         if (frame.detection.accepted) ++me.status_.frames_with_features;
-        if (!run->first_timestamp) run->first_timestamp = frame.timestamp;
+        if (!run->first_timestamp) {
+          run->first_timestamp = frame.timestamp;
+          run->solve_started_time = frame.timestamp;
+        }
         if (me.events_.frame_segmented) me.events_.frame_segmented(frame);
       }
       if (!failure.empty() && me.events_.error) me.events_.error(failure);
@@ -352,6 +355,7 @@ void LiveCalibrationComponent::FinishSolve() {
       }
     }
   }
+  sample.advice = s.advice;
   s.history.push_back(sample);
   if (run.solve_frames > 0) {
     s.latency_s = NowSeconds() - run.arrival_s[static_cast<size_t>(run.solve_frames - 1)];

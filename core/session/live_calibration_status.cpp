@@ -31,7 +31,9 @@ std::string LiveCalibrationStatus::BriefReport() const {
   std::string text = "frames " + std::to_string(frames_received) + " (" +
                      std::to_string(frames_with_features) + " with lines, " +
                      std::to_string(frames_queued) + " queued), solve " +
-                     std::to_string(solves_done) + ": ";
+                     std::to_string(solves_done) +
+                     (history.empty() ? "" : " at " + Format("%.1f", history.back().time_s) + " s") +
+                     ": ";
   if (precision_mm) {
     text += "precision " + Format("%.2f", *precision_mm) + " mm, condition " +
             Format("%.0f", scaled_condition);
@@ -98,7 +100,7 @@ std::string LiveCalibrationStatus::ToJson() const {
     history_json.push_back({{"frames", s.frames}, {"frames_used", s.frames_used},
                             {"time_s", s.time_s}, {"determined", s.determined},
                             {"precision_mm", s.precision_mm},
-                            {"condition", NumberOrInf(s.condition)}});
+                            {"condition", NumberOrInf(s.condition)}, {"advice", s.advice}});
   }
   live["history"] = history_json;
   j["live"] = live;

@@ -21,6 +21,7 @@ struct PrecisionSample {
   double precision_mm = 0;     // predicted RMS error of the corner; 0 when not determined
   double condition = 0;        // scaled condition number; 0 when not determined
   bool determined = false;     // false: the data could not determine the calibration
+  std::string advice;          // the status's advice after this solve
 };
 
 struct LiveCalibrationStatus {
