@@ -45,6 +45,7 @@ add_executable(uscal
   cli/bench_calibrate.cpp
   cli/bench_memory.cpp
   cli/bench_live.cpp
+  cli/bench_coverage.cpp
   cli/evaluate_command.cpp
   cli/reproduce_command.cpp
   cli/record_command.cpp

@@ -26,5 +26,6 @@ void AddBenchSegmentWires(CLI::App& bench, int* exit_code);
 void AddBenchCalibrate(CLI::App& bench, int* exit_code);
 void AddBenchMemory(CLI::App& bench, int* exit_code);
 void AddBenchLive(CLI::App& bench, int* exit_code);
+void AddBenchCoverage(CLI::App& bench, int* exit_code);
 
 }  // namespace uscal::cli

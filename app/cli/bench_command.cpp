@@ -37,6 +37,7 @@ void AddBenchCommand(CLI::App& app, int* exit_code) {
   AddBenchCalibrate(*bench, exit_code);
   AddBenchMemory(*bench, exit_code);
   AddBenchLive(*bench, exit_code);
+  AddBenchCoverage(*bench, exit_code);
 }
 
 }  // namespace uscal::cli

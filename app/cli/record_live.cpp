@@ -19,7 +19,8 @@ LiveRecording::LiveRecording(const LiveRecordArguments& args, const std::string&
     : args_(args), recording_path_(recording_path), stop_(std::move(stop)), runner_(2) {
   const std::optional<Phantom> phantom = ParsePhantom(args.phantom);
   if (!phantom) {
-    throw InputError("--live-calibrate: '" + args.phantom + "' is not one of single-wall, cambridge");
+    throw InputError("--live-calibrate: '" + args.phantom +
+                     "' is not one of single-wall, cambridge");
   }
   LiveCalibrationOptions options;
   options.phantom = *phantom;

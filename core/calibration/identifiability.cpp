@@ -169,10 +169,11 @@ MotionCoverage MeasureMotion(const CalibrationModel& model, const Eigen::Matrix3
 // about 90 degrees; 10 degrees is far below what any of them used.
 constexpr double kSmallFraction = 0.25;
 
-std::string MotionAdviceFor(ProbeMotion motion, const MotionCoverage& c) {
-  // The range needed beside the range measured (issue 18): the least this check accepts,
-  // and what the paper's protocols used.
-  const std::string needed = "; at least " + Number(kSmallRotationDeg) +
+std::string MotionAdviceFor(ProbeMotion motion, const MotionCoverage& c, double needed_deg) {
+  // The range needed beside the range measured (issue 18): the least this check accepts (or
+  // the caller's need), and what the paper's protocols used.
+  const double least = needed_deg > 0 ? needed_deg : kSmallRotationDeg;
+  const std::string needed = "; at least " + Number(least) +
                               " are needed, and the protocols of Prager et al. 1998 (Table 2) "
                               "turned the probe by 19 to 90";
   switch (motion) {

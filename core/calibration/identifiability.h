@@ -56,9 +56,11 @@ MotionCoverage MeasureMotion(const CalibrationModel& model, const Eigen::Matrix3
 // lateral position the features covered.
 enum class ProbeMotion { kTilt, kRock, kTwist, kDepth, kLateral };
 
-// The advice for one motion in the words of the scanning room, with the range measured, e.g.
+// The advice for one motion in the words of the scanning room, with the range measured and
+// the range needed (`needed_deg`; 0: the 10 degrees this check accepts), e.g.
 // "rotate the probe about the beam axis (twist) (twist range was 0.2 degrees; ...)".
-std::string MotionAdviceFor(ProbeMotion motion, const MotionCoverage& coverage);
+std::string MotionAdviceFor(ProbeMotion motion, const MotionCoverage& coverage,
+                            double needed_deg = 0);
 
 // The advice for each motion that was too small (below 10 degrees, or a quarter of the
 // image), in ProbeMotion order; with the image axes unknown and one axis turned, one line

@@ -64,6 +64,15 @@ SolveOutcome Solve(const TrackedSequence& poses, const LineRecords& lines, Phant
   return outcome;
 }
 
+// The engine's warning about a large condition number, in `uscal calibrate`'s words; "" when
+// it gave none.
+std::string ConditionWarning(const CalibrationReport& report) {
+  for (const std::string& warning : report.warnings) {
+    if (warning.find("condition number") != std::string::npos) return warning;
+  }
+  return "";
+}
+
 }  // namespace
 
 // One run's data. Owner-thread members are touched only by the owner; `detector` and `log`
@@ -346,10 +355,13 @@ void LiveCalibrationComponent::FinishSolve() {
       if (s.scaled_condition > options_.calibration.warn_scaled_condition &&
           !engine_advice.empty()) {
         s.advice = engine_advice.front();
+      } else if (s.scaled_condition >= options_.max_condition &&
+                 !ConditionWarning(report).empty()) {
+        s.advice = ConditionWarning(report);
       } else if (s.good_enough) {
         s.advice = "good enough: the corner's predicted precision is below the target; stop";
       } else if (lacking != nullptr) {
-        s.advice = MotionAdviceFor(lacking->motion, report.coverage);
+        s.advice = MotionAdviceFor(lacking->motion, report.coverage, lacking->needed);
       } else {
         s.advice = "keep scanning with every motion: the precision improves with more frames";
       }

@@ -28,12 +28,12 @@ std::string CoverageText(const std::vector<MotionCoverageItem>& coverage) {
 }  // namespace
 
 std::string LiveCalibrationStatus::BriefReport() const {
+  const std::string at =
+      history.empty() ? "" : " at " + Format("%.1f", history.back().time_s) + " s";
   std::string text = "frames " + std::to_string(frames_received) + " (" +
                      std::to_string(frames_with_features) + " with lines, " +
                      std::to_string(frames_queued) + " queued), solve " +
-                     std::to_string(solves_done) +
-                     (history.empty() ? "" : " at " + Format("%.1f", history.back().time_s) + " s") +
-                     ": ";
+                     std::to_string(solves_done) + at + ": ";
   if (precision_mm) {
     text += "precision " + Format("%.2f", *precision_mm) + " mm, condition " +
             Format("%.0f", scaled_condition);

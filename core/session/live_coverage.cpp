@@ -5,19 +5,26 @@
 namespace uscal {
 
 CoverageNeeds CoverageNeedsFor(Phantom phantom) {
-  // docs/live-calibration.md, "Thresholds": the ranges at which simulated scans of each
-  // phantom (uscal bench coverage) reach a corner precision of 0.5 mm and a scaled condition
-  // number below 100 in most seeds.
+  // docs/live-calibration.md, "Thresholds" (`uscal bench coverage`, seeds 1-10, 900 frames
+  // at 30 frames/s): the least of each motion that a simulated scan held at its first good
+  // enough solve, rounded down to 5. No scan of the sweep was good enough with less. The
+  // single wall is never good enough by the condition limit of 100 (Prager 1998's "slightly
+  // ill-conditioned"), so its sweep asked for 1.5 mm and a condition number below 400.
   CoverageNeeds needs;
-  needs.tilt_deg = 20;
-  needs.rock_deg = 20;
-  needs.twist_deg = 20;
-  needs.depth_fraction = 0.3;
-  needs.lateral_fraction = 0.3;
   if (phantom == Phantom::kSingleWall) {
-    needs.tilt_deg = 25;
-    needs.rock_deg = 25;
+    needs.tilt_deg = 20;
+    needs.rock_deg = 15;
+    needs.twist_deg = 125;
+    needs.depth_fraction = 0.40;
+  } else {
+    needs.tilt_deg = 50;
+    needs.rock_deg = 40;
+    needs.twist_deg = 130;
+    needs.depth_fraction = 0.70;
   }
+  // A line spans the ROI, the default ROI's 80 % of the width in every frame: 75 % keeps a
+  // rounding of the line's ends from hiding it.
+  needs.lateral_fraction = 0.75;
   return needs;
 }
 
