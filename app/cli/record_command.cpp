@@ -319,6 +319,9 @@ void AddRecordCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--target-mm", live.target_mm,
                   "live: good enough below this predicted corner precision, mm")
       ->capture_default_str();
+  cmd->add_option("--max-condition", live.max_condition,
+                  "live: ... and below this scaled condition number")
+      ->capture_default_str();
   cmd->add_flag("--stop-when-good", live.stop_when_good, "live: stop the recording when good enough");
   cmd->add_option("--solve-every", live.solve_every, "live: solve after this many new frames with lines")
       ->capture_default_str();

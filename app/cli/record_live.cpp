@@ -26,6 +26,7 @@ LiveRecording::LiveRecording(const LiveRecordArguments& args, const std::string&
   options.phantom = *phantom;
   options.needs = CoverageNeedsFor(*phantom);
   options.target_mm = args.target_mm;
+  options.max_condition = args.max_condition;
   options.solve_every_frames = args.solve_every;
   options.solve_every_s = args.solve_every_s;
   options.detector.roi = ParseRoi(args.roi);
@@ -42,14 +43,23 @@ LiveRecording::LiveRecording(const LiveRecordArguments& args, const std::string&
       stop_();
     }
   };
-  events.error = [](const std::string& message) { PrintLineAboveProgress("live: " + message); };
+  // Before the start a refusal is the command's one error line; after it, a status line.
+  events.error = [this](const std::string& message) {
+    if (!started_) {
+      start_error_ = message;
+      return;
+    }
+    PrintLineAboveProgress("live: " + message);
+  };
   events.request_rejected = [](const LiveRejection& rejection) {
     PrintLineAboveProgress("live: " + rejection.message);
   };
   component_ = std::make_unique<LiveCalibrationComponent>(&runner_, std::move(events));
   if (!component_->RequestSetOptions(options) || !component_->RequestStart()) {
-    throw InputError("--live-calibrate: the live calibration could not start");
+    throw InputError(start_error_.empty() ? "--live-calibrate: the live calibration could not start"
+                                          : start_error_);
   }
+  started_ = true;
 }
 
 void LiveRecording::Attach(AcquisitionObserver* observer) {

@@ -18,6 +18,7 @@ namespace uscal::cli {
 struct LiveRecordArguments {
   std::string phantom;  // empty: no live calibration
   double target_mm = 0.5;
+  double max_condition = LiveCalibrationOptions().max_condition;
   bool stop_when_good = false;
   int solve_every = LiveCalibrationOptions().solve_every_frames;
   double solve_every_s = LiveCalibrationOptions().solve_every_s;
@@ -46,6 +47,8 @@ class LiveRecording {
   std::string recording_path_;
   std::function<void()> stop_;
   bool stop_sent_ = false;
+  bool started_ = false;
+  std::string start_error_;  // why the component refused to start
   ThreadJobRunner runner_;
   std::unique_ptr<LiveCalibrationComponent> component_;
 };

@@ -90,6 +90,7 @@ struct LiveCalibrationComponent::Run {
   double solve_started_time = 0;  // the newest frame's timestamp when the last solve began
   std::optional<double> first_timestamp;
   std::shared_ptr<LineDetector> detector;
+  bool detector_failed = false;  // the ROI does not fit the frames: nothing is segmented
   std::shared_ptr<LinesCsvAppender> log;
   std::optional<CalibrationState> warm_start;
   SolveOutcome outcome;  // of the solve that just finished
@@ -199,6 +200,7 @@ void LiveCalibrationComponent::TakeFrame() {
 void LiveCalibrationComponent::Segment() {
   std::shared_ptr<Run> run = run_;
   if (run->unsegmented.empty()) return;
+  if (run->detector_failed) return run->unsegmented.clear();  // said once, when it failed
   if (!run->detector) {
     const GrayImage& image = run->unsegmented.front().image;
     LineDetectorOptions detector = options_.detector;
@@ -210,6 +212,7 @@ void LiveCalibrationComponent::Segment() {
     }
     if (!why.empty() || !detector.IsValid(&why)) {
       if (events_.error) events_.error("live calibration: line detector: " + why);
+      run->detector_failed = true;
       run->unsegmented.clear();
       return;
     }
