@@ -16,6 +16,7 @@
 
 #include "app/cli/bench.h"
 #include "app/cli/exit_codes.h"
+#include "core/io/sequence_metafile.h"
 #include "core/session/live_calibration_component.h"
 #include "core/session/thread_job_runner.h"
 #include "core/util/errors.h"
@@ -120,7 +121,9 @@ int RunBenchLive(const BenchLiveArguments& args) {
   while (live.state() != LiveState::kStopped) runner.RunPosted(0.05);
 
   const LiveCalibrationStatus& status = live.status();
-  const long long recorded = acquisition.stats().frames_recorded;
+  // What the file holds, read back: the recording's own count.
+  const long long recorded = static_cast<long long>(
+      ReadSequenceMetafileWithoutPixels(recording.path).frames.size());
   const double span_s = arrival_s.empty() ? 0 : last_segmented_s - arrival_s.front();
   PrintFigure("image_width", args.width, "pixels");
   PrintFigure("image_height", args.height, "pixels");
