@@ -41,7 +41,7 @@ struct LiveCalibrationEvents {
   // A bad request argument or a failure of the component's own work (the observation file
   // cannot be written): what went wrong and what to do.
   std::function<void(const std::string& message)> error;
-  // After every solve (and when frames are counted), the status() to show.
+  // After every solve, the status() to show.
   std::function<void(const LiveCalibrationStatus& status)> status_changed;
   // Each frame once segmented, in order.
   std::function<void(const LiveSegmentedFrame& frame)> frame_segmented;
@@ -51,7 +51,7 @@ class LiveCalibrationComponent {
  public:
   // `runner` must outlive the component.
   explicit LiveCalibrationComponent(JobRunner* runner, LiveCalibrationEvents events = {});
-  // Asks running work to stop and waits for nothing: late results are dropped.
+  // Waits for nothing: work under way finishes on its worker and its results are dropped.
   ~LiveCalibrationComponent();
   LiveCalibrationComponent(const LiveCalibrationComponent&) = delete;
   LiveCalibrationComponent& operator=(const LiveCalibrationComponent&) = delete;

@@ -1,4 +1,5 @@
 uscal_add_gtest(core_simulation_tests LABELS unit SOURCES
+  operator_protocol_test.cpp
   simulation_options_test.cpp
   simulator_geometry_test.cpp
   tracker_noise_test.cpp

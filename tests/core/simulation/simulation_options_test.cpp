@@ -15,7 +15,9 @@ TEST(SimulationOptions, NamesRoundTrip) {
     EXPECT_EQ(ParsePhantom(PhantomName(p)), p) << PhantomName(p);
   }
   for (ScanProtocol p : {ScanProtocol::kPaper, ScanProtocol::kMinimal,
-                         ScanProtocol::kTranslationOnly, ScanProtocol::kNoTilt}) {
+                         ScanProtocol::kTranslationOnly, ScanProtocol::kNoTilt,
+                         ScanProtocol::kOperatorTranslationFirst,
+                         ScanProtocol::kOperatorNoTiltFirst}) {
     EXPECT_EQ(ParseScanProtocol(ProtocolName(p)), p) << ProtocolName(p);
   }
   EXPECT_EQ(ParseProbeGeometry("linear"), ProbeGeometry::kLinear);
@@ -24,7 +26,8 @@ TEST(SimulationOptions, NamesRoundTrip) {
   EXPECT_FALSE(ParseScanProtocol(""));
   EXPECT_FALSE(ParseProbeGeometry("sector"));
   EXPECT_EQ(AllPhantomNames(), "cross-wire|three-wire|wire|single-wall|cambridge|pointer|pivot");
-  EXPECT_EQ(AllProtocolNames(), "paper|minimal|translation-only|no-tilt");
+  EXPECT_EQ(AllProtocolNames(), "paper|minimal|translation-only|no-tilt|"
+                                "operator-translation-first|operator-no-tilt-first");
 }
 
 TEST(SimulationOptions, DefaultsArePinned) {
