@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 
+#include "core/geometry/fixed_angles.h"
 #include "core/simulation/simulator.h"
 
 namespace uscal {
@@ -17,8 +18,7 @@ double LargestTurnDeg(const SimulationTruth& truth, int first, int last) {
   double largest = 0;
   for (int f = first; f < last; ++f) {
     const Eigen::Matrix3d r = truth.true_tracker_from_probe[f].topLeftCorner<3, 3>();
-    const double turn_deg = Eigen::AngleAxisd(start.transpose() * r).angle() * 180 / 3.14159265358979;
-    largest = std::max(largest, turn_deg);
+    largest = std::max(largest, Degrees(Eigen::AngleAxisd(start.transpose() * r).angle()));
   }
   return largest;
 }
