@@ -14,6 +14,11 @@ target_sources(uscal_core PRIVATE
   plane_workflow_component.cpp
   point_target_background.cpp
   point_target_workflow_component.cpp
+  live_calibration_component.cpp
+  live_calibration_machine.cpp
+  live_calibration_options.cpp
+  live_calibration_status.cpp
+  live_coverage.cpp
   machine_diagrams.cpp
   n_wire_session.cpp
   point_target_segmentation.cpp
@@ -22,4 +27,5 @@ target_sources(uscal_core PRIVATE
   session_document.cpp
   session_file.cpp
   session_json_parts.cpp
-  session_machine.cpp)
+  session_machine.cpp
+  thread_job_runner.cpp)

@@ -4,6 +4,7 @@ uscal_add_gtest(core_session_tests LABELS unit LIBS uscal_demo_files SOURCES
   batch_job_component_test.cpp
   calibration_session_component_test.cpp
   evaluation_component_test.cpp
+  live_calibration_component_test.cpp
   pivot_calibration_component_test.cpp
   previous_session_test.cpp
   machine_diagrams_test.cpp
@@ -14,3 +15,8 @@ uscal_add_gtest(core_session_tests LABELS unit LIBS uscal_demo_files SOURCES
 
 # Every request in every state for every phantom: about 20 s per phantom.
 uscal_add_gtest(core_session_acceptance_tests LABELS slow SOURCES request_acceptance_test.cpp)
+
+# Live calibration against the simulator's truth, three seeds per plane phantom: about a
+# minute.
+uscal_add_gtest(core_live_calibration_slow_tests LABELS slow SOURCES
+  live_calibration_truth_test.cpp)

@@ -1,0 +1,54 @@
+#include "core/session/live_coverage.h"
+
+#include <algorithm>
+
+namespace uscal {
+
+CoverageNeeds CoverageNeedsFor(Phantom phantom) {
+  // docs/live-calibration.md, "Thresholds" (`uscal bench coverage`, seeds 1-10, 900 frames
+  // at 30 frames/s): the least of each motion that a simulated scan held at its first good
+  // enough solve, rounded down to 5. No scan of the sweep was good enough with less. The
+  // single wall is never good enough by the condition limit of 100 (Prager 1998's "slightly
+  // ill-conditioned"), so its sweep asked for 1.5 mm and a condition number below 400.
+  CoverageNeeds needs;
+  if (phantom == Phantom::kSingleWall) {
+    needs.tilt_deg = 20;
+    needs.rock_deg = 15;
+    needs.twist_deg = 125;
+    needs.depth_fraction = 0.40;
+  } else {
+    needs.tilt_deg = 50;
+    needs.rock_deg = 40;
+    needs.twist_deg = 130;
+    needs.depth_fraction = 0.70;
+  }
+  // A line spans the ROI, the default ROI's 80 % of the width in every frame: 75 % keeps a
+  // rounding of the line's ends from hiding it.
+  needs.lateral_fraction = 0.75;
+  return needs;
+}
+
+double MotionCoverageItem::fill() const {
+  if (needed <= 0) return 1;
+  return std::clamp(measured / needed, 0.0, 1.0);
+}
+
+std::vector<MotionCoverageItem> CompareCoverage(const MotionCoverage& c, const CoverageNeeds& n) {
+  return {{LiveMotion::kTilt, "tilt", "deg", c.rotation_about_lateral_deg, n.tilt_deg},
+          {LiveMotion::kRock, "rock", "deg", c.rotation_about_elevation_deg, n.rock_deg},
+          {LiveMotion::kTwist, "twist", "deg", c.rotation_about_beam_deg, n.twist_deg},
+          {LiveMotion::kDepth, "depth", "%", 100 * c.depth_fraction, 100 * n.depth_fraction},
+          {LiveMotion::kLateral, "lateral", "%", 100 * c.lateral_fraction,
+           100 * n.lateral_fraction}};
+}
+
+const MotionCoverageItem* MostLacking(const std::vector<MotionCoverageItem>& items) {
+  const MotionCoverageItem* lacking = nullptr;
+  for (const MotionCoverageItem& item : items) {
+    if (item.met()) continue;
+    if (lacking == nullptr || item.fill() < lacking->fill()) lacking = &item;
+  }
+  return lacking;
+}
+
+}  // namespace uscal
