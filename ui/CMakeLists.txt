@@ -9,6 +9,7 @@ add_library(uscal_ui STATIC
   annotation_view.cpp
   annotation_workspace.cpp
   calibrate_panel.cpp
+  coverage_bars_widget.cpp
   data_source_widget.cpp
   detection_overlay.cpp
   elided_label.cpp
@@ -22,15 +23,20 @@ add_library(uscal_ui STATIC
   image_view.cpp
   job_progress_bar.cpp
   line_detector_panel.cpp
+  live_calibration_controller.cpp
+  live_calibration_panel.cpp
   live_controller.cpp
+  live_run_marker.cpp
   live_source_form.cpp
   live_view_widget.cpp
   log_panel.cpp
   main_window.cpp
   next_step_text.cpp
   pivot_panel.cpp
+  precision_chart_widget.cpp
   qt_job_runner.cpp
   recent_sessions.cpp
+  recording_review.cpp
   residual_list_widget.cpp
   residual_chart_widget.cpp
   results_panel.cpp

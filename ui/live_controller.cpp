@@ -56,6 +56,9 @@ AcquisitionObserver LiveController::MakeObserver() {
   // the destructor, never calls after that either).
   AcquisitionObserver observer;
   observer.on_transition = [this](AcquisitionState from, AcquisitionInput input, AcquisitionState to) {
+    // Frames paired after the start of a continuous recording and until it is written out
+    // (Stopping included) are recorded.
+    acquisition_recording_ = to == AcquisitionState::kRecording || to == AcquisitionState::kStopping;
     QMetaObject::invokeMethod(this, [this, from, input, to] { OnTransition(from, input, to); },
                               Qt::QueuedConnection);
   };
@@ -69,6 +72,12 @@ AcquisitionObserver LiveController::MakeObserver() {
     QMetaObject::invokeMethod(this, [this, text] { emit messageArrived(text); }, Qt::QueuedConnection);
   };
   observer.on_frame = [this](const TrackedFrame& frame) {
+    if (acquisition_recording_ && forward_recording_frames_.load()) {
+      // Queued in order with the transitions, so the GUI sees each frame between the start
+      // and the end of its recording.
+      QMetaObject::invokeMethod(this, [this, frame] { emit recordingFrame(frame); },
+                                Qt::QueuedConnection);
+    }
     {
       std::lock_guard<std::mutex> lock(newest_mutex_);
       newest_ = frame;  // shares the image's pixels

@@ -45,6 +45,10 @@ class LiveController : public QObject {
   bool source_ended() const { return source_ended_; }
   // The newest paired frame shown (none before the first).
   const std::optional<TrackedFrame>& latest_frame() const { return latest_frame_; }
+  // While on, every frame paired during a continuous recording is also handed, in order and
+  // none skipped, to recordingFrame (the live calibration's input); the video shown stays
+  // coalesced.
+  void SetForwardRecordingFrames(bool forward) { forward_recording_frames_.store(forward); }
 
  signals:
   void stateChanged(AcquisitionState state);
@@ -58,6 +62,8 @@ class LiveController : public QObject {
   void triggered(qint64 triggers);
   // A recording ended (stopped, limit, source ended, device failure) with `frames` in `path`.
   void recordingFinished(const QString& path, qint64 frames);
+  // A frame paired while recording continuously (SetForwardRecordingFrames): every one.
+  void recordingFrame(const TrackedFrame& frame);
 
  private:
   AcquisitionObserver MakeObserver();
@@ -75,6 +81,9 @@ class LiveController : public QObject {
   std::mutex newest_mutex_;
   std::optional<TrackedFrame> newest_;
   std::atomic<bool> frame_posted_{false};
+  std::atomic<bool> forward_recording_frames_{false};
+  // Acquisition thread only: its transitions say whether the frames it pairs are recorded.
+  bool acquisition_recording_ = false;
 };
 
 // "Recording is not possible now (state Idle): connect first." for a rejected request.

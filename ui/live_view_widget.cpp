@@ -8,11 +8,13 @@
 #include <QHBoxLayout>
 #include <QShortcut>
 #include <QStandardPaths>
+#include <QTabWidget>
 #include <QTimer>
 #include <QVBoxLayout>
 
 #include "core/geometry/frames.h"
 #include "ui/image_view.h"
+#include "ui/live_calibration_panel.h"
 #include "ui/live_source_form.h"
 
 namespace uscal::ui {
@@ -77,9 +79,12 @@ QString Rate(const char* what, double hz, const char* unit) {
 
 }  // namespace
 
-LiveViewWidget::LiveViewWidget(LiveController* controller, QWidget* parent)
-    : QWidget(parent), controller_(controller) {
+LiveViewWidget::LiveViewWidget(LiveController* controller,
+                               LiveCalibrationController* calibration, QWidget* parent)
+    : QWidget(parent), controller_(controller), calibration_(calibration) {
   source_ = new LiveSourceForm(this);
+  calibration_panel_ = new LiveCalibrationPanel(calibration_, this);
+  calibration_panel_->setObjectName("liveCalibrationPanel");
   connect_ = Button("Connect", "liveConnectButton");
   disconnect_ = Button("Disconnect", "liveDisconnectButton");
   record_ = Button("Record", "liveRecordButton");
@@ -122,6 +127,8 @@ LiveViewWidget::LiveViewWidget(LiveController* controller, QWidget* parent)
   open_recording_->hide();
   pivot_recording_ = Button("Pivot-calibrate this recording", "livePivotRecordingButton");
   pivot_recording_->hide();
+  review_calibration_ = Button("Review this calibration", "liveReviewCalibrationButton");
+  review_calibration_->hide();
 
   auto* connection = new QHBoxLayout;
   connection->addWidget(connect_);
@@ -148,12 +155,27 @@ LiveViewWidget::LiveViewWidget(LiveController* controller, QWidget* parent)
   layout->addLayout(recording);
   layout->addWidget(view_, 1);
   layout->addLayout(rates);
-  layout->addWidget(poses_);
-  layout->addWidget(health_);
+  // Below the rates, one of two pages of fixed height: the live calibration (its mode) or
+  // the devices' readouts, so neither moves the image when the other changes.
+  auto* devices = new QWidget(this);
+  auto* devices_layout = new QVBoxLayout(devices);
+  devices_layout->setContentsMargins(4, 4, 4, 4);
+  devices_layout->addWidget(poses_);
+  devices_layout->addWidget(health_);
+  devices_layout->addStretch(1);
+  auto* details = new QTabWidget(this);
+  details->setObjectName("liveDetailTabs");
+  details->setDocumentMode(true);
+  details->addTab(devices, "Devices");
+  details->addTab(calibration_panel_, "Live calibrate");
+  details->setFixedHeight(calibration_panel_->sizeHint().height() +
+                          details->tabBar()->sizeHint().height() + 6);
+  layout->addWidget(details);
   layout->addWidget(failure_);
   layout->addWidget(message_);
   layout->addWidget(open_recording_);
   layout->addWidget(pivot_recording_);
+  layout->addWidget(review_calibration_);
 
   connect(connect_, &QPushButton::clicked, this, [this] {
     open_recording_->hide();
@@ -192,6 +214,12 @@ LiveViewWidget::LiveViewWidget(LiveController* controller, QWidget* parent)
           [this] { emit openRecordingRequested(finished_path_, source_phantom_); });
   connect(pivot_recording_, &QPushButton::clicked, this,
           [this] { emit pivotRecordingRequested(finished_path_, poses_only_tool_); });
+  connect(review_calibration_, &QPushButton::clicked, this, [this] {
+    review_calibration_->hide();
+    emit liveCalibrationReviewRequested(run_.recording, run_.phantom);
+  });
+  connect(calibration_panel_, &LiveCalibrationPanel::startRequested, this,
+          &LiveViewWidget::StartLiveCalibration);
   // The space bar captures while the live view (or a button in it) has the focus; text
   // fields keep their spaces.
   auto* space = new QShortcut(QKeySequence(Qt::Key_Space), this);
@@ -208,12 +236,34 @@ LiveViewWidget::LiveViewWidget(LiveController* controller, QWidget* parent)
     ShowMessage(line, false);
     ShowStats();
   });
-  connect(controller_, &LiveController::requestRejected, this,
-          [this](const QString& text) { ShowMessage(text, true); });
+  connect(controller_, &LiveController::requestRejected, this, [this](const QString& text) {
+    ShowMessage(text, true);
+    // A run whose recording was refused has nothing to calibrate.
+    if (live_run_ && controller_->state() != AcquisitionState::kRecording) EndLiveRun();
+  });
   connect(controller_, &LiveController::errorOccurred, this,
           [this](const QString& text) { ShowMessage(text, true); });
   connect(controller_, &LiveController::triggered, this, &LiveViewWidget::FlashTrigger);
   connect(controller_, &LiveController::recordingFinished, this, &LiveViewWidget::OfferRecording);
+  connect(controller_, &LiveController::recordingFrame, this, [this](const TrackedFrame& frame) {
+    if (live_run_) calibration_->AddFrame(frame);
+  });
+  connect(calibration_, &LiveCalibrationController::stateChanged, this,
+          &LiveViewWidget::OnLiveStateChanged);
+  connect(calibration_, &LiveCalibrationController::frameSegmented, this,
+          &LiveViewWidget::ShowSegmentedFrame);
+  connect(calibration_, &LiveCalibrationController::statusChanged, this, [this] {
+    // "Stop when good enough": the recording stops, and with it the run.
+    if (live_run_ && !stop_sent_when_good_ && calibration_panel_->stop_when_good() &&
+        calibration_->status().good_enough) {
+      stop_sent_when_good_ = true;
+      controller_->RequestStop();
+    }
+  });
+  connect(calibration_, &LiveCalibrationController::requestRejected, this,
+          [this](const QString& text) { ShowMessage(text, true); });
+  connect(calibration_, &LiveCalibrationController::errorOccurred, this,
+          [this](const QString& text) { ShowMessage(text, true); });
   ShowState(controller_->state());
   ShowStats();
 }
@@ -261,6 +311,7 @@ void LiveViewWidget::EnableButtons() {
   recording_path_->setEnabled(can_start || connect_->isEnabled());
   choose_path_->setEnabled(recording_path_->isEnabled());
   source_->SetEditable(connect_->isEnabled());
+  calibration_panel_->SetStartEnabled(c.Accepts(AcquisitionInput::kRequestStartRecording));
 }
 
 void LiveViewWidget::ShowStats() {
@@ -284,9 +335,91 @@ void LiveViewWidget::ShowStats() {
 }
 
 void LiveViewWidget::ShowFrame() {
-  const auto& frame = controller_->latest_frame();
-  if (frame && !frame->image.empty()) view_->SetImage(frame->image);  // poses only: no image
+  // While a live calibration runs, the image is the newest segmented frame, under its line.
+  if (!LiveRunning()) {
+    const auto& frame = controller_->latest_frame();
+    if (frame && !frame->image.empty()) view_->SetImage(frame->image);  // poses only: no image
+    if (view_->detection()) view_->SetDetection(std::nullopt, 0);
+  }
   ShowStats();
+}
+
+bool LiveViewWidget::LiveRunning() const {
+  const LiveState state = calibration_->state();
+  return state == LiveState::kCollecting || state == LiveState::kSolving ||
+         state == LiveState::kStopping;
+}
+
+void LiveViewWidget::StartLiveCalibration() {
+  const QString path = recording_path_->text().trimmed();
+  if (!controller_->Accepts(AcquisitionInput::kRequestStartRecording)) {
+    ShowMessage(AcquisitionRejectionText(controller_->state(),
+                                         AcquisitionInput::kRequestStartRecording), true);
+    return;
+  }
+  LiveCalibrationOptions options = calibration_panel_->Options();
+  options.observations_path = LiveObservationsPath(path).toStdString();
+  if (!calibration_->RequestStart(options)) return;  // refused in words (the signals)
+  run_ = LiveRunMarker{path, QString::fromStdString(options.observations_path), options.phantom,
+                       options.target_mm};
+  QString error;
+  if (!run_marker_path_.isEmpty() && !WriteLiveRunMarker(run_marker_path_, run_, &error)) {
+    ShowMessage("The live calibration runs, but a kill would not be offered for review at the "
+                "next start: " + error, true);
+  }
+  open_recording_->hide();
+  pivot_recording_->hide();
+  review_calibration_->hide();
+  live_run_ = true;
+  stop_sent_when_good_ = false;
+  controller_->SetForwardRecordingFrames(true);
+  controller_->RequestStartRecording(path);
+}
+
+void LiveViewWidget::EndLiveRun() {
+  live_run_ = false;
+  controller_->SetForwardRecordingFrames(false);
+  calibration_->RequestStop();
+}
+
+void LiveViewWidget::OnLiveStateChanged(LiveState state) {
+  if (state != LiveState::kStopped) return;
+  if (!run_marker_path_.isEmpty()) RemoveLiveRunMarker(run_marker_path_);
+  const LiveCalibrationStatus& status = calibration_->status();
+  if (status.frames_received > 0 && QFileInfo::exists(run_.recording)) {
+    OfferReview(QString("Review this calibration in the session: %1 (%2 frames)")
+                    .arg(QFileInfo(run_.recording).fileName())
+                    .arg(status.frames_received));
+  }
+}
+
+void LiveViewWidget::OfferReview(const QString& text) {
+  // The live run's recording replaces "Calibrate this recording": one offer, one action.
+  open_recording_->hide();
+  review_calibration_->setText(text);
+  review_calibration_->show();
+}
+
+void LiveViewWidget::ShowSegmentedFrame() {
+  if (!LiveRunning()) return;
+  const auto& image = calibration_->segmented_image();
+  const auto& segmented = calibration_->segmented();
+  if (!image || !segmented || image->image.empty()) return;
+  view_->SetImage(image->image);
+  view_->SetDetection(segmented->detection, calibration_->options().detector.fraction);
+}
+
+bool LiveViewWidget::SetRunMarkerPath(const QString& path) {
+  run_marker_path_ = path;
+  const std::optional<LiveRunMarker> found = ReadLiveRunMarker(path);
+  if (!found || !QFileInfo::exists(found->recording)) return false;
+  run_ = *found;
+  calibration_panel_->SetPhantom(run_.phantom);
+  ShowMessage(QString("A live calibration did not end (the studio was closed or killed while "
+                      "scanning): its recording %1 and its observations were kept.")
+                  .arg(run_.recording), false);
+  OfferReview(QString("Calibrate what was kept: %1").arg(QFileInfo(run_.recording).fileName()));
+  return true;
 }
 
 void LiveViewWidget::ShowMessage(const QString& text, bool is_error) {
@@ -305,6 +438,10 @@ void LiveViewWidget::FlashTrigger(qint64 triggers) {
 }
 
 void LiveViewWidget::OfferRecording(const QString& path, qint64 frames) {
+  if (live_run_) {
+    EndLiveRun();  // its review is offered once the calibration has stopped
+    return;
+  }
   if (frames <= 0 || !QFileInfo::exists(path)) return;  // no frame: no file
   finished_path_ = path;
   // Poses alone cannot be calibrated as a scan: they are a pivot calibration's input.

@@ -28,7 +28,9 @@
 #include "ui/frame_review_widget.h"
 #include "ui/image_view.h"
 #include "ui/line_detector_panel.h"
+#include "ui/live_run_marker.h"
 #include "ui/live_view_widget.h"
+#include "ui/recording_review.h"
 #include "ui/log_panel.h"
 #include "ui/pivot_panel.h"
 #include "ui/residual_list_widget.h"
@@ -68,6 +70,7 @@ MainWindow::MainWindow(QWidget* parent)
     : QMainWindow(parent),
       controller_(new SessionController(this)),
       live_controller_(new LiveController(this)),
+      live_calibration_controller_(new LiveCalibrationController(this)),
       evaluation_controller_(new EvaluationController(this)) {
   setWindowTitle("uscal-studio: freehand 3-D ultrasound calibration");
   log_ = new LogPanel(this);  // first, so it sees every line
@@ -108,6 +111,13 @@ MainWindow::MainWindow(QWidget* parent)
   connect(keeper_, &SessionKeeper::message, this,
           [this](const QString& message) { ShowBanner(message, false); });
   connect(keeper_, &SessionKeeper::sessionChanged, this, &MainWindow::ShowSessionInTitle);
+  // A live calibration keeps its marker beside the session; one left by a killed studio is
+  // offered in the Live tab (a read-only window neither writes nor acts on markers).
+  connect(keeper_, &SessionKeeper::sessionChanged, this, [this](const QString& path, bool read_only) {
+    if (live_view_->SetRunMarkerPath(read_only ? QString() : LiveRunMarkerPath(path))) {
+      ShowTab(Tab::kLive);
+    }
+  });
   connect(data_source_, &DataSourceWidget::openSessionRequested, this,
           [this](const QString& path) { OpenSession(path, WhenLocked::kAsk); });
   OnStateChanged(controller_->session().state());
@@ -181,7 +191,7 @@ QWidget* MainWindow::BuildTabs() {
   frames_pages_ = new QStackedWidget(this);
   frames_pages_->addWidget(review_);
   frames_pages_->addWidget(residual_list_);
-  live_view_ = new LiveViewWidget(live_controller_, this);
+  live_view_ = new LiveViewWidget(live_controller_, live_calibration_controller_, this);
   live_view_->setObjectName("liveView");
   pivot_panel_ = new PivotPanel(evaluation_controller_, controller_, this);
   pivot_panel_->setObjectName("pivotPanel");
@@ -220,6 +230,23 @@ void MainWindow::ConnectSignals() {
             if (phantom && controller_->session().RequestLoadSequence(path.toStdString(), *phantom)) {
               ShowTab(Tab::kFrames);
             }
+          });
+  // A live calibration stopped (or was interrupted): its recording is calibrated in the
+  // session, and Results shows it for review; step 4 exports it.
+  connect(live_view_, &LiveViewWidget::liveCalibrationReviewRequested, this,
+          [this](const QString& path, Phantom phantom) {
+            auto* review = new RecordingReview(controller_, path, phantom, this);
+            connect(review, &RecordingReview::finished, this,
+                    [this, review](bool ok, const QString& message) {
+                      review->deleteLater();
+                      if (ok) {
+                        ShowTab(Tab::kResults);
+                      } else {
+                        ShowBanner("The live calibration's recording could not be calibrated in "
+                                   "the session: " + message, true);
+                      }
+                    });
+            if (review->Start()) ShowTab(Tab::kFrames);
           });
   // A stylus pivoted live: its poses go to the pivot calibration.
   connect(live_view_, &LiveViewWidget::pivotRecordingRequested, this,

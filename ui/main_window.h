@@ -14,6 +14,7 @@
 #include <QTabWidget>
 
 #include "ui/evaluation_controller.h"
+#include "ui/live_calibration_controller.h"
 #include "ui/live_controller.h"
 #include "ui/session_controller.h"
 #include "ui/session_keeper.h"
@@ -47,6 +48,7 @@ class MainWindow : public QMainWindow {
   // drivers find them by object name, as a user finds them by their labels).
   SessionController* controller() { return controller_; }
   LiveController* live_controller() { return live_controller_; }
+  LiveCalibrationController* live_calibration_controller() { return live_calibration_controller_; }
   EvaluationController* evaluation_controller() { return evaluation_controller_; }
   // The right-hand tabs, in their order. kFrames shows the frame review (plane phantoms) or
   // the running calibration's residuals (point targets): one tab per job, never both.
@@ -86,6 +88,7 @@ class MainWindow : public QMainWindow {
 
   SessionController* controller_;
   LiveController* live_controller_;
+  LiveCalibrationController* live_calibration_controller_;
   DataSourceWidget* data_source_ = nullptr;
   LineDetectorPanel* detector_panel_ = nullptr;
   CalibratePanel* calibrate_panel_ = nullptr;

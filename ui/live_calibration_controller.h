@@ -1,0 +1,61 @@
+#pragma once
+// The Qt face of the LiveCalibrationComponent (core/session/live_calibration_component.h),
+// as LiveController is the acquisition's: owns the component and its QtJobRunner, hands it
+// the recorded frames, and turns its events (delivered on the GUI thread by the runner) into
+// Qt signals. The component segments and solves on the runner's threads; this object never
+// computes. It keeps the last few frames it handed over, so the view can show the newest
+// segmented frame's own image under that frame's detected line.
+#include <QObject>
+#include <QString>
+#include <deque>
+#include <memory>
+#include <optional>
+
+#include "core/data/tracked_frame.h"
+#include "core/session/live_calibration_component.h"
+#include "ui/qt_job_runner.h"
+
+namespace uscal::ui {
+
+class LiveCalibrationController : public QObject {
+  Q_OBJECT
+ public:
+  explicit LiveCalibrationController(QObject* parent = nullptr);
+  ~LiveCalibrationController() override;
+
+  // Sets the options and starts a run; false (with requestRejected or errorOccurred) when
+  // the component refuses either.
+  bool RequestStart(const LiveCalibrationOptions& options);
+  // One recorded frame, in time order.
+  void AddFrame(const TrackedFrame& frame);
+  bool RequestStop();
+
+  LiveState state() const { return component_->state(); }
+  const LiveCalibrationStatus& status() const { return component_->status(); }
+  const LiveCalibrationOptions& options() const { return component_->options(); }
+  // Whether the state accepts `input` (buttons).
+  bool Accepts(LiveInput input) const;
+  // The newest segmented frame: its image (when still kept) and its detection.
+  const std::optional<TrackedFrame>& segmented_image() const { return segmented_image_; }
+  const std::optional<LiveSegmentedFrame>& segmented() const { return segmented_; }
+
+ signals:
+  void stateChanged(LiveState state);
+  void statusChanged();
+  void frameSegmented();
+  void requestRejected(const QString& message);
+  void errorOccurred(const QString& message);
+
+ private:
+  LiveCalibrationEvents MakeEvents();
+  void OnFrameSegmented(const LiveSegmentedFrame& frame);
+
+  QtJobRunner runner_;  // first: outlives the component, which is destroyed before it
+  std::unique_ptr<LiveCalibrationComponent> component_;
+  long long frames_added_ = 0;  // the next frame's index (the component counts the same)
+  std::deque<std::pair<long long, TrackedFrame>> recent_;  // by index, shared pixels
+  std::optional<TrackedFrame> segmented_image_;
+  std::optional<LiveSegmentedFrame> segmented_;
+};
+
+}  // namespace uscal::ui

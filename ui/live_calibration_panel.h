@@ -1,0 +1,62 @@
+#pragma once
+// The Live tab's "Live calibrate" mode (issue 20): the phantom and the target precision, the
+// Live calibrate button (it records as Record does, and calibrates while the user scans),
+// then what the LiveCalibrationController reports after every solve: the signal (keep
+// scanning, or good enough: stop), one coverage bar per motion, the predicted precision
+// against time, the one line of advice and the frame, solve and latency figures. The panel
+// sends no request of its own but startRequested; it only shows the component's status.
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QLabel>
+#include <QPushButton>
+#include <QWidget>
+
+#include "ui/live_calibration_controller.h"
+
+namespace uscal::ui {
+
+class CoverageBarsWidget;
+class PrecisionChartWidget;
+
+class LiveCalibrationPanel : public QWidget {
+  Q_OBJECT
+ public:
+  LiveCalibrationPanel(LiveCalibrationController* controller, QWidget* parent = nullptr);
+
+  // What a run starts with: the phantom and the target chosen here (the rest default).
+  LiveCalibrationOptions Options() const;
+  void SetPhantom(Phantom phantom);
+  Phantom phantom() const;
+  bool stop_when_good() const { return stop_when_good_->isChecked(); }
+  // Whether "Live calibrate" can start now (the acquisition's part: connected, not ended).
+  void SetStartEnabled(bool enabled);
+  // The signal's text now ("Good enough: ...", "Keep scanning: ...").
+  QString signal_text() const { return signal_->text(); }
+
+ signals:
+  void startRequested();
+
+ private:
+  void ShowStatus();
+  void ShowSignal(const LiveCalibrationStatus& status);
+  void UpdateEditable();
+
+  LiveCalibrationController* controller_;
+  QComboBox* phantom_;
+  QDoubleSpinBox* target_;
+  QCheckBox* stop_when_good_;
+  QPushButton* start_;
+  QLabel* signal_;
+  CoverageBarsWidget* bars_;
+  PrecisionChartWidget* chart_;
+  QLabel* advice_;
+  QLabel* figures_;
+  bool start_enabled_ = false;
+};
+
+// "Good enough: 0.42 mm predicted (target 0.50 mm), condition 35: you can stop." and the
+// other states' words, from the status alone.
+QString LiveSignalText(const LiveCalibrationStatus& status);
+
+}  // namespace uscal::ui

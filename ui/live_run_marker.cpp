@@ -1,0 +1,61 @@
+#include "ui/live_run_marker.h"
+
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QSaveFile>
+#include <cstring>
+
+namespace uscal::ui {
+
+QString LiveObservationsPath(const QString& recording) {
+  QString base = recording;
+  for (const char* suffix : {".igs.mha", ".igs.mhd", ".igs.nrrd", ".mha", ".mhd", ".nrrd"}) {
+    if (base.endsWith(suffix)) {
+      base.chop(static_cast<int>(std::strlen(suffix)));
+      break;
+    }
+  }
+  return base + ".lines.csv";
+}
+
+QString LiveRunMarkerPath(const QString& session_path) {
+  QString base = session_path;
+  if (base.endsWith(".json")) base.chop(5);
+  return base + ".live.json";
+}
+
+bool WriteLiveRunMarker(const QString& path, const LiveRunMarker& marker, QString* error) {
+  QJsonObject json;
+  json["recording"] = marker.recording;
+  json["observations"] = marker.observations;
+  json["phantom"] = QString(PhantomName(marker.phantom));
+  json["target_mm"] = marker.target_mm;
+  QSaveFile file(path);  // atomic: the whole marker or the previous state
+  if (!file.open(QIODevice::WriteOnly) ||
+      file.write(QJsonDocument(json).toJson()) < 0 || !file.commit()) {
+    if (error != nullptr) *error = QString("%1: %2").arg(path, file.errorString());
+    return false;
+  }
+  return true;
+}
+
+std::optional<LiveRunMarker> ReadLiveRunMarker(const QString& path) {
+  QFile file(path);
+  if (!file.open(QIODevice::ReadOnly)) return std::nullopt;
+  const QJsonObject json = QJsonDocument::fromJson(file.readAll()).object();
+  const std::optional<Phantom> phantom = ParsePhantom(json["phantom"].toString().toStdString());
+  if (!phantom || !json["recording"].isString() || json["recording"].toString().isEmpty()) {
+    return std::nullopt;
+  }
+  LiveRunMarker marker;
+  marker.recording = json["recording"].toString();
+  marker.observations = json["observations"].toString();
+  marker.phantom = *phantom;
+  marker.target_mm = json["target_mm"].toDouble(0.5);
+  return marker;
+}
+
+void RemoveLiveRunMarker(const QString& path) { QFile::remove(path); }
+
+}  // namespace uscal::ui

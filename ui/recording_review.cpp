@@ -1,0 +1,47 @@
+#include "ui/recording_review.h"
+
+namespace uscal::ui {
+
+RecordingReview::RecordingReview(SessionController* session, QString path, Phantom phantom,
+                                 QObject* parent)
+    : QObject(parent), session_(session), path_(std::move(path)), phantom_(phantom) {
+  connect(session_, &SessionController::stateChanged, this, &RecordingReview::Advance);
+  connect(session_, &SessionController::errorOccurred, this,
+          [this](const QString& message) { Finish(false, message); });
+}
+
+bool RecordingReview::Start() {
+  loading_ = session_->session().RequestLoadSequence(path_.toStdString(), phantom_);
+  if (!loading_) {
+    Finish(false, QString::fromStdString(session_->session().last_error()));
+  }
+  return loading_;
+}
+
+void RecordingReview::Advance(SessionState state) {
+  if (done_ || !loading_) return;
+  CalibrationSessionComponent& session = session_->session();
+  // Each step is sent once: coming back to a state (a failed calibration returns to
+  // FeaturesReady) ends the review with the session's message instead of a loop.
+  bool sent = true;
+  if (state == SessionState::kFramesLoaded && !detecting_) {
+    detecting_ = true;
+    sent = session.plane().RequestDetectLines();
+  } else if (state == SessionState::kFeaturesReady && !calibrating_) {
+    calibrating_ = true;
+    sent = session.calibration().RequestCalibrate();
+  } else if (state == SessionState::kCalibrated) {
+    return Finish(true, "calibrated in the session");
+  } else if (state == SessionState::kFramesLoaded || state == SessionState::kFeaturesReady) {
+    return Finish(false, QString::fromStdString(session.last_error()));
+  }
+  if (!sent) Finish(false, QString::fromStdString(session.last_error()));
+}
+
+void RecordingReview::Finish(bool ok, const QString& message) {
+  if (done_) return;
+  done_ = true;
+  emit finished(ok, message);
+}
+
+}  // namespace uscal::ui
