@@ -7,19 +7,26 @@ namespace uscal::ui {
 namespace {
 
 constexpr int kFillScale = 1000;
-const char* kBarLacking = "QProgressBar { border: 1px solid #999; border-radius: 3px; background: #f4f4f4; }"
-                          "QProgressBar::chunk { background: #d9a400; }";
-const char* kBarMet = "QProgressBar { border: 1px solid #999; border-radius: 3px; background: #f4f4f4; }"
-                      "QProgressBar::chunk { background: #2ea043; }";
+const char* kBarLacking =
+    "QProgressBar { border: 1px solid #999; border-radius: 3px; background: #f4f4f4; }"
+    "QProgressBar::chunk { background: #d9a400; }";
+const char* kBarMet =
+    "QProgressBar { border: 1px solid #999; border-radius: 3px; background: #f4f4f4; }"
+    "QProgressBar::chunk { background: #2ea043; }";
 
 // What each motion is, in the scanning room's words (the tooltips).
 const char* MotionWords(LiveMotion motion) {
   switch (motion) {
-    case LiveMotion::kTilt: return "tilt: rotation of the probe about the image's lateral axis";
-    case LiveMotion::kRock: return "rock: rotation of the probe within the image plane";
-    case LiveMotion::kTwist: return "twist: rotation of the probe about the beam axis";
-    case LiveMotion::kDepth: return "depth: the range of depths in the image the features cover";
-    case LiveMotion::kLateral: return "lateral: the range across the image the features cover";
+    case LiveMotion::kTilt:
+      return "tilt: rotation of the probe about the image's lateral axis";
+    case LiveMotion::kRock:
+      return "rock: rotation of the probe within the image plane";
+    case LiveMotion::kTwist:
+      return "twist: rotation of the probe about the beam axis";
+    case LiveMotion::kDepth:
+      return "depth: the range of depths in the image the features cover";
+    case LiveMotion::kLateral:
+      return "lateral: the range across the image the features cover";
   }
   return "";
 }
@@ -36,7 +43,7 @@ QString CoverageFigures(const MotionCoverageItem& item, bool measured) {
 CoverageBarsWidget::CoverageBarsWidget(QWidget* parent) : QWidget(parent) {
   auto* grid = new QGridLayout(this);
   grid->setContentsMargins(0, 0, 0, 0);
-  grid->setVerticalSpacing(3);
+  grid->setVerticalSpacing(1);
   grid->setColumnStretch(1, 1);
   for (int r = 0; r < kRows; ++r) {
     Row row;
@@ -47,12 +54,13 @@ CoverageBarsWidget::CoverageBarsWidget(QWidget* parent) : QWidget(parent) {
     row.bar->setObjectName(QString("liveCoverageBar%1").arg(r));
     row.bar->setRange(0, kFillScale);
     row.bar->setTextVisible(false);
-    row.bar->setFixedHeight(14);
+    row.bar->setFixedHeight(12);
     row.bar->setStyleSheet(kBarLacking);
     row.figures = new QLabel(this);
     row.figures->setObjectName(QString("liveCoverageFigures%1").arg(r));
     // Wide enough for "100.0 of 25 deg" and "100 of 30 % of the image": no reflow.
-    row.figures->setMinimumWidth(row.figures->fontMetrics().horizontalAdvance("100 of 30 % of the image") + 4);
+    row.figures->setMinimumWidth(
+        row.figures->fontMetrics().horizontalAdvance("100 of 30 % of the image") + 4);
     grid->addWidget(row.name, r, 0);
     grid->addWidget(row.bar, r, 1);
     grid->addWidget(row.figures, r, 2);

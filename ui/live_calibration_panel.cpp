@@ -5,6 +5,7 @@
 #include <QVBoxLayout>
 
 #include "ui/coverage_bars_widget.h"
+#include "ui/elided_label.h"
 #include "ui/precision_chart_widget.h"
 
 namespace uscal::ui {
@@ -14,13 +15,17 @@ namespace {
 // The phantoms the live calibration segments (its options refuse the others).
 constexpr Phantom kLivePhantoms[] = {Phantom::kCambridge, Phantom::kSingleWall};
 
-const char* kSignalIdle = "QLabel { background: #e6e6e6; color: #333; padding: 6px; border-radius: 4px; }";
-const char* kSignalScanning = "QLabel { background: #fff5d6; color: #6a4b00; padding: 6px; "
-                              "border-radius: 4px; font-weight: bold; }";
-const char* kSignalGood = "QLabel { background: #2ea043; color: white; padding: 6px; "
-                          "border-radius: 4px; font-weight: bold; }";
+const char* kSignalIdle =
+    "QLabel { background: #e6e6e6; color: #333; padding: 6px; border-radius: 4px; }";
+const char* kSignalScanning =
+    "QLabel { background: #fff5d6; color: #6a4b00; padding: 6px; "
+    "border-radius: 4px; font-weight: bold; }";
+const char* kSignalGood =
+    "QLabel { background: #2ea043; color: white; padding: 6px; "
+    "border-radius: 4px; font-weight: bold; }";
 
-QString Mm(double mm) { return QString::number(mm, 'f', 2) + " mm"; }
+// Three decimals: 0.497 mm must not read as the target 0.50 mm it is below.
+QString Mm(double mm) { return QString::number(mm, 'f', mm < 10 ? 3 : 1) + " mm"; }
 
 bool Running(LiveState state) {
   return state == LiveState::kCollecting || state == LiveState::kSolving ||
@@ -47,7 +52,8 @@ QString LiveSignalText(const LiveCalibrationStatus& status) {
           .arg(status.precision_mm ? precision : QString("precision not determined"), target,
                condition, status.good_enough ? ": good enough" : ": not yet good enough");
     case LiveState::kCollecting:
-    case LiveState::kSolving: break;
+    case LiveState::kSolving:
+      break;
   }
   if (status.good_enough) {
     return QString("GOOD ENOUGH: %1 predicted (target %2), condition %3. You can stop.")
@@ -79,8 +85,9 @@ LiveCalibrationPanel::LiveCalibrationPanel(LiveCalibrationController* controller
   target_->setDecimals(2);
   target_->setValue(LiveCalibrationOptions{}.target_mm);
   target_->setSuffix(" mm");
-  target_->setToolTip("Good enough: the predicted precision of the image corner below this, and "
-                      "the scaled condition number below 100");
+  target_->setToolTip(
+      "Good enough: the predicted precision of the image corner below this, and "
+      "the scaled condition number below 100");
   stop_when_good_ = new QCheckBox("stop when good enough", this);
   stop_when_good_->setObjectName("liveCalibrateStopWhenGood");
   start_ = new QPushButton("Live calibrate", this);
@@ -95,11 +102,8 @@ LiveCalibrationPanel::LiveCalibrationPanel(LiveCalibrationController* controller
   bars_->setObjectName("liveCoverageBars");
   chart_ = new PrecisionChartWidget(this);
   chart_->setObjectName("livePrecisionChartWidget");
-  advice_ = new QLabel(this);
+  advice_ = new ElidedLabel(this);  // one line; the whole advice in its tooltip
   advice_->setObjectName("liveCalibrateAdvice");
-  advice_->setWordWrap(true);
-  advice_->setFixedHeight(2 * advice_->fontMetrics().lineSpacing() + 4);
-  advice_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   figures_ = new QLabel(this);
   figures_->setObjectName("liveCalibrateFigures");
   figures_->setTextInteractionFlags(Qt::TextSelectableByMouse);
@@ -153,6 +157,8 @@ Phantom LiveCalibrationPanel::phantom() const {
   return static_cast<Phantom>(phantom_->currentData().toInt());
 }
 
+QString LiveCalibrationPanel::advice_text() const { return advice_->full_text(); }
+
 void LiveCalibrationPanel::SetStartEnabled(bool enabled) {
   start_enabled_ = enabled;
   UpdateEditable();
@@ -174,10 +180,10 @@ void LiveCalibrationPanel::ShowStatus() {
   } else {
     bars_->SetCoverage(status.coverage, true);
   }
-  chart_->SetHistory(status.history, status.state == LiveState::kIdle ? target_->value()
-                                                                       : status.target_mm);
-  advice_->setText(status.advice.empty() ? QString()
-                                         : "Advice: " + QString::fromStdString(status.advice));
+  chart_->SetHistory(status.history,
+                     status.state == LiveState::kIdle ? target_->value() : status.target_mm);
+  advice_->SetFullText(status.advice.empty() ? QString()
+                                             : "Advice: " + QString::fromStdString(status.advice));
   figures_->setText(
       status.state == LiveState::kIdle
           ? QString()
@@ -193,8 +199,8 @@ void LiveCalibrationPanel::ShowStatus() {
 void LiveCalibrationPanel::ShowSignal(const LiveCalibrationStatus& status) {
   signal_->setText(LiveSignalText(status));
   const bool good = status.good_enough && status.state != LiveState::kIdle;
-  const bool scanning = status.state == LiveState::kCollecting ||
-                        status.state == LiveState::kSolving;
+  const bool scanning =
+      status.state == LiveState::kCollecting || status.state == LiveState::kSolving;
   signal_->setStyleSheet(good ? kSignalGood : scanning ? kSignalScanning : kSignalIdle);
 }
 

@@ -17,6 +17,7 @@
 namespace uscal::ui {
 
 class CoverageBarsWidget;
+class ElidedLabel;
 class PrecisionChartWidget;
 
 class LiveCalibrationPanel : public QWidget {
@@ -31,8 +32,9 @@ class LiveCalibrationPanel : public QWidget {
   bool stop_when_good() const { return stop_when_good_->isChecked(); }
   // Whether "Live calibrate" can start now (the acquisition's part: connected, not ended).
   void SetStartEnabled(bool enabled);
-  // The signal's text now ("Good enough: ...", "Keep scanning: ...").
+  // The signal's text now ("Good enough: ...", "Keep scanning: ..."), the advice's.
   QString signal_text() const { return signal_->text(); }
+  QString advice_text() const;
 
  signals:
   void startRequested();
@@ -50,7 +52,7 @@ class LiveCalibrationPanel : public QWidget {
   QLabel* signal_;
   CoverageBarsWidget* bars_;
   PrecisionChartWidget* chart_;
-  QLabel* advice_;
+  ElidedLabel* advice_;
   QLabel* figures_;
   bool start_enabled_ = false;
 };

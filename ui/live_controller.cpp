@@ -56,9 +56,6 @@ AcquisitionObserver LiveController::MakeObserver() {
   // the destructor, never calls after that either).
   AcquisitionObserver observer;
   observer.on_transition = [this](AcquisitionState from, AcquisitionInput input, AcquisitionState to) {
-    // Frames paired after the start of a continuous recording and until it is written out
-    // (Stopping included) are recorded.
-    acquisition_recording_ = to == AcquisitionState::kRecording || to == AcquisitionState::kStopping;
     QMetaObject::invokeMethod(this, [this, from, input, to] { OnTransition(from, input, to); },
                               Qt::QueuedConnection);
   };
@@ -72,12 +69,6 @@ AcquisitionObserver LiveController::MakeObserver() {
     QMetaObject::invokeMethod(this, [this, text] { emit messageArrived(text); }, Qt::QueuedConnection);
   };
   observer.on_frame = [this](const TrackedFrame& frame) {
-    if (acquisition_recording_ && forward_recording_frames_.load()) {
-      // Queued in order with the transitions, so the GUI sees each frame between the start
-      // and the end of its recording.
-      QMetaObject::invokeMethod(this, [this, frame] { emit recordingFrame(frame); },
-                                Qt::QueuedConnection);
-    }
     {
       std::lock_guard<std::mutex> lock(newest_mutex_);
       newest_ = frame;  // shares the image's pixels
@@ -85,6 +76,13 @@ AcquisitionObserver LiveController::MakeObserver() {
     if (!frame_posted_.exchange(true)) {
       QMetaObject::invokeMethod(this, [this] { TakeNewestFrame(); }, Qt::QueuedConnection);
     }
+  };
+  observer.on_recorded = [this](const TrackedFrame& frame, long long) {
+    // Queued in order with the transitions: the GUI sees every recorded frame before the
+    // end of its recording.
+    if (!forward_recording_frames_.load()) return;
+    QMetaObject::invokeMethod(this, [this, frame] { emit recordingFrame(frame); },
+                              Qt::QueuedConnection);
   };
   return observer;
 }

@@ -45,8 +45,8 @@ class LiveController : public QObject {
   bool source_ended() const { return source_ended_; }
   // The newest paired frame shown (none before the first).
   const std::optional<TrackedFrame>& latest_frame() const { return latest_frame_; }
-  // While on, every frame paired during a continuous recording is also handed, in order and
-  // none skipped, to recordingFrame (the live calibration's input); the video shown stays
+  // While on, every frame written to the recording is also handed, in order and none
+  // skipped, to recordingFrame (the live calibration's input); the video shown stays
   // coalesced.
   void SetForwardRecordingFrames(bool forward) { forward_recording_frames_.store(forward); }
 
@@ -62,7 +62,7 @@ class LiveController : public QObject {
   void triggered(qint64 triggers);
   // A recording ended (stopped, limit, source ended, device failure) with `frames` in `path`.
   void recordingFinished(const QString& path, qint64 frames);
-  // A frame paired while recording continuously (SetForwardRecordingFrames): every one.
+  // A frame written to the recording (SetForwardRecordingFrames): every one, in order.
   void recordingFrame(const TrackedFrame& frame);
 
  private:
@@ -82,8 +82,6 @@ class LiveController : public QObject {
   std::optional<TrackedFrame> newest_;
   std::atomic<bool> frame_posted_{false};
   std::atomic<bool> forward_recording_frames_{false};
-  // Acquisition thread only: its transitions say whether the frames it pairs are recorded.
-  bool acquisition_recording_ = false;
 };
 
 // "Recording is not possible now (state Idle): connect first." for a rejected request.

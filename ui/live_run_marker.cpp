@@ -4,20 +4,8 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QSaveFile>
-#include <cstring>
 
 namespace uscal::ui {
-
-QString LiveObservationsPath(const QString& recording) {
-  QString base = recording;
-  for (const char* suffix : {".igs.mha", ".igs.mhd", ".igs.nrrd", ".mha", ".mhd", ".nrrd"}) {
-    if (base.endsWith(suffix)) {
-      base.chop(static_cast<int>(std::strlen(suffix)));
-      break;
-    }
-  }
-  return base + ".lines.csv";
-}
 
 QString LiveRunMarkerPath(const QString& session_path) {
   QString base = session_path;
@@ -32,8 +20,8 @@ bool WriteLiveRunMarker(const QString& path, const LiveRunMarker& marker, QStrin
   json["phantom"] = QString(PhantomName(marker.phantom));
   json["target_mm"] = marker.target_mm;
   QSaveFile file(path);  // atomic: the whole marker or the previous state
-  if (!file.open(QIODevice::WriteOnly) ||
-      file.write(QJsonDocument(json).toJson()) < 0 || !file.commit()) {
+  if (!file.open(QIODevice::WriteOnly) || file.write(QJsonDocument(json).toJson()) < 0 ||
+      !file.commit()) {
     if (error != nullptr) *error = QString("%1: %2").arg(path, file.errorString());
     return false;
   }

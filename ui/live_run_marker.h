@@ -18,8 +18,6 @@ struct LiveRunMarker {
   double target_mm = 0.5;
 };
 
-// The observations beside a recording: "scan.igs.mha" -> "scan.lines.csv".
-QString LiveObservationsPath(const QString& recording);
 // "SESSION.live.json" beside `session_path`.
 QString LiveRunMarkerPath(const QString& session_path);
 // False (with `error`) when it cannot be written.

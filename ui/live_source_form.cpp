@@ -1,6 +1,8 @@
 #include "ui/live_source_form.h"
 
-#include <QFormLayout>
+#include <QGridLayout>
+
+#include "core/simulation/simulation_options.h"
 
 namespace uscal::ui {
 
@@ -19,6 +21,11 @@ constexpr KindText kKinds[] = {
     {LiveSourceKind::kFrameGrabber, "Frame grabber (OpenCV)", "device index or file/URL", "0"},
     {LiveSourceKind::kOpenIgtLink, "OpenIGTLink server (PLUS, Slicer)", "host:port", "127.0.0.1:18944"},
 };
+
+constexpr ScanProtocol kProtocols[] = {
+    ScanProtocol::kPaper, ScanProtocol::kMinimal, ScanProtocol::kTranslationOnly,
+    ScanProtocol::kNoTilt, ScanProtocol::kOperatorTranslationFirst,
+    ScanProtocol::kOperatorNoTiltFirst};
 
 const KindText& TextOf(LiveSourceKind kind) {
   for (const KindText& text : kKinds) {
@@ -43,6 +50,12 @@ LiveSourceForm::LiveSourceForm(QWidget* parent) : QWidget(parent) {
   speed_->setRange(0.1, 50);
   speed_->setValue(1);
   speed_->setSuffix(" x real time");
+  protocol_ = new QComboBox(this);
+  protocol_->setObjectName("liveProtocol");
+  for (ScanProtocol protocol : kProtocols) protocol_->addItem(ProtocolName(protocol));
+  protocol_->setToolTip("The simulated probe's motion. The operators first slide the probe "
+                        "(translation first) or do not tilt it (no tilt first), then follow "
+                        "the advice");
   pedal_ = new QLineEdit(this);
   pedal_->setObjectName("livePedal");
   pedal_->setPlaceholderText("VID:PID, e.g. 05f3:00ff (optional)");
@@ -51,16 +64,28 @@ LiveSourceForm::LiveSourceForm(QWidget* parent) : QWidget(parent) {
   poses_only_->setPlaceholderText("a tool, e.g. StylusToTracker (optional)");
   poses_only_->setToolTip("Record the tracker alone: a frame, without an image, for every pose "
                           "of this tool (a pivot calibration; uscal record --poses-only)");
-  auto* form = new QFormLayout(this);
-  form->setContentsMargins(0, 0, 0, 0);
-  form->addRow("source", kind_);
+  // Two columns of labelled fields: four rows instead of six leave the Live tab's height to
+  // the image and the live calibration.
   address_label_ = new QLabel(this);
   address_label_->setObjectName("liveSourceAddressLabel");
-  form->addRow(address_label_, address_);
-  form->addRow("tracker", tracker_);
-  form->addRow("speed", speed_);
-  form->addRow("foot pedal", pedal_);
-  form->addRow("poses only", poses_only_);
+  auto* grid = new QGridLayout(this);
+  grid->setContentsMargins(0, 0, 0, 0);
+  grid->setColumnStretch(1, 1);
+  grid->setColumnStretch(3, 1);
+  grid->addWidget(new QLabel("source", this), 0, 0);
+  grid->addWidget(kind_, 0, 1, 1, 3);
+  grid->addWidget(address_label_, 1, 0);
+  grid->addWidget(address_, 1, 1);
+  grid->addWidget(new QLabel("tracker", this), 1, 2);
+  grid->addWidget(tracker_, 1, 3);
+  grid->addWidget(new QLabel("speed", this), 2, 0);
+  grid->addWidget(speed_, 2, 1);
+  grid->addWidget(new QLabel("foot pedal", this), 2, 2);
+  grid->addWidget(pedal_, 2, 3);
+  grid->addWidget(new QLabel("scan", this), 3, 0);
+  grid->addWidget(protocol_, 3, 1);
+  grid->addWidget(new QLabel("poses only", this), 3, 2);
+  grid->addWidget(poses_only_, 3, 3);
   connect(kind_, &QComboBox::currentIndexChanged, this, [this] {
     address_->setText(TextOf(kind()).example);
     ShowKind();
@@ -85,6 +110,7 @@ void LiveSourceForm::ShowKind() {
   tracker_->setEnabled(k == LiveSourceKind::kFrameGrabber && kind_->isEnabled());
   speed_->setEnabled((k == LiveSourceKind::kSimulated || k == LiveSourceKind::kPlayback) &&
                      kind_->isEnabled());
+  protocol_->setEnabled(k == LiveSourceKind::kSimulated && kind_->isEnabled());
 }
 
 void LiveSourceForm::SetEditable(bool editable) {
@@ -99,7 +125,10 @@ DeviceSetOptions LiveSourceForm::Options() const {
   DeviceSetOptions options;
   const std::string address = address_->text().trimmed().toStdString();
   switch (kind()) {
-    case LiveSourceKind::kSimulated: options.simulated = address; break;
+    case LiveSourceKind::kSimulated:
+      options.simulated = address;
+      options.protocol = protocol_->currentText().toStdString();
+      break;
     case LiveSourceKind::kPlayback: options.playback = address; break;
     case LiveSourceKind::kFrameGrabber:
       options.video = address;

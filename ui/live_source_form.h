@@ -1,5 +1,6 @@
 #pragma once
-// The live view's source chooser: the simulated device pair (the default), a recording
+// The live view's source chooser: the simulated device pair (the default; with its scan
+// protocol, among them the operators who start with a poor motion), a recording
 // played back, a frame grabber (capture device index or video file/URL, with an OpenIGTLink
 // tracker or none), or an OpenIGTLink server; optionally a USB HID foot pedal. It fills the
 // DeviceSetOptions that `uscal record`'s flags fill (devices/device_set.h).
@@ -34,6 +35,7 @@ class LiveSourceForm : public QWidget {
   QLineEdit* address_;  // phantom name, file, index/URL or HOST:PORT, by kind
   QLineEdit* tracker_;  // the frame grabber's tracker
   QDoubleSpinBox* speed_;
+  QComboBox* protocol_;  // the simulated operator's scan (`uscal record --protocol`)
   QLineEdit* pedal_;
   QLineEdit* poses_only_;  // a tool: a frame per pose, no images (`uscal record --poses-only`)
 };

@@ -7,12 +7,14 @@
 #include <QGridLayout>
 #include <QHBoxLayout>
 #include <QShortcut>
+#include <QSplitter>
 #include <QStandardPaths>
 #include <QTabWidget>
 #include <QTimer>
 #include <QVBoxLayout>
 
 #include "core/geometry/frames.h"
+#include "core/simulation/truth_json.h"
 #include "ui/image_view.h"
 #include "ui/live_calibration_panel.h"
 #include "ui/live_source_form.h"
@@ -100,7 +102,7 @@ LiveViewWidget::LiveViewWidget(LiveController* controller,
   SetRecordingPath(DefaultRecordingFolder() + "/uscal-recording.igs.mha");
   view_ = new ImageView(this);
   view_->setObjectName("liveImageView");
-  view_->setMinimumSize(320, 240);
+  view_->setMinimumSize(320, 180);
   view_->SetEmptyText("No video yet: choose a source and connect.");
   auto label = [this](const char* name) {
     auto* l = new QLabel(this);
@@ -153,10 +155,14 @@ LiveViewWidget::LiveViewWidget(LiveController* controller,
   layout->addLayout(connection);
   layout->addLayout(path_row);
   layout->addLayout(recording);
-  layout->addWidget(view_, 1);
-  layout->addLayout(rates);
-  // Below the rates, one of two pages of fixed height: the live calibration (its mode) or
-  // the devices' readouts, so neither moves the image when the other changes.
+  // The image with its rates above, and one of two pages below: the live calibration (its
+  // mode) or the devices' readouts. A divider between them moves only when dragged, so
+  // neither page moves the image when its content changes (issue 18).
+  auto* image_pane = new QWidget(this);
+  auto* image_layout = new QVBoxLayout(image_pane);
+  image_layout->setContentsMargins(0, 0, 0, 0);
+  image_layout->addWidget(view_, 1);
+  image_layout->addLayout(rates);
   auto* devices = new QWidget(this);
   auto* devices_layout = new QVBoxLayout(devices);
   devices_layout->setContentsMargins(4, 4, 4, 4);
@@ -168,9 +174,14 @@ LiveViewWidget::LiveViewWidget(LiveController* controller,
   details->setDocumentMode(true);
   details->addTab(devices, "Devices");
   details->addTab(calibration_panel_, "Live calibrate");
-  details->setFixedHeight(calibration_panel_->sizeHint().height() +
-                          details->tabBar()->sizeHint().height() + 6);
-  layout->addWidget(details);
+  auto* splitter = new QSplitter(Qt::Vertical, this);
+  splitter->setObjectName("liveSplitter");
+  splitter->setChildrenCollapsible(false);
+  splitter->addWidget(image_pane);
+  splitter->addWidget(details);
+  splitter->setStretchFactor(0, 1);
+  splitter->setStretchFactor(1, 0);
+  layout->addWidget(splitter, 1);
   layout->addWidget(failure_);
   layout->addWidget(message_);
   layout->addWidget(open_recording_);
@@ -358,7 +369,9 @@ void LiveViewWidget::StartLiveCalibration() {
     return;
   }
   LiveCalibrationOptions options = calibration_panel_->Options();
-  options.observations_path = LiveObservationsPath(path).toStdString();
+  // Beside the recording, where `uscal record --live-calibrate` keeps them.
+  options.observations_path = PathBesideSequence(path.toStdString(), ".lines.csv");
+  options.calibration.source = options.observations_path;
   if (!calibration_->RequestStart(options)) return;  // refused in words (the signals)
   run_ = LiveRunMarker{path, QString::fromStdString(options.observations_path), options.phantom,
                        options.target_mm};

@@ -5,8 +5,8 @@
 #include <QLineSeries>
 #include <QLogValueAxis>
 #include <QPen>
-#include <QValueAxis>
 #include <QVBoxLayout>
+#include <QValueAxis>
 #include <algorithm>
 #include <cmath>
 
@@ -22,8 +22,14 @@ double DecadeAbove(double mm) { return std::pow(10.0, std::ceil(std::log10(mm)))
 
 PrecisionChartWidget::PrecisionChartWidget(QWidget* parent) : QWidget(parent) {
   chart_ = new QChart;
-  chart_->setTitle("Predicted precision of the image corner");
-  chart_->legend()->setAlignment(Qt::AlignBottom);
+  // The title names both lines: the legend's room goes to the plot.
+  chart_->setTitle(
+      "Predicted precision of the image corner (mm) against time (s); dashed: "
+      "the target");
+  chart_->legend()->hide();
+  QFont title = chart_->titleFont();
+  title.setPointSizeF(title.pointSizeF() * 0.9);
+  chart_->setTitleFont(title);
   chart_->setMargins(QMargins(2, 2, 2, 2));
   precision_ = new QLineSeries;
   precision_->setName("predicted (mm)");
@@ -37,10 +43,8 @@ PrecisionChartWidget::PrecisionChartWidget(QWidget* parent) : QWidget(parent) {
   chart_->addSeries(precision_);
   chart_->addSeries(target_);
   time_axis_ = new QValueAxis;
-  time_axis_->setTitleText("time (s)");
   time_axis_->setLabelFormat("%.0f");
   mm_axis_ = new QLogValueAxis;
-  mm_axis_->setTitleText("mm");
   mm_axis_->setBase(10);
   mm_axis_->setLabelFormat("%g");
   chart_->addAxis(time_axis_, Qt::AlignBottom);
@@ -52,6 +56,7 @@ PrecisionChartWidget::PrecisionChartWidget(QWidget* parent) : QWidget(parent) {
   view_ = new QChartView(chart_, this);
   view_->setObjectName("livePrecisionChart");
   view_->setRenderHint(QPainter::Antialiasing);
+  // The axes have no titles (the chart's title names them): their room goes to the plot.
   view_->setMinimumHeight(170);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(0, 0, 0, 0);
@@ -73,6 +78,7 @@ void PrecisionChartWidget::SetHistory(const std::vector<PrecisionSample>& histor
   precision_->replace(points);
   target_->replace({QPointF(0, target_mm), QPointF(end_s, target_mm)});
   time_axis_->setRange(0, end_s);
+  time_axis_->applyNiceNumbers();
   mm_axis_->setRange(std::min(0.1, DecadeBelow(low)), std::max(10.0, DecadeAbove(high)));
 }
 

@@ -1,6 +1,10 @@
 #include "app/studio_demo/demo_workflow.h"
 
+#include <QComboBox>
+#include <QLineEdit>
+#include <QPushButton>
 #include <QSplitter>
+#include <QTabWidget>
 #include <QTimer>
 
 #include "app/demo/studio_demo_files.h"
@@ -22,7 +26,9 @@ const std::pair<DemoStep, const char*> kStepNames[] = {
     {DemoStep::kLive, "live"},           {DemoStep::kPivot, "pivot"}, {DemoStep::kEvaluate, "evaluate"},
     {DemoStep::kAnnotate, "annotate"},   {DemoStep::kResiduals, "residuals"},
     {DemoStep::kWalkthrough, "walkthrough"}, {DemoStep::kCrossWireResults, "crosswire-results"},
-    {DemoStep::kCrossWireCalibrated, "crosswire-calibrated"}};
+    {DemoStep::kCrossWireCalibrated, "crosswire-calibrated"},
+    {DemoStep::kLiveCalibratePoor, "live-calibrate-poor"},
+    {DemoStep::kLiveCalibrateGood, "live-calibrate-good"}};
 
 bool IsAnnotationStep(DemoStep step) {
   return step == DemoStep::kAnnotate || step == DemoStep::kResiduals ||
@@ -32,6 +38,11 @@ bool IsAnnotationStep(DemoStep step) {
 
 // 10 frames/s simulated: three seconds of them.
 constexpr long long kLiveDemoFrames = 30;
+// The live calibration's pictures: the simulated operator who first slides the probe
+// without tilting it, then follows the advice; the poor motion once this many solves said so.
+constexpr const char* kLiveCalibrationSource = "cambridge";
+constexpr const char* kLiveCalibrationOperator = "operator-translation-first";
+constexpr int kPoorMotionSolves = 3;
 
 }  // namespace
 
@@ -58,6 +69,9 @@ DemoWorkflow::DemoWorkflow(MainWindow* window, DemoStep target, QString export_p
 
 void DemoWorkflow::Start() {
   if (target_ == DemoStep::kLive) return StartLive();
+  if (target_ == DemoStep::kLiveCalibratePoor || target_ == DemoStep::kLiveCalibrateGood) {
+    return StartLiveCalibration();
+  }
   if (target_ == DemoStep::kPivot) return StartPivot();
   if (target_ == DemoStep::kEvaluate) return StartEvaluate();
   if (IsAnnotationStep(target_)) return StartAnnotation();
@@ -107,7 +121,7 @@ void DemoWorkflow::Advance(SessionState state) {
   }
 }
 
-void DemoWorkflow::StartLive() {
+LiveController* DemoWorkflow::ShowLiveTabFailingOnErrors() {
   window_->ShowTab(MainWindow::Tab::kLive);
   LiveController* live = window_->live_controller();
   connect(live, &LiveController::errorOccurred, this,
@@ -117,6 +131,11 @@ void DemoWorkflow::StartLive() {
       Finish(false, QString::fromStdString(window_->live_controller()->stats().failure));
     }
   });
+  return live;
+}
+
+void DemoWorkflow::StartLive() {
+  LiveController* live = ShowLiveTabFailingOnErrors();
   // The picture wants measured rates, which take a couple of seconds of frames (the rates
   // are over the last two seconds): finish on the first frame after that.
   connect(live, &LiveController::frameArrived, this, [this] {
@@ -127,6 +146,39 @@ void DemoWorkflow::StartLive() {
   DeviceSetOptions source;
   source.simulated = PhantomName(Phantom::kCambridge);
   live->RequestConnect(source);
+}
+
+void DemoWorkflow::StartLiveCalibration() {
+  LiveController* live = ShowLiveTabFailingOnErrors();
+  // The picture wants the Live tab wide: the dividers dragged, as a user would.
+  WindowPart<QSplitter>(window_, "mainSplitter")->setSizes({300, 380, 920});
+  WindowPart<QTabWidget>(window_, "liveDetailTabs")->setCurrentIndex(1);
+  connect(live, &LiveController::stateChanged, this, [this](AcquisitionState state) {
+    // Connected: start live-calibrating, as the button does (once).
+    auto* start = WindowPart<QPushButton>(window_, "liveCalibrateButton");
+    if (state == AcquisitionState::kConnected && start->isEnabled() &&
+        window_->live_calibration_controller()->state() == LiveState::kIdle) {
+      start->click();
+    }
+  });
+  LiveCalibrationController* calibration = window_->live_calibration_controller();
+  connect(calibration, &LiveCalibrationController::statusChanged, this, [this, calibration] {
+    const LiveCalibrationStatus& status = calibration->status();
+    if (target_ == DemoStep::kLiveCalibrateGood && status.good_enough) {
+      return Finish(true, "live calibration good enough");
+    }
+    // The poor motion pictured once its advice has been shown for a few solves.
+    if (target_ == DemoStep::kLiveCalibratePoor && status.solves_done >= kPoorMotionSolves &&
+        !status.advice.empty() && !status.good_enough) {
+      return Finish(true, "live calibration while the motion is poor");
+    }
+  });
+  connect(calibration, &LiveCalibrationController::stateChanged, this, [this](LiveState state) {
+    if (state == LiveState::kStopped) Finish(false, "the live calibration stopped before the picture");
+  });
+  WindowPart<QLineEdit>(window_, "liveSourceAddress")->setText(kLiveCalibrationSource);
+  WindowPart<QComboBox>(window_, "liveProtocol")->setCurrentText(kLiveCalibrationOperator);
+  WindowPart<QPushButton>(window_, "liveConnectButton")->click();
 }
 
 void DemoWorkflow::StartPivot() {

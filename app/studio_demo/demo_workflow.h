@@ -18,9 +18,13 @@ namespace uscal::ui {
 // temporary folder (app/demo/studio_demo_files.h).
 // kAnnotate, kResiduals, kWalkthrough, kCrossWireResults (Results before calibrating),
 // kCrossWireCalibrated (after): the simulated cross-wire scan annotated (AnnotationDemo).
+// kLiveCalibratePoor, kLiveCalibrateGood: the Live tab live-calibrating the simulated
+// Cambridge scan whose operator first slides the probe without tilting it, then follows the
+// advice; pictured while the motion is poor (the advice names it), and at "good enough".
 enum class DemoStep {
   kLoad, kRoi, kDetect, kCalibrate, kScene, kExport, kLive, kPivot, kEvaluate,
-  kAnnotate, kResiduals, kWalkthrough, kCrossWireResults, kCrossWireCalibrated
+  kAnnotate, kResiduals, kWalkthrough, kCrossWireResults, kCrossWireCalibrated,
+  kLiveCalibratePoor, kLiveCalibrateGood
 };
 
 // "load", "roi", "detect", "calibrate", "scene", "export", "live", "pivot", "evaluate";
@@ -43,7 +47,10 @@ class DemoWorkflow : public QObject {
 
  private:
   void Advance(SessionState state);
+  // The Live tab shown; a source that fails ends the demo with its failure.
+  LiveController* ShowLiveTabFailingOnErrors();
   void StartLive();
+  void StartLiveCalibration();
   void StartPivot();
   void StartEvaluate();
   void StartAnnotation();
