@@ -7,6 +7,7 @@ uscal_add_gtest(ui_tests LABELS gui RESOURCE_LOCK x_display SOURCES
   annotation_workflow_test.cpp
   detector_overlay_test.cpp
   invalid_request_test.cpp
+  live_calibration_test.cpp
   live_view_test.cpp
   phantom_definition_test.cpp
   suggestion_options_test.cpp
