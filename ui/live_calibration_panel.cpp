@@ -90,6 +90,12 @@ LiveCalibrationPanel::LiveCalibrationPanel(LiveCalibrationController* controller
       "the scaled condition number below 100");
   stop_when_good_ = new QCheckBox("stop when good enough", this);
   stop_when_good_->setObjectName("liveCalibrateStopWhenGood");
+  roi_ = new QLineEdit(this);
+  roi_->setObjectName("liveCalibrateRoi");
+  roi_->setPlaceholderText("x, y, w, h (empty: the middle 80 % of the image)");
+  roi_->setToolTip(
+      "The rectangle the line detector searches, in pixels (PLUS users type their "
+      "clip rectangle, e.g. 225, 40, 350, 510)");
   start_ = new QPushButton("Live calibrate", this);
   start_->setObjectName("liveCalibrateButton");
   start_->setToolTip("Record (to the file above) and calibrate while you scan; Stop ends both");
@@ -113,13 +119,17 @@ LiveCalibrationPanel::LiveCalibrationPanel(LiveCalibrationController* controller
   choice->addWidget(phantom_);
   choice->addWidget(new QLabel("target", this));
   choice->addWidget(target_);
-  choice->addWidget(stop_when_good_);
   choice->addStretch(1);
   choice->addWidget(start_);
+  auto* detector = new QHBoxLayout;
+  detector->addWidget(new QLabel("ROI", this));
+  detector->addWidget(roi_, 1);
+  detector->addWidget(stop_when_good_);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->setSpacing(4);
   layout->addLayout(choice);
+  layout->addLayout(detector);
   layout->addWidget(signal_);
   layout->addWidget(bars_);
   layout->addWidget(chart_, 1);
@@ -140,12 +150,34 @@ LiveCalibrationPanel::LiveCalibrationPanel(LiveCalibrationController* controller
   UpdateEditable();
 }
 
-LiveCalibrationOptions LiveCalibrationPanel::Options() const {
-  LiveCalibrationOptions options;
-  options.phantom = phantom();
-  options.needs = CoverageNeedsFor(options.phantom);
-  options.target_mm = target_->value();
-  return options;
+std::optional<RoiShape> LiveCalibrationPanel::roi() const {
+  const QStringList parts = roi_->text().split(',', Qt::SkipEmptyParts);
+  if (parts.size() != 4) return std::nullopt;
+  int numbers[4];
+  for (int i = 0; i < 4; ++i) {
+    bool ok = false;
+    numbers[i] = parts[i].trimmed().toInt(&ok);
+    if (!ok) return std::nullopt;
+  }
+  return RoiShape::Rectangle(numbers[0], numbers[1], numbers[2], numbers[3]);
+}
+
+bool LiveCalibrationPanel::Options(LiveCalibrationOptions* options, QString* why) const {
+  *options = LiveCalibrationOptions{};
+  options->phantom = phantom();
+  options->needs = CoverageNeedsFor(options->phantom);
+  options->target_mm = target_->value();
+  if (roi_->text().trimmed().isEmpty()) return true;
+  const std::optional<RoiShape> shape = roi();
+  if (!shape) {
+    *why = QString(
+               "ROI '%1': type four whole numbers x, y, w, h (e.g. 225, 40, 350, 510), or "
+               "leave it empty for the middle 80 % of the image.")
+               .arg(roi_->text());
+    return false;
+  }
+  options->detector.roi = shape->ToRegion();
+  return true;
 }
 
 void LiveCalibrationPanel::SetPhantom(Phantom phantom) {
@@ -168,6 +200,7 @@ void LiveCalibrationPanel::UpdateEditable() {
   const bool running = Running(controller_->state());
   phantom_->setEnabled(!running);
   target_->setEnabled(!running);
+  roi_->setEnabled(!running);
   start_->setEnabled(start_enabled_ && controller_->Accepts(LiveInput::kRequestStart));
 }
 
@@ -176,7 +209,7 @@ void LiveCalibrationPanel::ShowStatus() {
   ShowSignal(status);
   if (status.coverage.empty()) {
     // Before the first solve: what this phantom's scan needs.
-    bars_->SetCoverage(CompareCoverage(MotionCoverage{}, Options().needs), false);
+    bars_->SetCoverage(CompareCoverage(MotionCoverage{}, CoverageNeedsFor(phantom())), false);
   } else {
     bars_->SetCoverage(status.coverage, true);
   }

@@ -1,17 +1,21 @@
 #pragma once
 // The Live tab's "Live calibrate" mode (issue 20): the phantom and the target precision, the
-// Live calibrate button (it records as Record does, and calibrates while the user scans),
-// then what the LiveCalibrationController reports after every solve: the signal (keep
-// scanning, or good enough: stop), one coverage bar per motion, the predicted precision
-// against time, the one line of advice and the frame, solve and latency figures. The panel
-// sends no request of its own but startRequested; it only shows the component's status.
+// ROI (typed as PLUS users have it), the Live calibrate button (it records as Record does, and
+// calibrates while the user scans), then what the LiveCalibrationController reports after every
+// solve: the signal (keep scanning, or good enough: stop), one coverage bar per motion, the
+// predicted precision against time, the one line of advice and the frame, solve and latency
+// figures. The panel sends no request of its own but startRequested; it only shows the component's
+// status.
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QLabel>
+#include <QLineEdit>
 #include <QPushButton>
 #include <QWidget>
+#include <optional>
 
+#include "core/session/roi_shape.h"
 #include "ui/live_calibration_controller.h"
 
 namespace uscal::ui {
@@ -25,8 +29,12 @@ class LiveCalibrationPanel : public QWidget {
  public:
   LiveCalibrationPanel(LiveCalibrationController* controller, QWidget* parent = nullptr);
 
-  // What a run starts with: the phantom and the target chosen here (the rest default).
-  LiveCalibrationOptions Options() const;
+  // What a run starts with: the phantom, the target and the ROI typed here (the rest
+  // default). False (with `why`) when the ROI text is not "x, y, w, h".
+  bool Options(LiveCalibrationOptions* options, QString* why) const;
+  // The ROI typed ("225, 40, 350, 510"), none when empty (the detector's default, the middle
+  // 80 % of the image) or malformed.
+  std::optional<RoiShape> roi() const;
   void SetPhantom(Phantom phantom);
   Phantom phantom() const;
   bool stop_when_good() const { return stop_when_good_->isChecked(); }
@@ -48,6 +56,7 @@ class LiveCalibrationPanel : public QWidget {
   QComboBox* phantom_;
   QDoubleSpinBox* target_;
   QCheckBox* stop_when_good_;
+  QLineEdit* roi_;
   QPushButton* start_;
   QLabel* signal_;
   CoverageBarsWidget* bars_;

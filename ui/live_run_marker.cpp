@@ -1,6 +1,7 @@
 #include "ui/live_run_marker.h"
 
 #include <QFile>
+#include <QJsonArray>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QSaveFile>
@@ -19,6 +20,10 @@ bool WriteLiveRunMarker(const QString& path, const LiveRunMarker& marker, QStrin
   json["observations"] = marker.observations;
   json["phantom"] = QString(PhantomName(marker.phantom));
   json["target_mm"] = marker.target_mm;
+  if (marker.roi) {
+    const RectangleRoi& r = marker.roi->rectangle;
+    json["roi"] = QJsonArray{r.x, r.y, r.width, r.height};
+  }
   QSaveFile file(path);  // atomic: the whole marker or the previous state
   if (!file.open(QIODevice::WriteOnly) || file.write(QJsonDocument(json).toJson()) < 0 ||
       !file.commit()) {
@@ -41,6 +46,11 @@ std::optional<LiveRunMarker> ReadLiveRunMarker(const QString& path) {
   marker.observations = json["observations"].toString();
   marker.phantom = *phantom;
   marker.target_mm = json["target_mm"].toDouble(0.5);
+  const QJsonArray roi = json["roi"].toArray();
+  if (roi.size() == 4) {
+    marker.roi =
+        RoiShape::Rectangle(roi[0].toInt(), roi[1].toInt(), roi[2].toInt(), roi[3].toInt());
+  }
   return marker;
 }
 

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "core/data/phantom.h"
+#include "core/session/roi_shape.h"
 
 namespace uscal::ui {
 
@@ -16,6 +17,7 @@ struct LiveRunMarker {
   QString observations;  // the lines CSV appended to ("" when not kept)
   Phantom phantom = Phantom::kCambridge;
   double target_mm = 0.5;
+  std::optional<RoiShape> roi;  // the detector's rectangle; none: the middle 80 %
 };
 
 // "SESSION.live.json" beside `session_path`.

@@ -227,7 +227,7 @@ LiveViewWidget::LiveViewWidget(LiveController* controller,
           [this] { emit pivotRecordingRequested(finished_path_, poses_only_tool_); });
   connect(review_calibration_, &QPushButton::clicked, this, [this] {
     review_calibration_->hide();
-    emit liveCalibrationReviewRequested(run_.recording, run_.phantom);
+    emit liveCalibrationReviewRequested(run_.recording, run_.phantom, run_.roi);
   });
   connect(calibration_panel_, &LiveCalibrationPanel::startRequested, this,
           &LiveViewWidget::StartLiveCalibration);
@@ -368,13 +368,18 @@ void LiveViewWidget::StartLiveCalibration() {
                                          AcquisitionInput::kRequestStartRecording), true);
     return;
   }
-  LiveCalibrationOptions options = calibration_panel_->Options();
+  LiveCalibrationOptions options;
+  QString why;
+  if (!calibration_panel_->Options(&options, &why)) {
+    ShowMessage(why, true);
+    return;
+  }
   // Beside the recording, where `uscal record --live-calibrate` keeps them.
   options.observations_path = PathBesideSequence(path.toStdString(), ".lines.csv");
   options.calibration.source = options.observations_path;
   if (!calibration_->RequestStart(options)) return;  // refused in words (the signals)
   run_ = LiveRunMarker{path, QString::fromStdString(options.observations_path), options.phantom,
-                       options.target_mm};
+                       options.target_mm, calibration_panel_->roi()};
   QString error;
   if (!run_marker_path_.isEmpty() && !WriteLiveRunMarker(run_marker_path_, run_, &error)) {
     ShowMessage("The live calibration runs, but a kill would not be offered for review at the "

@@ -50,8 +50,10 @@ class LiveViewWidget : public QWidget {
   // "Pivot-calibrate this recording" was pressed for a recording of `tool`'s poses alone.
   void pivotRecordingRequested(const QString& path, const QString& tool);
   // "Review this calibration" was pressed: the live calibration's recording at `path`, of
-  // `phantom`, goes to the session to be calibrated there (RecordingReview).
-  void liveCalibrationReviewRequested(const QString& path, Phantom phantom);
+  // `phantom`, with its detector's `roi`, goes to the session to be calibrated there
+  // (RecordingReview).
+  void liveCalibrationReviewRequested(const QString& path, Phantom phantom,
+                                      const std::optional<RoiShape>& roi);
 
  private:
   void ShowState(AcquisitionState state);

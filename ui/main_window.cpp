@@ -234,8 +234,8 @@ void MainWindow::ConnectSignals() {
   // A live calibration stopped (or was interrupted): its recording is calibrated in the
   // session, and Results shows it for review; step 4 exports it.
   connect(live_view_, &LiveViewWidget::liveCalibrationReviewRequested, this,
-          [this](const QString& path, Phantom phantom) {
-            auto* review = new RecordingReview(controller_, path, phantom, this);
+          [this](const QString& path, Phantom phantom, const std::optional<RoiShape>& roi) {
+            auto* review = new RecordingReview(controller_, path, phantom, roi, this);
             connect(review, &RecordingReview::finished, this,
                     [this, review](bool ok, const QString& message) {
                       review->deleteLater();

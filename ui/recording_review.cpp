@@ -3,8 +3,12 @@
 namespace uscal::ui {
 
 RecordingReview::RecordingReview(SessionController* session, QString path, Phantom phantom,
-                                 QObject* parent)
-    : QObject(parent), session_(session), path_(std::move(path)), phantom_(phantom) {
+                                 std::optional<RoiShape> roi, QObject* parent)
+    : QObject(parent),
+      session_(session),
+      path_(std::move(path)),
+      phantom_(phantom),
+      roi_(std::move(roi)) {
   connect(session_, &SessionController::stateChanged, this, &RecordingReview::Advance);
   connect(session_, &SessionController::errorOccurred, this,
           [this](const QString& message) { Finish(false, message); });
@@ -19,22 +23,24 @@ bool RecordingReview::Start() {
 }
 
 void RecordingReview::Advance(SessionState state) {
-  if (done_ || !loading_) return;
+  if (done_ || !loading_ || sending_) return;
   CalibrationSessionComponent& session = session_->session();
   // Each step is sent once: coming back to a state (a failed calibration returns to
   // FeaturesReady) ends the review with the session's message instead of a loop.
   bool sent = true;
+  sending_ = true;
   if (state == SessionState::kFramesLoaded && !detecting_) {
     detecting_ = true;
-    sent = session.plane().RequestDetectLines();
+    sent = (!roi_ || session.RequestSetRoi(*roi_)) && session.plane().RequestDetectLines();
   } else if (state == SessionState::kFeaturesReady && !calibrating_) {
     calibrating_ = true;
     sent = session.calibration().RequestCalibrate();
   } else if (state == SessionState::kCalibrated) {
-    return Finish(true, "calibrated in the session");
+    Finish(true, "calibrated in the session");
   } else if (state == SessionState::kFramesLoaded || state == SessionState::kFeaturesReady) {
-    return Finish(false, QString::fromStdString(session.last_error()));
+    Finish(false, QString::fromStdString(session.last_error()));
   }
+  sending_ = false;
   if (!sent) Finish(false, QString::fromStdString(session.last_error()));
 }
 

@@ -29,6 +29,8 @@
 #include "ui/coverage_bars_widget.h"
 #include "ui/live_calibration_panel.h"
 #include "ui/live_run_marker.h"
+#include "ui/live_source_form.h"
+#include "ui/live_view_widget.h"
 #include "ui/precision_chart_widget.h"
 
 namespace uscal::ui {
@@ -64,7 +66,8 @@ void ConnectOperator(MainWindow& window, const std::string& session, const char*
   EXPECT_FALSE(Find<QPushButton>(window, "liveCalibrateButton")->isEnabled()) << "not connected";
   QTest::mouseClick(Find<QPushButton>(window, "liveConnectButton"), Qt::LeftButton);
   ASSERT_TRUE(QTest::qWaitFor(
-      [&] { return window.live_controller()->state() == AcquisitionState::kConnected; }, kTimeoutMs));
+      [&] { return window.live_controller()->state() == AcquisitionState::kConnected; },
+      kTimeoutMs));
   ASSERT_TRUE(QTest::qWaitFor(
       [&] { return Find<QPushButton>(window, "liveCalibrateButton")->isEnabled(); }, kTimeoutMs));
 }
@@ -77,8 +80,9 @@ TEST(LiveCalibrationTest, SignalWordsFollowTheStatus) {
   EXPECT_EQ(LiveSignalText(status), "Keep scanning: not determined yet (12 frames with lines).");
   status.precision_mm = 0.83;
   status.scaled_condition = 140;
-  EXPECT_EQ(LiveSignalText(status),
-            "Keep scanning: 0.830 mm predicted, target 0.500 mm; condition 140 (below 100 needed).");
+  EXPECT_EQ(
+      LiveSignalText(status),
+      "Keep scanning: 0.830 mm predicted, target 0.500 mm; condition 140 (below 100 needed).");
   status.precision_mm = 0.4971;
   status.scaled_condition = 35;
   status.good_enough = true;
@@ -115,9 +119,17 @@ TEST(LiveCalibrationTest, PoorThenGoodOperatorStopsWhenGoodEnoughAndOpensForRevi
   const std::string recording = dir + "/live.igs.mha";
   MainWindow window;
   ConnectOperator(window, session, "operator-translation-first", 3, recording);
+  LiveCalibrationController* live = window.live_calibration_controller();
+  // A malformed ROI is refused in words, and nothing starts.
+  Find<QLineEdit>(window, "liveCalibrateRoi")->setText("10, 20, 30");
+  QTest::mouseClick(Find<QPushButton>(window, "liveCalibrateButton"), Qt::LeftButton);
+  EXPECT_TRUE(Text(window, "liveMessageLabel").contains("four whole numbers"))
+      << Text(window, "liveMessageLabel").toStdString();
+  EXPECT_EQ(live->state(), LiveState::kIdle);
+  EXPECT_EQ(window.live_controller()->state(), AcquisitionState::kConnected);
+  Find<QLineEdit>(window, "liveCalibrateRoi")->clear();
   Find<QCheckBox>(window, "liveCalibrateStopWhenGood")->setChecked(true);
   QTest::mouseClick(Find<QPushButton>(window, "liveCalibrateButton"), Qt::LeftButton);
-  LiveCalibrationController* live = window.live_calibration_controller();
   ASSERT_NE(live->state(), LiveState::kIdle) << Text(window, "liveMessageLabel").toStdString();
   EXPECT_TRUE(QFile::exists(LiveRunMarkerPath(QString::fromStdString(session))));
 
@@ -152,10 +164,12 @@ TEST(LiveCalibrationTest, PoorThenGoodOperatorStopsWhenGoodEnoughAndOpensForRevi
 
   // No frame lost: the recording, the observations and the component hold the same frames.
   ASSERT_TRUE(QTest::qWaitFor(
-      [&] { return window.live_controller()->state() == AcquisitionState::kConnected; }, kTimeoutMs));
+      [&] { return window.live_controller()->state() == AcquisitionState::kConnected; },
+      kTimeoutMs));
   const TrackedSequence recorded = ReadSequenceMetafile(recording);
   const LineRecords observations = ReadLinesCsv(PathBesideSequence(recording, ".lines.csv"));
-  EXPECT_EQ(static_cast<long long>(recorded.frames.size()), window.live_controller()->stats().frames_recorded);
+  EXPECT_EQ(static_cast<long long>(recorded.frames.size()),
+            window.live_controller()->stats().frames_recorded);
   EXPECT_EQ(static_cast<long long>(recorded.frames.size()), status.frames_received);
   EXPECT_EQ(static_cast<long long>(observations.size()), status.frames_received);
 
@@ -169,6 +183,56 @@ TEST(LiveCalibrationTest, PoorThenGoodOperatorStopsWhenGoodEnoughAndOpensForRevi
   EXPECT_EQ(window.controller()->session().frame_count(), static_cast<int>(recorded.frames.size()));
   EXPECT_EQ(window.controller()->session().document().phantom, Phantom::kCambridge);
   EXPECT_EQ(window.current_tab(), MainWindow::Tab::kResults);
+  // The session's calibration is the live one: the same frames, lines and engine, so the
+  // image corner lies where the live calibration put it, well within its predicted precision.
+  const auto& reviewed = window.controller()->session().calibration().report();
+  ASSERT_TRUE(reviewed.has_value());
+  const double w = recorded.width, h = recorded.height;
+  EXPECT_LT((reviewed->probe_from_image.PointInProbe(w, h) -
+             status.calibration->probe_from_image.PointInProbe(w, h))
+                .norm(),
+            *status.precision_mm);
+}
+
+// The real water-tank recording played back as a live source: its probe barely rotates, so
+// the panel names the missing tilt and never says good enough (nor claims a precision the
+// data cannot give).
+TEST(LiveCalibrationTest, WaterTankPlaybackSaysTiltIsMissing) {
+  USCAL_REQUIRE_SHARED_DATA(water_tank, "WaterTankBottomTranslationCombined.igs.mha");
+  const std::string dir = ::uscal::testing::TempDir("gui_live_calibration_water_tank");
+  MainWindow window;
+  window.show();
+  ASSERT_TRUE(QTest::qWaitForWindowExposed(&window));
+  window.ShowTab(MainWindow::Tab::kLive);
+  Find<QTabWidget>(window, "liveDetailTabs")->setCurrentIndex(1);
+  Find<LiveViewWidget>(window, "liveView")->source_form()->SetKind(LiveSourceKind::kPlayback);
+  Find<QLineEdit>(window, "liveSourceAddress")->setText(QString::fromStdString(water_tank));
+  Find<QDoubleSpinBox>(window, "liveSpeed")->setValue(4);
+  Find<QLineEdit>(window, "liveRecordingPath")
+      ->setText(QString::fromStdString(dir + "/tank.igs.mha"));
+  auto* phantom = Find<QComboBox>(window, "liveCalibratePhantom");
+  phantom->setCurrentIndex(phantom->findText("single-wall"));
+  Find<QLineEdit>(window, "liveCalibrateRoi")->setText("225, 40, 350, 510");  // PLUS's
+  QTest::mouseClick(Find<QPushButton>(window, "liveConnectButton"), Qt::LeftButton);
+  ASSERT_TRUE(QTest::qWaitFor(
+      [&] { return Find<QPushButton>(window, "liveCalibrateButton")->isEnabled(); }, kTimeoutMs))
+      << Text(window, "liveMessageLabel").toStdString();
+  QTest::mouseClick(Find<QPushButton>(window, "liveCalibrateButton"), Qt::LeftButton);
+  // The playback ends, the recording with it, and the run solves what it has.
+  LiveCalibrationController* live = window.live_calibration_controller();
+  ASSERT_TRUE(QTest::qWaitFor([&] { return live->state() == LiveState::kStopped; }, kTimeoutMs))
+      << Panel(window)->signal_text().toStdString();
+  const LiveCalibrationStatus& status = live->status();
+  EXPECT_GT(status.frames_with_features, 100) << status.BriefReport();
+  EXPECT_FALSE(status.good_enough);
+  const QString signal = Panel(window)->signal_text();
+  EXPECT_FALSE(signal.contains("GOOD ENOUGH")) << signal.toStdString();
+  EXPECT_TRUE(signal.contains("could not determine") || signal.contains("not yet good enough"))
+      << signal.toStdString();
+  EXPECT_TRUE(Panel(window)->advice_text().contains("tilt"))
+      << Panel(window)->advice_text().toStdString();
+  const auto* bars = Find<CoverageBarsWidget>(window, "liveCoverageBars");
+  EXPECT_FALSE(bars->RowText(0).endsWith("ok")) << bars->RowText(0).toStdString();
 }
 
 // The child: live-calibrates on the session in its folder, reporting the frames recorded,
@@ -205,7 +269,8 @@ TEST(LiveCalibrationTest, KilledMidScanOffersWhatWasKept) {
     pending += child.readAllStandardOutput().toStdString();
     for (size_t end; (end = pending.find('\n')) != std::string::npos; pending.erase(0, end + 1)) {
       long long frames = 0;
-      if (std::sscanf(pending.c_str(), "RECORDED %lld", &frames) == 1) recorded_before_kill = frames;
+      if (std::sscanf(pending.c_str(), "RECORDED %lld", &frames) == 1)
+        recorded_before_kill = frames;
     }
   }
   ::kill(static_cast<pid_t>(child.processId()), SIGKILL);
