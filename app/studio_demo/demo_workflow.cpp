@@ -42,7 +42,7 @@ constexpr long long kLiveDemoFrames = 30;
 // without tilting it, then follows the advice; the poor motion once this many solves said so.
 constexpr const char* kLiveCalibrationSource = "cambridge";
 constexpr const char* kLiveCalibrationOperator = "operator-translation-first";
-constexpr int kPoorMotionSolves = 3;
+constexpr int kPoorMotionSolves = 8;
 
 }  // namespace
 
