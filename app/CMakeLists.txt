@@ -44,10 +44,12 @@ add_executable(uscal
   cli/register_phantom_command.cpp
   cli/bench_calibrate.cpp
   cli/bench_memory.cpp
+  cli/bench_live.cpp
   cli/evaluate_command.cpp
   cli/reproduce_command.cpp
   cli/record_command.cpp
   cli/record_live.cpp
+  cli/roi_flags.cpp
   cli/temporal_calibrate_command.cpp
   cli/diagrams_command.cpp
   cli/serve_calibration_command.cpp
