@@ -6,6 +6,7 @@
 #include <QFontDatabase>
 #include <QGridLayout>
 #include <QHBoxLayout>
+#include <QScrollArea>
 #include <QShortcut>
 #include <QSplitter>
 #include <QStandardPaths>
@@ -173,7 +174,15 @@ LiveViewWidget::LiveViewWidget(LiveController* controller,
   details->setObjectName("liveDetailTabs");
   details->setDocumentMode(true);
   details->addTab(devices, "Devices");
-  details->addTab(calibration_panel_, "Live calibrate");
+  // On a small screen (1366 x 768) the live calibration's page scrolls, deliberately and
+  // only vertically, instead of squeezing its bars and chart into each other (issue 18).
+  auto* calibration_scroll = new QScrollArea(this);
+  calibration_scroll->setObjectName("liveCalibrationScroll");
+  calibration_scroll->setWidget(calibration_panel_);
+  calibration_scroll->setWidgetResizable(true);
+  calibration_scroll->setFrameShape(QFrame::NoFrame);
+  calibration_scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  details->addTab(calibration_scroll, "Live calibrate");
   auto* splitter = new QSplitter(Qt::Vertical, this);
   splitter->setObjectName("liveSplitter");
   splitter->setChildrenCollapsible(false);
@@ -181,6 +190,9 @@ LiveViewWidget::LiveViewWidget(LiveController* controller,
   splitter->addWidget(details);
   splitter->setStretchFactor(0, 1);
   splitter->setStretchFactor(1, 0);
+  // The pages start at the live calibration's whole height where the screen has it.
+  splitter->setSizes({view_->minimumHeight(), calibration_panel_->sizeHint().height() +
+                                                  details->tabBar()->sizeHint().height()});
   layout->addWidget(splitter, 1);
   layout->addWidget(failure_);
   layout->addWidget(message_);

@@ -113,11 +113,12 @@ MainWindow::MainWindow(QWidget* parent)
   connect(keeper_, &SessionKeeper::sessionChanged, this, &MainWindow::ShowSessionInTitle);
   // A live calibration keeps its marker beside the session; one left by a killed studio is
   // offered in the Live tab (a read-only window neither writes nor acts on markers).
-  connect(keeper_, &SessionKeeper::sessionChanged, this, [this](const QString& path, bool read_only) {
-    if (live_view_->SetRunMarkerPath(read_only ? QString() : LiveRunMarkerPath(path))) {
-      ShowTab(Tab::kLive);
-    }
-  });
+  connect(keeper_, &SessionKeeper::sessionChanged, this,
+          [this](const QString& path, bool read_only) {
+            if (live_view_->SetRunMarkerPath(read_only ? QString() : LiveRunMarkerPath(path))) {
+              ShowTab(Tab::kLive);
+            }
+          });
   connect(data_source_, &DataSourceWidget::openSessionRequested, this,
           [this](const QString& path) { OpenSession(path, WhenLocked::kAsk); });
   OnStateChanged(controller_->session().state());

@@ -174,7 +174,9 @@ void DemoWorkflow::StartLiveCalibration() {
     }
   });
   connect(calibration, &LiveCalibrationController::stateChanged, this, [this](LiveState state) {
-    if (state == LiveState::kStopped) Finish(false, "the live calibration stopped before the picture");
+    if (state == LiveState::kStopped) {
+      Finish(false, "the live calibration stopped before the picture");
+    }
   });
   WindowPart<QLineEdit>(window_, "liveSourceAddress")->setText(kLiveCalibrationSource);
   WindowPart<QComboBox>(window_, "liveProtocol")->setCurrentText(kLiveCalibrationOperator);
