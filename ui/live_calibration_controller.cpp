@@ -1,5 +1,11 @@
 #include "ui/live_calibration_controller.h"
 
+#include <exception>
+
+#include "core/io/igstk_xml.h"
+#include "core/simulation/truth_json.h"
+#include "core/util/atomic_file.h"
+
 namespace uscal::ui {
 
 namespace {
@@ -47,6 +53,28 @@ void LiveCalibrationController::AddFrame(const TrackedFrame& frame) {
 }
 
 bool LiveCalibrationController::RequestStop() { return component_->RequestStop(); }
+
+QStringList LiveCalibrationController::KeepCalibration(const QString& recording,
+                                                       QString* error) const {
+  const LiveCalibrationStatus& final_status = status();
+  if (state() != LiveState::kStopped || !final_status.calibration) return {};
+  const std::string base = recording.toStdString();
+  const std::string xml = PathBesideSequence(base, ".calibration.xml");
+  const std::string json = PathBesideSequence(base, ".live.json");
+  const CalibrationReport& report = *final_status.calibration;
+  try {
+    WriteFilesAtomically(
+        {{xml, CalibrationXmlText(report.probe_from_image, report.rms_mm,
+                                  std::string("US calibration - ") +
+                                      PhantomName(options().phantom) + " phantom (uscal, live)",
+                                  xml)},
+         {json, final_status.ToJson()}});
+  } catch (const std::exception& e) {
+    *error = QString::fromStdString(e.what());
+    return {};
+  }
+  return {QString::fromStdString(xml), QString::fromStdString(json)};
+}
 
 bool LiveCalibrationController::Accepts(LiveInput input) const {
   return component_->machine().Accepts(input);

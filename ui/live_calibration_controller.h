@@ -7,6 +7,7 @@
 // segmented frame's own image under that frame's detected line.
 #include <QObject>
 #include <QString>
+#include <QStringList>
 #include <deque>
 #include <memory>
 #include <optional>
@@ -29,6 +30,11 @@ class LiveCalibrationController : public QObject {
   // One recorded frame, in time order.
   void AddFrame(const TrackedFrame& frame);
   bool RequestStop();
+  // After a run stopped: its calibration and status beside `recording` (NAME.calibration.xml,
+  // IGSTK XML as `uscal record --calibration-out` writes it, and NAME.live.json, the status
+  // as `--report` writes it), both or neither. Returns the paths written; none when the
+  // run determined no calibration, or (with `error`) when they cannot be written.
+  QStringList KeepCalibration(const QString& recording, QString* error) const;
 
   LiveState state() const { return component_->state(); }
   const LiveCalibrationStatus& status() const { return component_->status(); }

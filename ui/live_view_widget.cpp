@@ -416,6 +416,19 @@ void LiveViewWidget::OnLiveStateChanged(LiveState state) {
   if (state != LiveState::kStopped) return;
   if (!run_marker_path_.isEmpty()) RemoveLiveRunMarker(run_marker_path_);
   const LiveCalibrationStatus& status = calibration_->status();
+  QString error;
+  const QStringList kept = calibration_->KeepCalibration(run_.recording, &error);
+  if (!error.isEmpty()) {
+    ShowMessage("The live calibration could not be kept beside the recording: " + error, true);
+  } else if (!kept.isEmpty()) {
+    const QString observations =
+        QString::fromStdString(calibration_->options().observations_path);
+    ShowMessage(QString("Kept beside the recording: its observations %1, the calibration %2 and "
+                        "its report %3.")
+                    .arg(QFileInfo(observations).fileName(), QFileInfo(kept[0]).fileName(),
+                         QFileInfo(kept[1]).fileName()),
+                false);
+  }
   if (status.frames_received > 0 && QFileInfo::exists(run_.recording)) {
     OfferReview(QString("Review this calibration in the session: %1 (%2 frames)")
                     .arg(QFileInfo(run_.recording).fileName())

@@ -172,6 +172,13 @@ TEST(LiveCalibrationTest, PoorThenGoodOperatorStopsWhenGoodEnoughAndOpensForRevi
             window.live_controller()->stats().frames_recorded);
   EXPECT_EQ(static_cast<long long>(recorded.frames.size()), status.frames_received);
   EXPECT_EQ(static_cast<long long>(observations.size()), status.frames_received);
+  // The live calibration itself is kept beside them, as `uscal record --calibration-out`
+  // and `--report` write it.
+  EXPECT_TRUE(
+      QFile::exists(QString::fromStdString(PathBesideSequence(recording, ".calibration.xml"))));
+  EXPECT_TRUE(QFile::exists(QString::fromStdString(PathBesideSequence(recording, ".live.json"))));
+  EXPECT_TRUE(Text(window, "liveMessageLabel").startsWith("Kept beside the recording"))
+      << Text(window, "liveMessageLabel").toStdString();
 
   // The calibration opens in the session: the recording, its lines and its calibration.
   auto* review = Find<QPushButton>(window, "liveReviewCalibrationButton");
