@@ -8,13 +8,6 @@
 
 namespace uscal::ui {
 
-namespace {
-
-// Frames kept for the overlay: a few seconds at 30 frames/s, more than the segmenter lags.
-constexpr size_t kRecentFrames = 120;
-
-}  // namespace
-
 LiveCalibrationController::LiveCalibrationController(QObject* parent)
     : QObject(parent),
       component_(std::make_unique<LiveCalibrationComponent>(&runner_, MakeEvents())) {}
@@ -32,24 +25,22 @@ LiveCalibrationEvents LiveCalibrationController::MakeEvents() {
     emit errorOccurred(QString::fromStdString(message));
   };
   events.status_changed = [this](const LiveCalibrationStatus&) { emit statusChanged(); };
-  events.frame_segmented = [this](const LiveSegmentedFrame& frame) { OnFrameSegmented(frame); };
+  events.frame_segmented = [this](const LiveSegmentedFrame& frame) {
+    segmented_ = frame;
+    emit frameSegmented();
+  };
   return events;
 }
 
 bool LiveCalibrationController::RequestStart(const LiveCalibrationOptions& options) {
   if (!component_->RequestSetOptions(options)) return false;
   if (!component_->RequestStart()) return false;
-  frames_added_ = 0;
-  recent_.clear();
-  segmented_image_.reset();
   segmented_.reset();
   return true;
 }
 
 void LiveCalibrationController::AddFrame(const TrackedFrame& frame) {
-  if (!component_->RequestAddFrame(frame)) return;  // refused and reported
-  recent_.emplace_back(frames_added_++, frame);
-  while (recent_.size() > kRecentFrames) recent_.pop_front();
+  component_->RequestAddFrame(frame);  // a refusal is reported by requestRejected
 }
 
 bool LiveCalibrationController::RequestStop() { return component_->RequestStop(); }
@@ -78,17 +69,6 @@ QStringList LiveCalibrationController::KeepCalibration(const QString& recording,
 
 bool LiveCalibrationController::Accepts(LiveInput input) const {
   return component_->machine().Accepts(input);
-}
-
-void LiveCalibrationController::OnFrameSegmented(const LiveSegmentedFrame& frame) {
-  while (!recent_.empty() && recent_.front().first < frame.index) recent_.pop_front();
-  if (!recent_.empty() && recent_.front().first == frame.index) {
-    segmented_image_ = recent_.front().second;
-  } else {
-    segmented_image_.reset();
-  }
-  segmented_ = frame;
-  emit frameSegmented();
 }
 
 }  // namespace uscal::ui

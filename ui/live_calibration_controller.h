@@ -3,12 +3,10 @@
 // as LiveController is the acquisition's: owns the component and its QtJobRunner, hands it
 // the recorded frames, and turns its events (delivered on the GUI thread by the runner) into
 // Qt signals. The component segments and solves on the runner's threads; this object never
-// computes. It keeps the last few frames it handed over, so the view can show the newest
-// segmented frame's own image under that frame's detected line.
+// computes.
 #include <QObject>
 #include <QString>
 #include <QStringList>
-#include <deque>
 #include <memory>
 #include <optional>
 
@@ -41,8 +39,7 @@ class LiveCalibrationController : public QObject {
   const LiveCalibrationOptions& options() const { return component_->options(); }
   // Whether the state accepts `input` (buttons).
   bool Accepts(LiveInput input) const;
-  // The newest segmented frame: its image (when still kept) and its detection.
-  const std::optional<TrackedFrame>& segmented_image() const { return segmented_image_; }
+  // The newest segmented frame's detection (the overlay of the live image).
   const std::optional<LiveSegmentedFrame>& segmented() const { return segmented_; }
 
  signals:
@@ -54,13 +51,9 @@ class LiveCalibrationController : public QObject {
 
  private:
   LiveCalibrationEvents MakeEvents();
-  void OnFrameSegmented(const LiveSegmentedFrame& frame);
 
   QtJobRunner runner_;  // first: outlives the component, which is destroyed before it
   std::unique_ptr<LiveCalibrationComponent> component_;
-  long long frames_added_ = 0;  // the next frame's index (the component counts the same)
-  std::deque<std::pair<long long, TrackedFrame>> recent_;  // by index, shared pixels
-  std::optional<TrackedFrame> segmented_image_;
   std::optional<LiveSegmentedFrame> segmented_;
 };
 

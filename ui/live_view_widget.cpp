@@ -358,12 +358,11 @@ void LiveViewWidget::ShowStats() {
 }
 
 void LiveViewWidget::ShowFrame() {
-  // While a live calibration runs, the image is the newest segmented frame, under its line.
-  if (!LiveRunning()) {
-    const auto& frame = controller_->latest_frame();
-    if (frame && !frame->image.empty()) view_->SetImage(frame->image);  // poses only: no image
-    if (view_->detection()) view_->SetDetection(std::nullopt, 0);
-  }
+  // The video at its own rate; while a live calibration runs, the newest segmented frame's
+  // line is drawn over it (ShowSegmentedFrame), otherwise none.
+  const auto& frame = controller_->latest_frame();
+  if (frame && !frame->image.empty()) view_->SetImage(frame->image);  // poses only: no image
+  if (!LiveRunning() && view_->detection()) view_->SetDetection(std::nullopt, 0);
   ShowStats();
 }
 
@@ -444,11 +443,11 @@ void LiveViewWidget::OfferReview(const QString& text) {
 }
 
 void LiveViewWidget::ShowSegmentedFrame() {
-  if (!LiveRunning()) return;
-  const auto& image = calibration_->segmented_image();
+  // The segmenter works in batches off the GUI thread, so the line is that of a frame at most
+  // one batch older than the video's (about 0.1 s at 30 frames/s): the video keeps its full
+  // rate instead of waiting for each batch (issue 20: at least 25 of 30 frames/s shown).
   const auto& segmented = calibration_->segmented();
-  if (!image || !segmented || image->image.empty()) return;
-  view_->SetImage(image->image);
+  if (!LiveRunning() || !segmented) return;
   view_->SetDetection(segmented->detection, calibration_->options().detector.fraction);
 }
 

@@ -6,7 +6,7 @@
 // foot pedal; the indicator flashes on each trigger); when a recording ends, open it in the
 // calibration session, or, when the tracker alone was recorded (poses only), pivot-calibrate
 // it. "Live calibrate" (issue 20, LiveCalibrationPanel) records the same way and calibrates
-// while the user scans: the image then shows each segmented frame with its detected line,
+// while the user scans: the video then shows the newest segmented frame's detected line,
 // and the panel the coverage, the precision chart, the advice and the stop signal; when it
 // stops, the calibration opens in the session for review and export. A run in progress
 // leaves a marker beside the session (live_run_marker.h), so a studio killed mid-scan offers

@@ -144,7 +144,7 @@ TEST(LiveCalibrationTest, PoorThenGoodOperatorStopsWhenGoodEnoughAndOpensForRevi
   EXPECT_FALSE(bars->RowText(0).endsWith("ok")) << bars->RowText(0).toStdString();
   EXPECT_TRUE(Panel(window)->signal_text().startsWith("Keep scanning"))
       << Panel(window)->signal_text().toStdString();
-  // The image is the segmented frame with its detected line.
+  // The video carries the newest segmented frame's detected line.
   EXPECT_TRUE(window.findChild<ImageView*>("liveImageView")->detection().has_value());
 
   // The operator follows the advice: good enough, and the recording stops by itself.
