@@ -64,6 +64,15 @@ SolveOutcome Solve(const TrackedSequence& poses, const LineRecords& lines, Phant
   return outcome;
 }
 
+// The engine's warning about a large condition number, in `uscal calibrate`'s words; "" when
+// it gave none.
+std::string ConditionWarning(const CalibrationReport& report) {
+  for (const std::string& warning : report.warnings) {
+    if (warning.find("condition number") != std::string::npos) return warning;
+  }
+  return "";
+}
+
 }  // namespace
 
 // One run's data. Owner-thread members are touched only by the owner; `detector` and `log`
@@ -81,6 +90,7 @@ struct LiveCalibrationComponent::Run {
   double solve_started_time = 0;  // the newest frame's timestamp when the last solve began
   std::optional<double> first_timestamp;
   std::shared_ptr<LineDetector> detector;
+  bool detector_failed = false;  // the ROI does not fit the frames: nothing is segmented
   std::shared_ptr<LinesCsvAppender> log;
   std::optional<CalibrationState> warm_start;
   SolveOutcome outcome;  // of the solve that just finished
@@ -190,6 +200,7 @@ void LiveCalibrationComponent::TakeFrame() {
 void LiveCalibrationComponent::Segment() {
   std::shared_ptr<Run> run = run_;
   if (run->unsegmented.empty()) return;
+  if (run->detector_failed) return run->unsegmented.clear();  // said once, when it failed
   if (!run->detector) {
     const GrayImage& image = run->unsegmented.front().image;
     LineDetectorOptions detector = options_.detector;
@@ -201,6 +212,7 @@ void LiveCalibrationComponent::Segment() {
     }
     if (!why.empty() || !detector.IsValid(&why)) {
       if (events_.error) events_.error("live calibration: line detector: " + why);
+      run->detector_failed = true;
       run->unsegmented.clear();
       return;
     }
@@ -346,10 +358,13 @@ void LiveCalibrationComponent::FinishSolve() {
       if (s.scaled_condition > options_.calibration.warn_scaled_condition &&
           !engine_advice.empty()) {
         s.advice = engine_advice.front();
+      } else if (s.scaled_condition >= options_.max_condition &&
+                 !ConditionWarning(report).empty()) {
+        s.advice = ConditionWarning(report);
       } else if (s.good_enough) {
         s.advice = "good enough: the corner's predicted precision is below the target; stop";
       } else if (lacking != nullptr) {
-        s.advice = MotionAdviceFor(lacking->motion, report.coverage);
+        s.advice = MotionAdviceFor(lacking->motion, report.coverage, lacking->needed);
       } else {
         s.advice = "keep scanning with every motion: the precision improves with more frames";
       }
