@@ -99,17 +99,20 @@ TEST(LiveCalibrationTest, CoverageBarsShowMeasuredAgainstNeeded) {
   coverage.rotation_about_lateral_deg = 5;
   coverage.rotation_about_elevation_deg = 40;
   coverage.depth_fraction = 0.15;
-  const std::vector<MotionCoverageItem> items =
-      CompareCoverage(coverage, CoverageNeedsFor(Phantom::kCambridge));
+  // Needs of the test's own (the phantoms' come from a sweep and may change).
+  CoverageNeeds needs;
+  needs.tilt_deg = needs.rock_deg = needs.twist_deg = 20;
+  needs.depth_fraction = needs.lateral_fraction = 0.3;
+  const std::vector<MotionCoverageItem> items = CompareCoverage(coverage, needs);
   bars.SetCoverage(items, false);
-  EXPECT_EQ(bars.RowText(0), "tilt: - of 20 deg");
+  EXPECT_EQ(bars.RowText(0).toStdString(), "tilt: - of 20 deg");
   EXPECT_EQ(bars.RowFill(0), 0);
   bars.SetCoverage(items, true);
-  EXPECT_EQ(bars.RowText(0), "tilt: 5.0 of 20 deg");
+  EXPECT_EQ(bars.RowText(0).toStdString(), "tilt: 5.0 of 20 deg");
   EXPECT_EQ(bars.RowFill(0), 250);
-  EXPECT_EQ(bars.RowText(1), "rock: 40.0 of 20 deg  ok");
+  EXPECT_EQ(bars.RowText(1).toStdString(), "rock: 40.0 of 20 deg  ok");
   EXPECT_EQ(bars.RowFill(1), 1000);
-  EXPECT_EQ(bars.RowText(3), "depth: 15 of 30 % of the image");
+  EXPECT_EQ(bars.RowText(3).toStdString(), "depth: 15 of 30 % of the image");
   EXPECT_EQ(bars.RowFill(3), 500);
 }
 
