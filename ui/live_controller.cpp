@@ -77,6 +77,13 @@ AcquisitionObserver LiveController::MakeObserver() {
       QMetaObject::invokeMethod(this, [this] { TakeNewestFrame(); }, Qt::QueuedConnection);
     }
   };
+  observer.on_recorded = [this](const TrackedFrame& frame, long long) {
+    // Queued in order with the transitions: the GUI sees every recorded frame before the
+    // end of its recording.
+    if (!forward_recording_frames_.load()) return;
+    QMetaObject::invokeMethod(this, [this, frame] { emit recordingFrame(frame); },
+                              Qt::QueuedConnection);
+  };
   return observer;
 }
 

@@ -19,10 +19,13 @@ namespace uscal::ui {
 // kAnnotate, kResiduals, kWalkthrough, kCrossWireResults (Results before calibrating),
 // kCrossWireCalibrated (after): the simulated cross-wire scan annotated (AnnotationDemo).
 // kPlusSegmented, kPlusCorrected, kPlusCalibrated: PLUS's fCal 2.0 recordings (PlusDemo).
+// kLiveCalibratePoor, kLiveCalibrateGood: the Live tab live-calibrating the simulated
+// Cambridge scan whose operator first slides the probe without tilting it, then follows the
+// advice; pictured while the motion is poor (the advice names it), and at "good enough".
 enum class DemoStep {
   kLoad, kRoi, kDetect, kCalibrate, kScene, kExport, kLive, kPivot, kEvaluate,
   kAnnotate, kResiduals, kWalkthrough, kCrossWireResults, kCrossWireCalibrated,
-  kPlusSegmented, kPlusCorrected, kPlusCalibrated
+  kPlusSegmented, kPlusCorrected, kPlusCalibrated, kLiveCalibratePoor, kLiveCalibrateGood
 };
 
 // "load", "roi", "detect", "calibrate", "scene", "export", "live", "pivot", "evaluate";
@@ -47,7 +50,10 @@ class DemoWorkflow : public QObject {
 
  private:
   void Advance(SessionState state);
+  // The Live tab shown; a source that fails ends the demo with its failure.
+  LiveController* ShowLiveTabFailingOnErrors();
   void StartLive();
+  void StartLiveCalibration();
   void StartPivot();
   void StartEvaluate();
   void StartAnnotation();
