@@ -15,6 +15,9 @@ namespace uscal {
 
 namespace {
 constexpr double kRateWindowS = 2.0;  // frame and tracker rates are measured over this span
+constexpr const char* kSourceEndedText =
+    "the source has ended: every frame of it was delivered, nothing more will arrive; "
+    "connect again to start it over";
 constexpr auto kIdleWake = std::chrono::milliseconds(20);  // pairing timeouts are checked this often
 
 double RateOver(const std::deque<double>& times) {
@@ -83,6 +86,11 @@ AcquisitionComponent::AcquisitionComponent(AcquisitionOptions options,
   actions.finish_recording = [this] { FinishRecording(); };
   actions.abort_recording = [this] { AbortRecording(); };
   actions.drop_recording = [this] { DropRecording(); };
+  actions.report_source_end = [this] { ReportSourceEnd(); };
+  actions.restart_devices = [this] {
+    StopDevices();
+    StartDevices();
+  };
   machine_ = MakeAcquisitionMachine(actions);
   for (const auto& t : machine_->table()) accepted_.emplace_back(t.from, t.input);
   machine_->SetTransitionObserver([this](AcquisitionState from, AcquisitionInput input,
@@ -94,7 +102,9 @@ AcquisitionComponent::AcquisitionComponent(AcquisitionOptions options,
   });
   machine_->SetRejectionObserver([this](AcquisitionState state, AcquisitionInput input) {
     Message(std::string("rejected ") + AcquisitionInputName(input) + ": not valid while " +
-            AcquisitionStateName(state));
+            AcquisitionStateName(state) +
+            (state == AcquisitionState::kSourceEnded ? std::string(" (") + kSourceEndedText + ")"
+                                                     : ""));
     if (observer_.on_rejected) observer_.on_rejected(state, input);
   });
   Publish();
@@ -519,10 +529,6 @@ void AcquisitionComponent::StartRecording(bool on_trigger) {
   recording_started_s_ = DeviceClockSeconds();
   working_stats_.frames_recorded = 0;
   Message((on_trigger ? "capturing one frame per trigger to " : "recording to ") + recording_.path);
-  if (source_ended_) {
-    Message("the source has already ended: nothing more will arrive");
-    Process(AcquisitionInput::kSourceEnded);
-  }
 }
 
 void AcquisitionComponent::ArmCapture() { capture_after_sequence_ = last_item_sequence_; }
@@ -531,7 +537,10 @@ void AcquisitionComponent::BeginStop() { write_until_sequence_ = last_item_seque
 
 void AcquisitionComponent::EndAtLimit() { write_until_sequence_ = -1; }
 
-void AcquisitionComponent::FinishRecording() { CloseRecorder(""); }
+void AcquisitionComponent::FinishRecording() {
+  CloseRecorder("");
+  ReturnToSourceEndIfEnded();
+}
 
 void AcquisitionComponent::AbortRecording() {
   PairPendingImages(true);
@@ -539,7 +548,18 @@ void AcquisitionComponent::AbortRecording() {
   StopDevices();
 }
 
-void AcquisitionComponent::DropRecording() { CloseRecorder("the file could not be written"); }
+void AcquisitionComponent::DropRecording() {
+  CloseRecorder("the file could not be written");
+  ReturnToSourceEndIfEnded();
+}
+
+void AcquisitionComponent::ReturnToSourceEndIfEnded() {
+  // The recording ended back in Connected; a source that ended meanwhile (or ended it) leaves
+  // nothing to record, so on to SourceEnded before anyone can ask for a recording.
+  if (source_ended_) Process(AcquisitionInput::kSourceEnded);
+}
+
+void AcquisitionComponent::ReportSourceEnd() { Message(kSourceEndedText); }
 
 void AcquisitionComponent::CloseRecorder(const std::string& why) {
   const long long frames = working_stats_.frames_recorded;

@@ -137,6 +137,8 @@ class AcquisitionComponent {
   void FinishRecording();
   void AbortRecording();
   void DropRecording();
+  void ReturnToSourceEndIfEnded();
+  void ReportSourceEnd();
   void CloseRecorder(const std::string& why);
   void CheckLimits(const TrackedFrame& frame);
 

@@ -15,6 +15,7 @@ const std::vector<std::pair<S, std::string>>& StateNames() {
       {S::kRecording, "Recording"},
       {S::kCapturing, "Capturing"},
       {S::kStopping, "Stopping"},
+      {S::kSourceEnded, "SourceEnded"},
   };
   return names;
 }
@@ -51,15 +52,17 @@ const char* AcquisitionStateName(AcquisitionState state) { return Find(StateName
 const char* AcquisitionInputName(AcquisitionInput input) { return Find(InputNames(), input); }
 
 std::unique_ptr<AcquisitionMachine> MakeAcquisitionMachine(const AcquisitionActions& a) {
-  // A source that ends while connecting or live changes nothing until a recording needs it
-  // (the component remembers it); a trigger while merely live is an invalid request.
+  // The end of a finite source is a state in which recording is refused (nothing more can
+  // arrive); a recording under way when it ends is written to its last frame first, and the
+  // component returns to SourceEnded after it (FinishRecording pushes SourceEnded again).
+  // A trigger while merely live is an invalid request.
   std::vector<AcquisitionMachine::Transition> table = {
       {S::kIdle, I::kRequestConnect, S::kConnecting, a.start_devices},
 
       {S::kConnecting, I::kConnectSucceeded, S::kConnected, nullptr},
       {S::kConnecting, I::kConnectFailed, S::kConnectionFailed, a.stop_devices},
       {S::kConnecting, I::kRequestDisconnect, S::kIdle, a.stop_devices},
-      {S::kConnecting, I::kSourceEnded, S::kConnecting, nullptr},
+      {S::kConnecting, I::kSourceEnded, S::kSourceEnded, a.report_source_end},
 
       {S::kConnectionFailed, I::kRequestConnect, S::kConnecting, a.start_devices},
       {S::kConnectionFailed, I::kRequestDisconnect, S::kIdle, nullptr},
@@ -68,7 +71,7 @@ std::unique_ptr<AcquisitionMachine> MakeAcquisitionMachine(const AcquisitionActi
       {S::kConnected, I::kRequestStartCapturing, S::kCapturing, a.start_capturing},
       {S::kConnected, I::kRequestDisconnect, S::kIdle, a.stop_devices},
       {S::kConnected, I::kDeviceFailed, S::kConnectionFailed, a.stop_devices},
-      {S::kConnected, I::kSourceEnded, S::kConnected, nullptr},
+      {S::kConnected, I::kSourceEnded, S::kSourceEnded, a.report_source_end},
 
       {S::kRecording, I::kRequestStop, S::kStopping, a.begin_stop},
       {S::kRecording, I::kSourceEnded, S::kStopping, a.begin_stop},
@@ -87,6 +90,11 @@ std::unique_ptr<AcquisitionMachine> MakeAcquisitionMachine(const AcquisitionActi
       {S::kStopping, I::kRecorderFailed, S::kConnected, a.drop_recording},
       {S::kStopping, I::kDeviceFailed, S::kConnectionFailed, a.abort_recording},
       {S::kStopping, I::kSourceEnded, S::kStopping, nullptr},
+
+      {S::kSourceEnded, I::kRequestConnect, S::kConnecting, a.restart_devices},
+      {S::kSourceEnded, I::kRequestDisconnect, S::kIdle, a.stop_devices},
+      {S::kSourceEnded, I::kDeviceFailed, S::kConnectionFailed, a.stop_devices},
+      {S::kSourceEnded, I::kSourceEnded, S::kSourceEnded, nullptr},  // a second source ends
   };
   return std::make_unique<AcquisitionMachine>("acquisition", S::kIdle, StateNames(), InputNames(),
                                               std::move(table));

@@ -19,6 +19,8 @@ enum class AcquisitionState {
   kRecording,         // continuous recording (plane phantoms)
   kCapturing,         // recording one frame per trigger (wire phantoms)
   kStopping,          // writing the frames received before the stop, then closing the file
+  kSourceEnded,       // a finite source delivered everything: nothing more comes, so nothing
+                      // can be recorded until the devices are started over
 };
 
 enum class AcquisitionInput {
@@ -52,6 +54,8 @@ struct AcquisitionActions {
   std::function<void()> finish_recording;  // close the file, report
   std::function<void()> abort_recording;   // write what is settled, close, stop devices
   std::function<void()> drop_recording;    // the recorder failed: close what there is
+  std::function<void()> report_source_end;  // tell the user that nothing more will arrive
+  std::function<void()> restart_devices;    // stop the devices and start them over
 };
 
 std::unique_ptr<AcquisitionMachine> MakeAcquisitionMachine(const AcquisitionActions& actions);

@@ -23,6 +23,9 @@ QString Advice(AcquisitionState state) {
     case AcquisitionState::kRecording:
     case AcquisitionState::kCapturing: return "stop the recording first";
     case AcquisitionState::kStopping: return "wait until the recording is written";
+    case AcquisitionState::kSourceEnded:
+      return "the source has ended (every frame of it was delivered); connect again to start "
+             "it over";
   }
   return {};
 }
@@ -55,8 +58,8 @@ AcquisitionObserver LiveController::MakeObserver() {
   // is the context, so nothing runs once the controller is gone (the component, joined in
   // the destructor, never calls after that either).
   AcquisitionObserver observer;
-  observer.on_transition = [this](AcquisitionState from, AcquisitionInput input, AcquisitionState to) {
-    QMetaObject::invokeMethod(this, [this, from, input, to] { OnTransition(from, input, to); },
+  observer.on_transition = [this](AcquisitionState from, AcquisitionInput, AcquisitionState to) {
+    QMetaObject::invokeMethod(this, [this, from, to] { OnTransition(from, to); },
                               Qt::QueuedConnection);
   };
   observer.on_rejected = [this](AcquisitionState state, AcquisitionInput input) {
@@ -96,10 +99,7 @@ void LiveController::TakeNewestFrame() {
   emit frameArrived();
 }
 
-void LiveController::OnTransition(AcquisitionState from, AcquisitionInput input,
-                                  AcquisitionState to) {
-  if (input == AcquisitionInput::kSourceEnded) source_ended_ = true;
-  if (input == AcquisitionInput::kRequestConnect) source_ended_ = false;
+void LiveController::OnTransition(AcquisitionState from, AcquisitionState to) {
   const AcquisitionStats now = stats();
   if (now.triggers != triggers_seen_) {
     triggers_seen_ = now.triggers;
@@ -114,7 +114,8 @@ void LiveController::OnTransition(AcquisitionState from, AcquisitionInput input,
 void LiveController::RequestConnect(const DeviceSetOptions& source) {
   const AcquisitionState current = state();
   if (component_ && current != AcquisitionState::kIdle &&
-      current != AcquisitionState::kConnectionFailed) {
+      current != AcquisitionState::kConnectionFailed &&
+      current != AcquisitionState::kSourceEnded) {
     component_->RequestConnect();  // rejected and reported by the component
     return;
   }
@@ -130,7 +131,6 @@ void LiveController::RequestConnect(const DeviceSetOptions& source) {
   manual_trigger_ = std::make_shared<ManualTrigger>("space bar");
   devices.push_back(manual_trigger_);
   component_.reset();  // joins the previous one's thread before its replacement starts
-  source_ended_ = false;
   latest_frame_.reset();
   triggers_seen_ = 0;
   component_ = std::make_unique<AcquisitionComponent>(ForDeviceSet(source, AcquisitionOptions{}), devices,
@@ -147,12 +147,6 @@ void LiveController::StartRecording(const QString& path, bool on_trigger) {
     emit requestRejected(AcquisitionRejectionText(
         AcquisitionState::kIdle, on_trigger ? AcquisitionInput::kRequestStartCapturing
                                             : AcquisitionInput::kRequestStartRecording));
-    return;
-  }
-  if (source_ended_) {
-    emit requestRejected(QString("%1 is not possible now: the source has ended (every frame "
-                                 "of it was delivered). Connect again to start it over.")
-                             .arg(on_trigger ? "Capturing on trigger" : "Recording"));
     return;
   }
   RecordingOptions recording;
@@ -181,10 +175,6 @@ void LiveController::RequestStop() {
 
 bool LiveController::Accepts(AcquisitionInput input) const {
   if (!component_) return input == AcquisitionInput::kRequestConnect;
-  if (source_ended_ && (input == AcquisitionInput::kRequestStartRecording ||
-                        input == AcquisitionInput::kRequestStartCapturing)) {
-    return false;
-  }
   return component_->Accepts(input);
 }
 

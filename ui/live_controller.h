@@ -26,9 +26,10 @@ class LiveController : public QObject {
   ~LiveController() override;  // stops the component (a recording keeps its frames)
 
   // Makes the devices of `source` and connects them. The devices are fixed per connection:
-  // a new component is built when the current one is Idle or ConnectionFailed (or absent);
-  // otherwise the request goes to the current component, which rejects it. A source that
-  // cannot be built (a malformed address, a bad playback file) is reported by errorOccurred.
+  // a new component is built when the current one is Idle, ConnectionFailed or SourceEnded
+  // (or absent); otherwise the request goes to the current component, which rejects it. A
+  // source that cannot be built (a malformed address, a bad playback file) is reported by
+  // errorOccurred.
   void RequestConnect(const DeviceSetOptions& source);
   void RequestDisconnect();
   void RequestStartRecording(const QString& path);
@@ -40,9 +41,9 @@ class LiveController : public QObject {
   bool Accepts(AcquisitionInput input) const;
   AcquisitionState state() const;
   AcquisitionStats stats() const;
-  // A finite source (the simulated scan, a playback) delivered everything: connected, but
-  // nothing more comes, so recording is refused in words until the next connection.
-  bool source_ended() const { return source_ended_; }
+  // A finite source (the simulated scan, a playback) delivered everything: the component's
+  // SourceEnded state, in which it refuses recording in words until the next connection.
+  bool source_ended() const { return state() == AcquisitionState::kSourceEnded; }
   // The newest paired frame shown (none before the first).
   const std::optional<TrackedFrame>& latest_frame() const { return latest_frame_; }
 
@@ -61,14 +62,13 @@ class LiveController : public QObject {
 
  private:
   AcquisitionObserver MakeObserver();
-  void OnTransition(AcquisitionState from, AcquisitionInput input, AcquisitionState to);
+  void OnTransition(AcquisitionState from, AcquisitionState to);
   void TakeNewestFrame();
   void StartRecording(const QString& path, bool on_trigger);
 
   std::shared_ptr<ManualTrigger> manual_trigger_;  // the space bar and the capture button
   std::unique_ptr<AcquisitionComponent> component_;
   QString recording_path_;  // of the recording requested last
-  bool source_ended_ = false;
   qint64 triggers_seen_ = 0;
   std::optional<TrackedFrame> latest_frame_;
   // Written on the acquisition thread, taken on the GUI thread.

@@ -228,7 +228,7 @@ void LiveViewWidget::SetRecordingPath(const QString& path) { recording_path_->se
 
 void LiveViewWidget::ShowState(AcquisitionState state) {
   // The label and the buttons change together, when the transition reaches this thread.
-  const bool ended = controller_->source_ended() && state == AcquisitionState::kConnected;
+  const bool ended = state == AcquisitionState::kSourceEnded;
   state_->setText(QString("State: %1%2").arg(AcquisitionStateName(state),
                                              ended ? " (the source has ended)" : ""));
   if (ended) {

@@ -1,5 +1,6 @@
 // `uscal diagrams --out DIR`: writes the DOT and SCXML of every component state machine
-// (docs/state-machines/ in the repository; docs/gui.md links them).
+// (docs/state-machines/ in the repository; docs/gui.md and docs/devices.md link them): the
+// calibration session's (core) and the acquisition component's (devices).
 #include <CLI/CLI.hpp>
 #include <iostream>
 
@@ -8,6 +9,7 @@
 #include "app/cli/standard_output.h"
 #include "core/session/machine_diagrams.h"
 #include "core/util/atomic_file.h"
+#include "devices/acquisition_component.h"
 
 namespace uscal::cli {
 
@@ -19,7 +21,10 @@ void AddDiagramsCommand(CLI::App& app, int* exit_code) {
   command->callback([out, exit_code] {
     *exit_code = RunReportingErrors([&] {
       RefuseStandardOutput("--out", *out, "a folder of diagrams", "a folder");
-      for (const MachineDiagram& diagram : SessionMachineDiagrams()) {
+      std::vector<MachineDiagram> diagrams = SessionMachineDiagrams();
+      diagrams.push_back({"acquisition", AcquisitionComponent::DiagramDot(),
+                          AcquisitionComponent::DiagramScxml()});
+      for (const MachineDiagram& diagram : diagrams) {
         WriteFileAtomically(*out + "/" + diagram.name + ".dot", diagram.dot);
         WriteFileAtomically(*out + "/" + diagram.name + ".scxml", diagram.scxml);
         std::cout << diagram.name << ": " << *out << "/" << diagram.name << ".dot, .scxml\n";

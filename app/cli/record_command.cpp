@@ -183,7 +183,9 @@ int RunRecord(const RecordArguments& args) {
   RecordingWatch watch;
   AcquisitionComponent component(acquisition, devices, watch.Observer());
   component.RequestConnect();
-  while (!component.WaitForState({AcquisitionState::kConnected, AcquisitionState::kConnectionFailed}, 0.1)) {
+  while (!component.WaitForState({AcquisitionState::kConnected, AcquisitionState::kConnectionFailed,
+                                  AcquisitionState::kSourceEnded},
+                                 0.1)) {
     if (g_interrupted.load()) {
       std::signal(SIGINT, previous_handler);
       throw InputError("uscal record: interrupted while connecting; nothing recorded");
@@ -192,6 +194,10 @@ int RunRecord(const RecordArguments& args) {
   if (component.state() == AcquisitionState::kConnectionFailed) {
     std::signal(SIGINT, previous_handler);
     throw InputError(FailureOf(component.stats()));
+  }
+  if (component.state() == AcquisitionState::kSourceEnded) {
+    std::signal(SIGINT, previous_handler);
+    throw InputError("uscal record: the source ended while connecting; nothing recorded");
   }
   std::unique_ptr<EnterKeyTrigger> keyboard;
   if (args.on_trigger) {

@@ -70,6 +70,14 @@ std::shared_ptr<SequencePlayback> Play(const std::string& name, TrackedSequence 
   return std::make_shared<SequencePlayback>(name, "MF", [sequence] { return sequence; }, options);
 }
 
+// A 20 Hz video and a 20 Hz tracker lasting `seconds`, played at `speed`, and a trigger.
+std::vector<std::shared_ptr<Device>> VideoTrackerAndTrigger(double seconds, double speed,
+                                                            std::shared_ptr<Device> trigger) {
+  const int frames = static_cast<int>(std::lround(seconds * 20));
+  return {Play("video", VideoSequence(frames, 20), speed, true),
+          Play("tracker", TrackerSequence(0, seconds + 0.1, 20), speed, false), std::move(trigger)};
+}
+
 RecordingOptions Recording(const std::string& test, int max_frames = 0) {
   RecordingOptions recording;
   recording.path = testing::TempDir(test) + "/out.igs.mha";
@@ -122,6 +130,11 @@ bool Eventually(const std::function<bool()>& done, double timeout_s = 10) {
   return done();
 }
 
+// After a recording: back to live, or on to SourceEnded when the short source ended meanwhile.
+bool LiveAgain(const AcquisitionComponent& component) {
+  return component.WaitForState({S::kConnected, S::kSourceEnded}, 10).has_value();
+}
+
 TEST(AcquisitionComponentTest, RecordsFramesWithThePoseInterpolatedAtEachImage) {
   Seen seen;
   AcquisitionComponent component(
@@ -133,7 +146,7 @@ TEST(AcquisitionComponentTest, RecordsFramesWithThePoseInterpolatedAtEachImage) 
   const RecordingOptions recording = Recording("acquisition_interpolates", 12);
   component.RequestStartRecording(recording);
   ASSERT_TRUE(Eventually([&] { return component.state() == S::kRecording; }));
-  ASSERT_EQ(component.WaitForState({S::kConnected}, 10), S::kConnected);
+  ASSERT_TRUE(LiveAgain(component));
   EXPECT_EQ(component.stats().frames_recorded, 12);
 
   const TrackedSequence written = ReadSequenceMetafile(recording.path);
@@ -160,7 +173,7 @@ TEST(AcquisitionComponentTest, TheVideoOffsetShiftsWhereThePoseIsLookedUp) {
   const RecordingOptions recording = Recording("acquisition_offset", 8);
   component.RequestStartRecording(recording);
   ASSERT_TRUE(Eventually([&] { return component.state() == S::kRecording; }));
-  ASSERT_EQ(component.WaitForState({S::kConnected}, 10), S::kConnected);
+  ASSERT_TRUE(LiveAgain(component));
   const TrackedSequence written = ReadSequenceMetafile(recording.path);
   ASSERT_EQ(written.frames.size(), 8u);
   for (const TrackedFrame& frame : written.frames) {
@@ -183,7 +196,7 @@ TEST(AcquisitionComponentTest, FramesInATrackerGapAreInvalidNotInvented) {
   const RecordingOptions recording = Recording("acquisition_gap");
   component.RequestStartRecording(recording);
   ASSERT_EQ(component.WaitForState({S::kStopping}, 10), S::kStopping) << "the video ends";
-  ASSERT_EQ(component.WaitForState({S::kConnected}, 10), S::kConnected);
+  ASSERT_EQ(component.WaitForState({S::kSourceEnded}, 10), S::kSourceEnded);
   const TrackedSequence written = ReadSequenceMetafile(recording.path);
   ASSERT_GE(written.frames.size(), 20u);
   int invalid = 0;
@@ -218,7 +231,7 @@ TEST(AcquisitionComponentTest, PosesOnlyRecordsAFrameForEverySampleOfTheTool) {
   const RecordingOptions recording = Recording("acquisition_poses_only");
   component.RequestStartRecording(recording);
   ASSERT_EQ(component.WaitForState({S::kStopping}, 10), S::kStopping) << "the tracker ends";
-  ASSERT_EQ(component.WaitForState({S::kConnected}, 10), S::kConnected);
+  ASSERT_EQ(component.WaitForState({S::kSourceEnded}, 10), S::kSourceEnded);
   const TrackedSequence written = ReadSequenceMetafile(recording.path);
   EXPECT_EQ(written.width, 0);
   EXPECT_EQ(written.height, 0);
@@ -250,11 +263,8 @@ TEST(AcquisitionComponentTest, ThePosesOnlyToolMustBeARequiredTool) {
 TEST(AcquisitionComponentTest, CapturesOneFramePerTriggerAndRejectsTriggersWhenLive) {
   Seen seen;
   auto trigger = std::make_shared<ManualTrigger>("space bar");
-  AcquisitionComponent component(
-      AcquisitionOptions{},
-      {Play("video", VideoSequence(200, 20), 1, true), Play("tracker", TrackerSequence(0, 10.1, 20), 1, false),
-       trigger},
-      seen.Observer());
+  AcquisitionComponent component(AcquisitionOptions{}, VideoTrackerAndTrigger(10, 1, trigger),
+                                 seen.Observer());
   component.RequestConnect();
   ASSERT_EQ(component.WaitForState({S::kConnected, S::kConnectionFailed}, 10), S::kConnected);
   ASSERT_TRUE(trigger->Fire());
@@ -303,6 +313,41 @@ TEST(AcquisitionComponentTest, InvalidRequestsAreRejectedAndReported) {
   EXPECT_EQ(component.state(), S::kRecording);
   component.RequestStop();
   ASSERT_EQ(component.WaitForState({S::kConnected}, 10), S::kConnected);
+  component.RequestDisconnect();
+  ASSERT_EQ(component.WaitForState({S::kIdle}, 10), S::kIdle);
+}
+
+TEST(AcquisitionComponentTest, TheEndOfTheSourceIsAStateThatRefusesEveryRecordingRequest) {
+  Seen seen;
+  auto trigger = std::make_shared<ManualTrigger>("space bar");
+  AcquisitionComponent component(AcquisitionOptions{}, VideoTrackerAndTrigger(1, 4, trigger),
+                                 seen.Observer());
+  component.RequestConnect();
+  ASSERT_EQ(component.WaitForState({S::kSourceEnded}, 10), S::kSourceEnded);
+  EXPECT_TRUE(seen.SaidSomethingWith("the source has ended: every frame of it was delivered"));
+  EXPECT_EQ(component.stats().frames_received, 20);
+  EXPECT_EQ(component.stats().state, S::kSourceEnded);
+  EXPECT_TRUE(component.Accepts(I::kRequestConnect));
+  EXPECT_TRUE(component.Accepts(I::kRequestDisconnect));
+  // Every request that would record is refused, in words, and the state stays.
+  component.RequestStartRecording(Recording("acquisition_source_ended"));
+  component.RequestStartCapturing(Recording("acquisition_source_ended"));
+  component.RequestStop();
+  EXPECT_TRUE(trigger->Fire());  // the trigger device still runs; the component refuses it
+  for (I request : {I::kRequestStartRecording, I::kRequestStartCapturing, I::kRequestStop,
+                    I::kRequestCapture}) {
+    EXPECT_FALSE(component.Accepts(request)) << AcquisitionInputName(request);
+    EXPECT_TRUE(Eventually([&] { return seen.Rejected(request); })) << AcquisitionInputName(request);
+    EXPECT_TRUE(seen.SaidSomethingWith(std::string("rejected ") + AcquisitionInputName(request) +
+                                       ": not valid while SourceEnded (the source has ended"))
+        << AcquisitionInputName(request);
+  }
+  EXPECT_EQ(component.state(), S::kSourceEnded);
+  EXPECT_FALSE(std::filesystem::exists(Recording("acquisition_source_ended").path));
+  // Connecting again plays the source over; disconnecting goes back to Idle.
+  component.RequestConnect();
+  ASSERT_TRUE(Eventually([&] { return component.stats().frames_received == 40; }));
+  ASSERT_EQ(component.WaitForState({S::kSourceEnded}, 10), S::kSourceEnded);
   component.RequestDisconnect();
   ASSERT_EQ(component.WaitForState({S::kIdle}, 10), S::kIdle);
 }

@@ -17,7 +17,7 @@ using S = AcquisitionState;
 using I = AcquisitionInput;
 
 const std::vector<S> kStates = {S::kIdle,      S::kConnecting, S::kConnectionFailed, S::kConnected,
-                                S::kRecording, S::kCapturing,  S::kStopping};
+                                S::kRecording, S::kCapturing,  S::kStopping,         S::kSourceEnded};
 const std::vector<I> kInputs = {
     I::kRequestConnect,    I::kRequestDisconnect, I::kRequestStartRecording, I::kRequestStartCapturing,
     I::kRequestCapture,    I::kRequestStop,       I::kConnectSucceeded,      I::kConnectFailed,
@@ -40,6 +40,8 @@ struct Recorded {
     a.finish_recording = log("finish_recording");
     a.abort_recording = log("abort_recording");
     a.drop_recording = log("drop_recording");
+    a.report_source_end = log("report_source_end");
+    a.restart_devices = log("restart_devices");
     return a;
   }
 };
@@ -55,6 +57,7 @@ void Reach(AcquisitionMachine* m, S target) {
       {S::kCapturing, {I::kRequestConnect, I::kConnectSucceeded, I::kRequestStartCapturing}},
       {S::kStopping,
        {I::kRequestConnect, I::kConnectSucceeded, I::kRequestStartRecording, I::kRequestStop}},
+      {S::kSourceEnded, {I::kRequestConnect, I::kConnectSucceeded, I::kSourceEnded}},
   };
   for (I input : paths.at(target)) ASSERT_TRUE(m->Process(input));
   ASSERT_EQ(m->state(), target);
@@ -113,6 +116,36 @@ TEST(AcquisitionMachineTest, TheRequestsThatMatterAreRejectedWhereTheyMustBe) {
   ASSERT_TRUE(m->Process(I::kRequestStartRecording));
   EXPECT_FALSE(m->Process(I::kRequestDisconnect)) << "disconnecting in the middle of a recording";
   EXPECT_FALSE(m->Process(I::kRequestStartCapturing)) << "a second recording";
+}
+
+TEST(AcquisitionMachineTest, TheEndOfASourceIsAStateThatRefusesEveryRecordingRequest) {
+  for (S live : {S::kConnecting, S::kConnected}) {
+    Recorded recorded;
+    const auto m = MakeAcquisitionMachine(recorded.Actions());
+    Reach(m.get(), live);
+    recorded.actions.clear();
+    ASSERT_TRUE(m->Process(I::kSourceEnded));
+    EXPECT_EQ(m->state(), S::kSourceEnded) << "from " << m->StateName(live);
+    EXPECT_EQ(recorded.actions, std::vector<std::string>{"report_source_end"});
+    for (I request : {I::kRequestStartRecording, I::kRequestStartCapturing, I::kRequestCapture,
+                      I::kRequestStop}) {
+      EXPECT_FALSE(m->Process(request)) << m->InputName(request) << " after the end";
+      EXPECT_EQ(m->state(), S::kSourceEnded);
+    }
+    EXPECT_TRUE(m->Process(I::kSourceEnded)) << "a second source ending changes nothing";
+    EXPECT_EQ(m->state(), S::kSourceEnded);
+  }
+  Recorded recorded;
+  const auto again = MakeAcquisitionMachine(recorded.Actions());
+  Reach(again.get(), S::kSourceEnded);
+  ASSERT_TRUE(again->Process(I::kRequestConnect));
+  EXPECT_EQ(again->state(), S::kConnecting) << "connecting again starts the devices over";
+  EXPECT_EQ(recorded.actions.back(), "restart_devices");
+  const auto leave = MakeAcquisitionMachine(recorded.Actions());
+  Reach(leave.get(), S::kSourceEnded);
+  ASSERT_TRUE(leave->Process(I::kRequestDisconnect));
+  EXPECT_EQ(leave->state(), S::kIdle);
+  EXPECT_EQ(recorded.actions.back(), "stop_devices");
 }
 
 std::string ReadText(const std::string& path) {

@@ -135,9 +135,10 @@ TEST(LiveViewTest, RecordsAStylusPoseByPoseAndPivotCalibratesTheRecording) {
   Find<QLineEdit>(window, "liveRecordingPath")->setText(QString::fromStdString(path));
   ConnectSimulated(window);
   QTest::mouseClick(Find<QPushButton>(window, "liveRecordButton"), Qt::LeftButton);
-  // The simulated stylus makes 40 poses and ends: the recording stops by itself.
+  // The simulated stylus makes 40 poses and ends: the recording stops by itself, and the
+  // component is then in its SourceEnded state.
   ASSERT_TRUE(WaitForLiveState(window, AcquisitionState::kRecording));
-  ASSERT_TRUE(WaitForLiveState(window, AcquisitionState::kConnected))
+  ASSERT_TRUE(WaitForLiveState(window, AcquisitionState::kSourceEnded))
       << Text(window, "liveStateLabel").toStdString() << ": "
       << Text(window, "liveMessageLabel").toStdString();
   EXPECT_TRUE(

@@ -140,16 +140,22 @@ TEST(StudioConveniencesTest, LiveFieldsQueuedRecordAndTheEndOfTheSource) {
     EXPECT_TRUE(QTest::qWaitFor(
         [&] { return window.live_controller()->state() == AcquisitionState::kRecording; }, 60000));
   }
-  // The simulated source ends (530 frames at 50 x real time): a state, with its words.
-  ASSERT_TRUE(QTest::qWaitFor([&] { return window.live_controller()->source_ended(); }, 120000));
+  // The simulated source ends (530 frames at 50 x real time): a state of the acquisition
+  // component, with its words, in which the component refuses Record.
   ASSERT_TRUE(QTest::qWaitFor(
-      [&] { return window.live_controller()->state() == AcquisitionState::kConnected; }, 60000));
-  QTest::qWait(50);
-  EXPECT_NE(Find<QLabel>(window, "liveStateLabel")->text().indexOf("the source has ended"), -1);
+      [&] { return window.live_controller()->state() == AcquisitionState::kSourceEnded; },
+      120000));
+  auto* state = Find<QLabel>(window, "liveStateLabel");
+  ASSERT_TRUE(QTest::qWaitFor([&] { return state->text().indexOf("SourceEnded") != -1; }, 5000));
+  EXPECT_NE(state->text().indexOf("the source has ended"), -1) << state->text().toStdString();
   EXPECT_FALSE(record->isEnabled());
+  auto* message = Find<QLabel>(window, "liveMessageLabel");
+  message->clear();
   window.live_controller()->RequestStartRecording(recording);
-  EXPECT_NE(Find<QLabel>(window, "liveMessageLabel")->text().indexOf("the source has ended"), -1)
-      << Find<QLabel>(window, "liveMessageLabel")->text().toStdString();
+  EXPECT_TRUE(QTest::qWaitFor(
+      [&] { return message->text().indexOf("not possible now (state SourceEnded)") != -1; }, 5000))
+      << message->text().toStdString();
+  EXPECT_NE(message->text().indexOf("the source has ended"), -1) << message->text().toStdString();
   QFile::remove(recording);
 }
 
