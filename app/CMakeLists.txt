@@ -44,6 +44,7 @@ add_executable(uscal
   cli/register_phantom_command.cpp
   cli/bench_calibrate.cpp
   cli/bench_memory.cpp
+  cli/bench_motion_range.cpp
   cli/evaluate_command.cpp
   cli/reproduce_command.cpp
   cli/record_command.cpp

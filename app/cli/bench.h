@@ -25,5 +25,6 @@ void AddBenchDetectLines(CLI::App& bench, int* exit_code);
 void AddBenchSegmentWires(CLI::App& bench, int* exit_code);
 void AddBenchCalibrate(CLI::App& bench, int* exit_code);
 void AddBenchMemory(CLI::App& bench, int* exit_code);
+void AddBenchMotionRange(CLI::App& bench, int* exit_code);
 
 }  // namespace uscal::cli

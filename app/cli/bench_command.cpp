@@ -36,6 +36,7 @@ void AddBenchCommand(CLI::App& app, int* exit_code) {
   AddBenchSegmentWires(*bench, exit_code);
   AddBenchCalibrate(*bench, exit_code);
   AddBenchMemory(*bench, exit_code);
+  AddBenchMotionRange(*bench, exit_code);
 }
 
 }  // namespace uscal::cli

@@ -185,6 +185,13 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--depth", o.depth_mm, "imaging depth, mm (sx = sy = depth / height)")
       ->capture_default_str();
   cmd->add_option("--probe", args->probe, "linear|curvilinear")->capture_default_str();
+  cmd->add_option("--tilt-range", o.tilt_range_deg,
+                  "peak-to-peak tilt about the image's lateral axis, degrees (default: the "
+                  "protocol's)");
+  cmd->add_option("--rock-range", o.rock_range_deg,
+                  "peak-to-peak rocking within the scan plane, degrees (default: the protocol's)");
+  cmd->add_option("--twist-range", o.twist_range_deg,
+                  "peak-to-peak twist about the beam, degrees (default: the protocol's)");
   cmd->add_flag("--moving-phantom", o.moving_phantom, "the phantom carries a sensor");
   cmd->add_option("--out", args->out,
                   "sequence to write, S.igs.mha, .igs.mhd or .igs.nrrd (and S.truth.json)");

@@ -330,6 +330,7 @@ CalibrationReport SolveProblem(Problem problem, const CalibrationOptions& option
   }
   const MotionCoverage coverage = MeasureMotion(model, state.probe_from_image.rotation(), options.image_width,
                                                 options.image_height, axes_known);
+  report.motion = coverage;
   CheckIdentifiable(model, jacobian, report.condition_numbers, options.max_scaled_condition,
                     options.warn_scaled_condition, coverage);
   if (report.condition_numbers.scaled > options.warn_scaled_condition) {

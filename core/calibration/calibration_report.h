@@ -47,6 +47,7 @@ struct CalibrationReport {
   bool converged = true;
   bool cancelled = false;
   ConditionNumbers condition_numbers;
+  MotionCoverage motion;  // how far the probe turned, what the motion advice is drawn from
   int frames_used = 0;
   int frames_rejected = 0;
   Eigen::Vector2d corner = Eigen::Vector2d::Zero();  // (u_max, v_max)

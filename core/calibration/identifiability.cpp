@@ -96,7 +96,13 @@ std::vector<int> UnidentifiableParameters(const CalibrationModel& model,
 
 namespace {
 
-constexpr double kSmallRotationDeg = 10;  // see MotionAdvice
+// The range, peak to peak, that the probe must turn about at least two of the three image
+// axes (the third may stay still): `uscal bench motion-range`, the simulator sweep in
+// docs/calibration.md. With two axes narrowed to a range measured at about 20 degrees the
+// cross-wire and Cambridge calibrations fall below the warning condition number (median 30
+// to 50) with the far corner within 1 mm of the truth; at about 12 degrees 10 to 65 percent
+// of them are still above it. One axis at zero costs nothing while the other two turn.
+constexpr double kNeededRotationDeg = 20;
 
 // One group's coverage (MeasureMotion without the grouping).
 MotionCoverage GroupMotion(const std::vector<const CalibrationEquation*>& equations,
@@ -130,7 +136,7 @@ MotionCoverage GroupMotion(const std::vector<const CalibrationEquation*>& equati
     }
     taken[nearest] = true;
     *range_about[nearest] = range;
-    coverage.axes_turned += range >= kSmallRotationDeg ? 1 : 0;
+    coverage.axes_turned += range >= kNeededRotationDeg ? 1 : 0;
     coverage.largest_rotation_deg = std::max(coverage.largest_rotation_deg, range);
   }
   if (image_width > 1) coverage.lateral_fraction = (pixel_high.x() - pixel_low.x()) / (image_width - 1);
@@ -166,32 +172,34 @@ MotionCoverage MeasureMotion(const CalibrationModel& model, const Eigen::Matrix3
 }
 
 std::vector<std::string> MotionAdvice(const MotionCoverage& c) {
-  // Prager 1998, Table 2: every protocol tilted the probe by 19 to 69 degrees and twisted it by
-  // about 90 degrees; 10 degrees is far below what any of them used.
   constexpr double kSmallFraction = 0.25;
-  // The range needed beside the range measured (issue 18): the least this check accepts,
-  // and what the paper's protocols used.
-  const std::string needed = "; at least " + Number(kSmallRotationDeg) +
-                              " are needed, and the protocols of Prager et al. 1998 (Table 2) "
-                              "turned the probe by 19 to 90";
+  // The range needed beside the range measured (issue 18): the sweep's, and what the paper's
+  // protocols used (Prager 1998, Table 2: tilts of 19 to 69 degrees, twists of about 90).
+  const std::string needed = "; at least " + Number(kNeededRotationDeg) +
+                              " are needed about two of the three axes (simulator sweep), and "
+                              "the protocols of Prager et al. 1998 (Table 2) turned the probe "
+                              "by 19 to 90";
   std::vector<std::string> advice;
   if (!c.axes_known && c.axes_turned == 1) {
     // Which image axis it was is not known; a single axis is nearly always the twist or
     // the turn about the vertical, so what is missing is tilt.
     advice.push_back("the probe turned about one axis only (range " + Number(c.largest_rotation_deg) +
-                     " degrees): also tilt the probe about its long axis and rock it from side to side");
-  } else {
-    if (c.rotation_about_lateral_deg < kSmallRotationDeg) {
+                     " degrees" + needed +
+                     "): also tilt the probe about its long axis and rock it from side to side");
+  } else if (c.axes_turned < 2) {
+    // Two axes that turned enough determine the calibration: name the others only when
+    // fewer did.
+    if (c.rotation_about_lateral_deg < kNeededRotationDeg) {
       advice.push_back("tilt the probe about its long axis, fanning the scan plane forwards and "
                        "backwards (tilt range was " + Number(c.rotation_about_lateral_deg) + " degrees" +
                        needed + ")");
     }
-    if (c.rotation_about_elevation_deg < kSmallRotationDeg) {
+    if (c.rotation_about_elevation_deg < kNeededRotationDeg) {
       advice.push_back("rock the probe from side to side within the scan plane (rocking range was " +
                        Number(c.rotation_about_elevation_deg) + " degrees" +
                        needed + ")");
     }
-    if (c.rotation_about_beam_deg < kSmallRotationDeg) {
+    if (c.rotation_about_beam_deg < kNeededRotationDeg) {
       advice.push_back("rotate the probe about the beam axis (twist) (twist range was " +
                        Number(c.rotation_about_beam_deg) + " degrees" +
                        needed + ")");

@@ -42,7 +42,7 @@ struct MotionCoverage {
   // False when the calibration's own rotation is undetermined: the image axes above are then
   // only a guess, and the advice speaks of the number of axes the probe turned about.
   bool axes_known = true;
-  int axes_turned = 3;  // principal rotation axes with a range of 10 degrees or more
+  int axes_turned = 3;  // principal rotation axes with the range needed (20 degrees) or more
   double largest_rotation_deg = 0;
 };
 
@@ -51,8 +51,10 @@ struct MotionCoverage {
 MotionCoverage MeasureMotion(const CalibrationModel& model, const Eigen::Matrix3d& probe_rotation,
                              int image_width, int image_height, bool axes_known = true);
 
-// Advice in the words of the scanning room for each motion that was too small, e.g.
-// "twist the probe about the beam axis (twist range was 0.2 degrees)".
+// Advice in the words of the scanning room, when fewer than two of the three rotations reached
+// the range needed, for each that did not, e.g. "rotate the probe about the beam axis
+// (twist) (twist range was 0.2 degrees; at least 20 are needed about two of the three axes
+// ...)"; and for too little depth or lateral spread of the features.
 std::vector<std::string> MotionAdvice(const MotionCoverage& coverage);
 
 // Throws UnidentifiableError when the scaled condition number exceeds max_condition, or

@@ -132,6 +132,14 @@ MotionRanges MotionRangesFor(Phantom phantom, const ProbeModel& probe) {
   return r;
 }
 
+MotionRanges WithRequestedRanges(MotionRanges ranges, const SimulationOptions& options) {
+  // The motion signals span [-1, 1]: half the peak-to-peak range is the amplitude.
+  if (options.tilt_range_deg >= 0) ranges.max_out_of_plane = Radians(options.tilt_range_deg / 2);
+  if (options.rock_range_deg >= 0) ranges.max_in_plane = Radians(options.rock_range_deg / 2);
+  if (options.twist_range_deg >= 0) ranges.max_twist = Radians(options.twist_range_deg / 2);
+  return ranges;
+}
+
 ScanTrajectory::ScanTrajectory(const SimulationOptions& options, const ProbeModel& probe,
                                const PhantomModel& phantom)
     : phantom_(options.phantom),
@@ -141,7 +149,9 @@ ScanTrajectory::ScanTrajectory(const SimulationOptions& options, const ProbeMode
       moving_phantom_(options.moving_phantom),
       probe_(probe),
       phantom_model_(phantom),
-      ranges_(MotionRangesFor(options.phantom, probe)),
+      ranges_(WithRequestedRanges(MotionRangesFor(options.phantom, probe), options)),
+      rotation_vector_(options.tilt_range_deg >= 0 || options.rock_range_deg >= 0 ||
+                       options.twist_range_deg >= 0),
       groups_(phantom.wires_are_features ? static_cast<int>(phantom.wires.size()) : 1) {
   switch (phantom_) {
     case Phantom::kCrossWire:
@@ -252,6 +262,17 @@ Eigen::Matrix3d ScanTrajectory::PlaneRotation(int group, double t) const {
     reference = Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitY(),
                                                    (wire.to - wire.from).normalized())
                     .toRotationMatrix();
+  }
+  if (rotation_vector_) {
+    // One rotation vector in the image's axes (lateral, beam, elevation): turns about the
+    // three stay apart, so the range a calibration measures about an axis is close to the
+    // one asked for. Composed angles would mix them (a twist about the vertical of a rocked
+    // probe is partly a tilt); to first order both are the same motion.
+    const Eigen::Vector3d turn(out_of_plane, -twist, in_plane);
+    const double angle = turn.norm();
+    const Eigen::Matrix3d body =
+        angle > 0 ? AxisRotation(angle, turn / angle) : Eigen::Matrix3d::Identity();
+    return reference * RestRotation() * body;
   }
   return reference * AxisRotation(twist, Eigen::Vector3d::UnitZ()) *
          AxisRotation(out_of_plane, Eigen::Vector3d::UnitX()) *

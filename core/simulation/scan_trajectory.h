@@ -49,6 +49,8 @@ struct MotionRanges {
 };
 
 MotionRanges MotionRangesFor(Phantom phantom, const ProbeModel& probe);
+// `ranges` with the rotation ranges the options ask for (SimulationOptions::tilt_range_deg...).
+MotionRanges WithRequestedRanges(MotionRanges ranges, const SimulationOptions& options);
 
 class ScanTrajectory {
  public:
@@ -88,6 +90,7 @@ class ScanTrajectory {
   const ProbeModel& probe_;
   const PhantomModel& phantom_model_;
   MotionRanges ranges_;
+  bool rotation_vector_;  // rotation ranges asked for: see PlaneRotation
   int groups_;
   std::vector<Channel> minimal_sequence_;
   std::vector<std::array<SmoothSignal, kChannelCount>> signals_;  // per group

@@ -98,6 +98,16 @@ bool SimulationOptions::IsValid(std::string* why) const {
     return Fail(why, "width and height must be 32 to 8192 pixels");
   }
   if (!InRange(depth_mm, 10, 300)) return Fail(why, "depth must be 10 to 300 mm");
+  for (const auto& [name, range] : {std::pair<const char*, double>{"tilt", tilt_range_deg},
+                                    {"rock", rock_range_deg},
+                                    {"twist", twist_range_deg}}) {
+    if (range != -1 && !InRange(range, 0, 180)) {
+      return Fail(why, std::string(name) + "-range must be 0 to 180 degrees (or -1: the protocol's)");
+    }
+    if (range != -1 && phantom == Phantom::kPivot) {
+      return Fail(why, std::string("--") + name + "-range does not apply to --phantom pivot");
+    }
+  }
   if (render_images && phantom != Phantom::kPivot &&
       static_cast<double>(width) * height * FrameCount() > kMaxImageBytes) {
     return Fail(why, "width x height x frames exceeds 4 GB of images; use fewer frames");

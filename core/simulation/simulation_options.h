@@ -54,6 +54,18 @@ struct SimulationOptions {
   ProbeGeometry probe = ProbeGeometry::kLinear;
   bool moving_phantom = false;  // the phantom carries a sensor: PhantomToTracker per frame
   bool render_images = true;    // false: poses and truth only (fast; for calibration tests)
+  // Peak-to-peak range in degrees of each rotation about an image axis, in place of the
+  // protocol's (Prager 1998, Table 2) when >= 0: tilt about the lateral axis (fanning the
+  // plane forwards and backwards), rocking within the plane (about the elevational axis),
+  // twist about the beam. The sweep behind the calibration's motion advice
+  // (`uscal bench motion-range`, docs/calibration.md) narrows one at a time. With any of
+  // them given, the plane turns by one rotation vector in the image's axes instead of by
+  // composed angles, so that the three turns stay apart (core/simulation/scan_trajectory.cpp).
+  // A scan seldom reaches both ends of a range, and the inclination cone of the protocol
+  // still bounds the two tilts together. Not for the pivot (its stylus has its own motion).
+  double tilt_range_deg = -1;
+  double rock_range_deg = -1;
+  double twist_range_deg = -1;
 
   // The frame count actually simulated.
   int FrameCount() const { return frames > 0 ? frames : DefaultFrameCount(phantom); }

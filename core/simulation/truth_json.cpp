@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <utility>
 
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
@@ -117,6 +118,12 @@ json TruthJson(const SimulationTruth& truth) {
                    {"probe", ProbeGeometryName(o.probe)},
                    {"moving_phantom", o.moving_phantom},
                    {"phantom_definition", o.phantom_definition.name}};
+  // Only when asked for: the protocol's ranges otherwise.
+  for (const auto& [key, range] : {std::pair<const char*, double>{"tilt_range_deg", o.tilt_range_deg},
+                                   {"rock_range_deg", o.rock_range_deg},
+                                   {"twist_range_deg", o.twist_range_deg}}) {
+    if (range >= 0) root["noise"][key] = range;
+  }
   json features = json::array();
   for (const FeatureTruth& f : truth.features) {
     json points = json::array();
@@ -252,6 +259,9 @@ SimulationTruth ReadSimulationTruth(const std::string& path) {
   number("dropout_fraction", &o.dropout_fraction);
   number("frame_rate_hz", &o.frame_rate_hz);
   number("depth_mm", &o.depth_mm);
+  number("tilt_range_deg", &o.tilt_range_deg);
+  number("rock_range_deg", &o.rock_range_deg);
+  number("twist_range_deg", &o.twist_range_deg);
   if (noise.contains("protocol")) {
     const json& value = noise.at("protocol");
     const auto protocol = value.is_string() ? ParseScanProtocol(value.get<std::string>())

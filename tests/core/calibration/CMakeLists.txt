@@ -8,6 +8,7 @@ uscal_add_gtest(core_calibration_tests LABELS unit SOURCES
   pivot_test.cpp
   landmark_registration_test.cpp
   register_phantom_cli_test.cpp
+  motion_advice_test.cpp
 
   report_json_infinity_test.cpp)
 # calibrate_cli_test.cpp runs the built CLI.

@@ -100,6 +100,17 @@ TEST(SimulationOptions, RejectsBadSettingsWithAReason) {
   EXPECT_TRUE(rejected(o));
   o.phantom_definition.wires = {{"short", Eigen::Vector3d::Zero(), Eigen::Vector3d(0.5, 0, 0)}};
   EXPECT_TRUE(rejected(o));
+  o = SimulationOptions();
+  o.twist_range_deg = 0;
+  EXPECT_FALSE(rejected(o)) << "a twist range of 0 is a scan without twist";
+  o.twist_range_deg = 181;
+  EXPECT_TRUE(rejected(o));
+  o.twist_range_deg = std::nan("");
+  EXPECT_TRUE(rejected(o));
+  o = SimulationOptions();
+  o.phantom = Phantom::kPivot;
+  o.tilt_range_deg = 20;
+  EXPECT_TRUE(rejected(o)) << "the pivot's stylus has its own motion";
 }
 
 TEST(DemoOptions, AreSmallAndValid) {

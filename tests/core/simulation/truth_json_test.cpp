@@ -66,7 +66,16 @@ TEST(TruthJson, RoundTripsEveryPhantom) {
     ASSERT_EQ(back.true_tracker_from_stylus.size(), truth.true_tracker_from_stylus.size());
     EXPECT_EQ(back.tip_in_stylus, truth.tip_in_stylus);
     EXPECT_EQ(back.pivot_in_tracker, truth.pivot_in_tracker);
+    EXPECT_EQ(back.options.tilt_range_deg, -1) << "the protocol's range, not written";
   }
+  SimulationTruth narrowed = SmallTruth(Phantom::kCambridge);
+  narrowed.options.tilt_range_deg = 12.5;
+  narrowed.options.twist_range_deg = 0;
+  WriteSimulationTruth(narrowed, dir + "/narrowed.truth.json");
+  const SimulationTruth back = ReadSimulationTruth(dir + "/narrowed.truth.json");
+  EXPECT_EQ(back.options.tilt_range_deg, 12.5);
+  EXPECT_EQ(back.options.rock_range_deg, -1);
+  EXPECT_EQ(back.options.twist_range_deg, 0);
 }
 
 void ExpectOneLineError(const std::string& dir, const std::string& name, const std::string& text,
