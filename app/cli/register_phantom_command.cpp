@@ -17,6 +17,7 @@
 #include "core/io/plus_config.h"
 #include "core/io/sequence_metafile.h"
 #include "core/io/text_fields.h"
+#include "core/simulation/truth_json.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
 
@@ -93,6 +94,7 @@ int RunRegisterPhantom(const RegisterPhantomArguments& args) {
   }
   Eigen::Vector3d tip;
   if (!args.tip.empty()) {
+    CheckSameScan(args.sequence, args.tip);  // the truth of `simulate --phantom stylus-landmarks`
     tip = ReadPivotTip(args.tip);
   } else if (const std::optional<Eigen::Matrix4d> stylus_from_tip = config.StylusFromTip()) {
     tip = stylus_from_tip->topRightCorner<3, 1>();
@@ -112,10 +114,8 @@ int RunRegisterPhantom(const RegisterPhantomArguments& args) {
     transform.to = "Reference";
     transform.matrix = report.reference_from_phantom;
     transform.error_mm = report.fre_mm;
-    transform.date = PlusDateNow();
     outputs.emplace_back(args.plus_config_out,
-                         PlusConfigurationWithTransform(ReadWholeFile(args.plus_config),
-                                                        args.plus_config, transform));
+                         PlusConfigurationFileWithTransform(args.plus_config, transform));
   }
   WriteFilesAtomically(outputs);
   return kExitOk;

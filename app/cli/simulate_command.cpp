@@ -56,6 +56,10 @@ int RunSimulateStylusLandmarks(const SimulateArguments& args) {
   const StylusLandmarkScan scan = SimulateStylusOnLandmarks(config.phantom->landmarks, options);
   nlohmann::json truth;
   truth["scenario"] = kStylusLandmarks;
+  // The settings too, so that another run (another seed, other noise) has another scan id.
+  truth["seed"] = args.options.seed;
+  truth["noise"] = {{"noise_position_mm", options.noise_position_mm},
+                    {"noise_rotation_deg", options.noise_rotation_deg}};
   truth["tip_in_tool"] = {scan.tip_in_stylus.x(), scan.tip_in_stylus.y(), scan.tip_in_stylus.z()};
   std::vector<double> matrix;
   for (int row = 0; row < 4; ++row) {
@@ -63,8 +67,8 @@ int RunSimulateStylusLandmarks(const SimulateArguments& args) {
   }
   truth["reference_from_phantom"] = matrix;
   const std::string truth_path = TruthPathForSequence(args.out);
-  WriteSequenceMetafile(scan.sequence, args.out);
-  WriteFileAtomically(truth_path, truth.dump(2) + "\n");
+  TrackedSequence sequence = scan.sequence;  // gains the pair's scan id
+  WriteSequenceWithTruth(&sequence, truth, args.out);
   std::printf("stylus on %zu landmarks, seed %llu, noise %.3f mm / %.3f deg RMS\nwrote %s and %s\n",
               config.phantom->landmarks.size(), static_cast<unsigned long long>(args.options.seed),
               options.noise_position_mm, options.noise_rotation_deg, args.out.c_str(),

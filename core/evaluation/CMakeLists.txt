@@ -2,6 +2,7 @@
 # independent sets, and the printable report.
 target_sources(uscal_core PRIVATE
   sample_statistics.cpp
+  streaming_summary.cpp
   normality_test.cpp
   reconstruct_point.cpp
   point_cloud_statistics.cpp

@@ -5,12 +5,11 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "core/evaluation/streaming_summary.h"
 #include "core/util/errors.h"
 
 namespace uscal {
 namespace {
-
-constexpr int kMedianBins = 1 << 16;
 
 // The difference of two calibrations is again affine in (u, v): d(u, v) = |D (u, v, 1)|.
 struct AffineDifference {
@@ -22,62 +21,6 @@ AffineDifference Difference(const ProbeFromImage& a, const ProbeFromImage& b) {
   const Matrix34 d = a.Affine() - b.Affine();
   return {d.col(0), d.col(1), d.col(3)};
 }
-
-// The distribution of the distances in 2^16 bins up to the maximum, with the smallest and
-// largest value seen in each bin: a value at a given rank is then exact when its bin holds a
-// single distinct value, else interpolated between the bin's actual extremes (error below
-// max / 2^16), without storing the tens of millions of distances.
-class FineDistribution {
- public:
-  explicit FineDistribution(double max_value)
-      : histogram_(Histogram::WithRange(0, max_value > 0 ? max_value : 1.0, kMedianBins)),
-        bin_min_(kMedianBins, 0),
-        bin_max_(kMedianBins, 0) {}
-
-  void Add(double value) {
-    const auto bin = static_cast<size_t>(std::clamp(
-        static_cast<int64_t>(std::floor(value / histogram_.bin_width)), int64_t{0},
-        int64_t{kMedianBins - 1}));
-    const int64_t count = histogram_.counts[bin]++;
-    bin_min_[bin] = count == 0 ? value : std::min(bin_min_[bin], value);
-    bin_max_[bin] = count == 0 ? value : std::max(bin_max_[bin], value);
-  }
-
-  // The value of 0-based rank `rank` in the sorted sample.
-  double ValueAtRank(int64_t rank) const {
-    int64_t before = 0;
-    for (size_t bin = 0; bin < histogram_.counts.size(); ++bin) {
-      const int64_t count = histogram_.counts[bin];
-      if (rank < before + count) {
-        if (count == 1) return bin_min_[bin];
-        const double fraction =
-            static_cast<double>(rank - before) / static_cast<double>(count - 1);
-        return bin_min_[bin] + fraction * (bin_max_[bin] - bin_min_[bin]);
-      }
-      before += count;
-    }
-    return histogram_.hi();
-  }
-
-  double Median(int64_t n) const {
-    return 0.5 * (ValueAtRank((n - 1) / 2) + ValueAtRank(n / 2));
-  }
-
-  // The same counts in `bins` coarse bins over the same range (for the report's plot).
-  Histogram Rebinned(int bins) const {
-    Histogram coarse = Histogram::WithRange(0, histogram_.hi(), bins);
-    for (size_t bin = 0; bin < histogram_.counts.size(); ++bin) {
-      if (histogram_.counts[bin] > 0) {
-        coarse.Add(0.5 * (bin_min_[bin] + bin_max_[bin]), histogram_.counts[bin]);
-      }
-    }
-    return coarse;
-  }
-
- private:
-  Histogram histogram_;
-  std::vector<double> bin_min_, bin_max_;
-};
 
 }  // namespace
 
@@ -121,33 +64,16 @@ CalibrationDifferenceReport EvaluateCalibrationDifference(
     max_distance = std::max({max_distance, d.At(0, 0), d.At(u_max, 0), d.At(0, v_max),
                              d.At(u_max, v_max)});
   }
-  FineDistribution fine(max_distance);
+  StreamingSummary distances(max_distance);
   CalibrationDifferenceReport report;
-  double sum = 0, sum_squares = 0, min_distance = max_distance;
   for (const AffineDifference& d : differences) {
     for (int v = 0; v < options.height; ++v) {
       const Eigen::Vector3d row = d.dv * v + d.d0;
-      for (int u = 0; u < options.width; ++u) {
-        const double distance = (d.du * u + row).norm();
-        sum += distance;
-        sum_squares += distance * distance;
-        min_distance = std::min(min_distance, distance);
-        fine.Add(distance);
-      }
+      for (int u = 0; u < options.width; ++u) distances.Add((d.du * u + row).norm());
     }
   }
-  report.histogram = fine.Rebinned(options.histogram_bins);
-  const auto n = static_cast<int64_t>(differences.size()) * options.width * options.height;
-  const double count = static_cast<double>(n);
-  SampleSummary& s = report.summary;
-  s.count = n;
-  s.mean = sum / count;
-  s.rms = std::sqrt(sum_squares / count);
-  s.std_dev = n > 1 ? std::sqrt(std::max(0.0, (sum_squares - count * s.mean * s.mean) / (count - 1)))
-                    : 0.0;
-  s.min = min_distance;
-  s.max = max_distance;
-  s.median = fine.Median(n);
+  report.histogram = distances.Rebinned(options.histogram_bins);
+  report.summary = distances.Summary();
 
   report.width = options.width;
   report.height = options.height;

@@ -43,9 +43,9 @@ struct CalibrationDifferenceReport {
   int width = 0, height = 0;
   int calibrations = 0;
   int64_t pairs = 0;
-  // Over all pixels of all pairs. The median comes from a histogram of 2^16 bins up to the
-  // maximum that keeps each bin's extreme values: exact when the middle values share a bin
-  // with no other distinct value, else within max / 65536; the other figures are exact.
+  // Over all pixels of all pairs, streamed (streaming_summary.h): the median is exact when
+  // the middle values share a bin with no other distinct value, else within max / 65536; the
+  // other figures are exact.
   SampleSummary summary;
   Histogram histogram;
   ImageErrorMap mean_map;  // mean over the pairs of the distance at each grid node, mm

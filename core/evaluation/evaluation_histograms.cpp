@@ -15,7 +15,7 @@ EvaluationHistogram ReconstructionPrecisionHistogram(const ReconstructionPrecisi
   return {"reconstruction precision",
           "Distance between the reconstructions of the same point seen from two views.",
           {"|\u0394Tx| (mm)", "pairs of views"},
-          MakeHistogram(report.distances_mm, 24),
+          report.histogram,
           report.summary.mean,
           "mean"};
 }

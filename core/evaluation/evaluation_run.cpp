@@ -1,5 +1,6 @@
 #include "core/evaluation/evaluation_run.h"
 
+#include <functional>
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -9,6 +10,7 @@
 #include "core/io/phantom_json.h"
 #include "core/io/points_csv.h"
 #include "core/util/errors.h"
+#include "core/util/input_file.h"
 
 namespace uscal {
 
@@ -55,9 +57,11 @@ void RunPrecision(const EvaluationOptions& options, EvaluationReport* report) {
 }
 
 // Everything an evaluation reads, read before anything is computed: a bad file is found
-// before any work, and the measures below are pure functions of these.
+// before any work, and the measures below are pure functions of these. Except the points of
+// kReconstruction, which are streamed (checked as a file here, row by row later): a bad row
+// then ends the evaluation before any output is written, all the same.
 struct EvaluationInputs {
-  TrackedPoints points;                          // all but kPrecision
+  TrackedPoints points;                          // kAccuracy, kValidation
   std::vector<KnownDistance> distances;          // kAccuracy
   std::optional<PhantomDefinition> wires;        // kValidation with a definition file
 };
@@ -77,8 +81,13 @@ EvaluationInputs LoadInputs(const EvaluationOptions& options, EvaluationReport* 
   }
   EvaluationInputs inputs;
   if (options.measure == EvaluationMeasure::kPrecision) return inputs;
-  inputs.points = ReadPointsCsv(options.points_file);
   report->tables.sources.push_back(options.points_file);
+  if (options.measure == EvaluationMeasure::kReconstruction) {
+    // Streamed while evaluated (below); the file's kind and size cap are checked now.
+    CheckInputFile(options.points_file, InputKind::kCsv);
+    return inputs;
+  }
+  inputs.points = ReadPointsCsv(options.points_file);
   if (options.measure == EvaluationMeasure::kAccuracy) {
     inputs.distances = ReadDistancesCsv(options.distances_file);
     report->tables.sources.push_back(options.distances_file);
@@ -178,8 +187,12 @@ EvaluationReport RunEvaluation(const EvaluationOptions& options, const JobContro
     const ProbeFromImage& calibration = report.calibrations.front().probe_from_image;
     switch (options.measure) {
       case EvaluationMeasure::kReconstruction:
-        report.tables.reconstruction_precision =
-            EvaluateReconstructionPrecision(inputs.points, calibration);
+        // Only the reconstructed points are held, not the rows (a 5,000-frame recording).
+        report.tables.reconstruction_precision = EvaluateReconstructionPrecision(
+            [&options](const std::function<void(const TrackedPoint&)>& visit) {
+              ForEachPointInCsv(options.points_file, visit);
+            },
+            calibration);
         break;
       case EvaluationMeasure::kAccuracy:
         report.tables.reconstruction_accuracy =

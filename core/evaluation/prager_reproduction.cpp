@@ -220,7 +220,10 @@ PragerReproductionReport ReproducePrager1998(const PragerReproductionOptions& op
       }
       const ReconstructionPrecisionReport cloud =
           EvaluateReconstructionPrecision(it->second.precision_views, calibrated.probe_from_image);
-      precision.insert(precision.end(), cloud.distances_mm.begin(), cloud.distances_mm.end());
+      for (const ReconstructionPrecisionReport::Target& target : cloud.targets) {
+        const std::vector<double> distances = PairDistances(target.reconstructed);
+        precision.insert(precision.end(), distances.begin(), distances.end());
+      }
       uncertainty_sum += cloud.targets.front().cloud.rms_location_uncertainty;
       const ReconstructionAccuracyReport lengths = EvaluateReconstructionAccuracy(
           it->second.accuracy_views, pin_distances, calibrated.probe_from_image);

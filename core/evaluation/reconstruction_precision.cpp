@@ -4,51 +4,95 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
-#include "core/evaluation/calibration_precision.h"
 #include "core/evaluation/reconstruct_point.h"
+#include "core/evaluation/streaming_summary.h"
 #include "core/util/errors.h"
 
 namespace uscal {
 
-std::vector<std::pair<std::string, TrackedPoints>> GroupByLabel(const TrackedPoints& points) {
-  std::vector<std::pair<std::string, TrackedPoints>> groups;
-  for (const TrackedPoint& p : points) {
-    auto it = std::find_if(groups.begin(), groups.end(),
-                           [&p](const auto& group) { return group.first == p.label; });
-    if (it == groups.end()) {
-      groups.emplace_back(p.label, TrackedPoints{});
-      it = groups.end() - 1;
-    }
-    it->second.push_back(p);
+namespace {
+
+// The largest distance between two points of a cloud is at most its bounding box's diagonal.
+double BoundingDiagonal(const std::vector<Eigen::Vector3d>& points) {
+  if (points.empty()) return 0;
+  Eigen::Vector3d low = points.front(), high = points.front();
+  for (const Eigen::Vector3d& p : points) {
+    low = low.cwiseMin(p);
+    high = high.cwiseMax(p);
   }
-  return groups;
+  return (high - low).norm();
+}
+
+int64_t PairCount(size_t views) {
+  const auto n = static_cast<int64_t>(views);
+  return n * (n - 1) / 2;
+}
+
+template <typename Visit>
+void ForEachPair(const std::vector<Eigen::Vector3d>& points, Visit visit) {
+  for (size_t i = 0; i < points.size(); ++i) {
+    for (size_t j = i + 1; j < points.size(); ++j) visit((points[i] - points[j]).norm());
+  }
+}
+
+}  // namespace
+
+std::vector<double> PairDistances(const std::vector<Eigen::Vector3d>& points) {
+  std::vector<double> distances;
+  distances.reserve(static_cast<size_t>(PairCount(points.size())));
+  ForEachPair(points, [&](double d) { distances.push_back(d); });
+  return distances;
 }
 
 ReconstructionPrecisionReport EvaluateReconstructionPrecision(const TrackedPoints& views,
                                                               const ProbeFromImage& calibration) {
+  return EvaluateReconstructionPrecision(
+      [&views](const std::function<void(const TrackedPoint&)>& visit) {
+        for (const TrackedPoint& p : views) visit(p);
+      },
+      calibration);
+}
+
+ReconstructionPrecisionReport EvaluateReconstructionPrecision(const ViewStream& for_each_view,
+                                                              const ProbeFromImage& calibration) {
   ReconstructionPrecisionReport report;
-  for (const auto& [label, group] : GroupByLabel(views)) {
-    ReconstructionPrecisionReport::Target target;
-    target.label = label;
-    for (const TrackedPoint& p : group) {
-      target.reconstructed.push_back(ReconstructInReference(p, calibration));
+  int64_t rows = 0;
+  for_each_view([&](const TrackedPoint& p) {
+    ++rows;
+    auto it = std::find_if(report.targets.begin(), report.targets.end(),
+                           [&p](const auto& target) { return target.label == p.label; });
+    if (it == report.targets.end()) {
+      report.targets.emplace_back();
+      it = report.targets.end() - 1;
+      it->label = p.label;
     }
-    target.distances_mm = AllPairDistances(
-        target.reconstructed,
-        [](const Eigen::Vector3d& a, const Eigen::Vector3d& b) { return (a - b).norm(); });
-    target.summary = Summarize(target.distances_mm);
-    target.cloud = AnalysePointCloud(target.reconstructed);
-    report.distances_mm.insert(report.distances_mm.end(), target.distances_mm.begin(),
-                               target.distances_mm.end());
-    report.targets.push_back(std::move(target));
+    it->reconstructed.push_back(ReconstructInReference(p, calibration));
+  });
+  double max_distance = 0;
+  int64_t pairs = 0;
+  for (const auto& target : report.targets) {
+    max_distance = std::max(max_distance, BoundingDiagonal(target.reconstructed));
+    pairs += PairCount(target.reconstructed.size());
   }
-  if (report.distances_mm.empty()) {
+  if (pairs == 0) {
     throw InputError(
         "reconstruction precision needs at least two views of one target (rows with the same "
         "label); got " +
-        std::to_string(views.size()) + " rows");
+        std::to_string(rows) + " rows");
   }
-  report.summary = Summarize(report.distances_mm);
+  StreamingSummary pooled(max_distance, pairs);
+  for (auto& target : report.targets) {
+    StreamingSummary own(BoundingDiagonal(target.reconstructed),
+                         PairCount(target.reconstructed.size()));
+    ForEachPair(target.reconstructed, [&](double d) {
+      own.Add(d);
+      pooled.Add(d);
+    });
+    target.summary = own.Summary();
+    target.cloud = AnalysePointCloud(target.reconstructed);
+  }
+  report.summary = pooled.Summary();
+  report.histogram = pooled.Rebinned(24);
   return report;
 }
 

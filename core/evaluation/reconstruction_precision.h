@@ -5,6 +5,7 @@
 // all pairs of views (49 views give 1176 values). The cloud is also described as Detmer 1994
 // does (point_cloud_statistics.h).
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -17,18 +18,20 @@
 
 namespace uscal {
 
+// The pair distances are streamed, never stored (a 5,000-view recording has 12.5 million
+// pairs): count, mean, std, min, max and RMS are exact, the median as streaming_summary.h
+// says (exact unless the middle values share one of 65,536 bins with other values).
 struct ReconstructionPrecisionReport {
   // One per target label in the points (a single point target has the empty label).
   struct Target {
     std::string label;
     std::vector<Eigen::Vector3d> reconstructed;  // Tracker frame, or Phantom when tracked
-    std::vector<double> distances_mm;            // all pairs of views
-    SampleSummary summary;
+    SampleSummary summary;                       // over all pairs of views
     PointCloudReport cloud;
   };
   std::vector<Target> targets;
-  std::vector<double> distances_mm;  // all targets' pairs pooled
-  SampleSummary summary;             // Table 5: count, mean, max
+  SampleSummary summary;  // Table 5 (count, mean, max) over all targets' pairs
+  Histogram histogram;    // of all targets' pairs, 24 bins from 0 to the largest
 
   std::string BriefReport() const;
   std::string FullReport() const;
@@ -39,8 +42,14 @@ struct ReconstructionPrecisionReport {
 // label has at least two views.
 ReconstructionPrecisionReport EvaluateReconstructionPrecision(const TrackedPoints& views,
                                                               const ProbeFromImage& calibration);
+// The same from views handed over one at a time by `for_each_view` (a points CSV streamed
+// by ForEachPointInCsv): only the reconstructed points are held.
+using ViewStream = std::function<void(const std::function<void(const TrackedPoint&)>& visit)>;
+ReconstructionPrecisionReport EvaluateReconstructionPrecision(const ViewStream& for_each_view,
+                                                              const ProbeFromImage& calibration);
 
-// Rows grouped by label, in order of first appearance.
-std::vector<std::pair<std::string, TrackedPoints>> GroupByLabel(const TrackedPoints& points);
+// |a - b| over all pairs of `points` (a small cloud, held: the simulated reproduction pools
+// these over its trials).
+std::vector<double> PairDistances(const std::vector<Eigen::Vector3d>& points);
 
 }  // namespace uscal

@@ -166,38 +166,52 @@ std::string SimulationTruthJson(const SimulationTruth& truth) {
   return root.dump(1) + "\n";
 }
 
-void WriteSimulatedScan(SimulatedScan* scan, const std::string& sequence_path,
-                        const SequenceWriteOptions& options) {
-  const std::string id = ScanIdOf(scan->truth);
-  auto& header = scan->sequence.extra_header;
+void WriteSequenceWithTruth(TrackedSequence* sequence, json truth,
+                            const std::string& sequence_path, const SequenceWriteOptions& options) {
+  const std::string id = Fingerprint(truth.dump(1));
+  truth["scan_id"] = id;
+  auto& header = sequence->extra_header;
   header.erase(std::remove_if(header.begin(), header.end(),
                               [](const auto& field) { return field.first == kScanIdHeaderKey; }),
                header.end());
   header.emplace_back(kScanIdHeaderKey, id);
-  AtomicFileWriter truth(TruthPathForSequence(sequence_path));
-  truth.Write(SimulationTruthJson(scan->truth));
-  WriteSequenceMetafile(scan->sequence, sequence_path, options);
-  truth.Commit();
+  AtomicFileWriter truth_file(TruthPathForSequence(sequence_path));
+  truth_file.Write(truth.dump(1) + "\n");
+  WriteSequenceMetafile(*sequence, sequence_path, options);
+  truth_file.Commit();
 }
 
-SimulationTruth ReadSimulationTruthOf(const std::string& sequence_path) {
+void WriteSimulatedScan(SimulatedScan* scan, const std::string& sequence_path,
+                        const SequenceWriteOptions& options) {
+  WriteSequenceWithTruth(&scan->sequence, TruthJson(scan->truth), sequence_path, options);
+}
+
+void CheckSameScan(const std::string& sequence_path, const std::string& truth_path) {
+  json root;
+  try {
+    root = json::parse(ReadTextFile(truth_path, InputKind::kJson));
+  } catch (const json::parse_error& e) {
+    ThrowInputError(truth_path, 0, std::string("not JSON: ") + e.what());
+  }
+  const auto id = root.is_object() ? root.find("scan_id") : root.end();
+  if (id == root.end()) return;  // no id to check
+  const std::string truth_id = id->is_string() ? id->get<std::string>() : "";
   const TrackedSequence header = SequenceMetafileReader(sequence_path).sequence_header();
   std::string sequence_id;
   for (const auto& [key, value] : header.extra_header) {
     if (key == kScanIdHeaderKey) sequence_id = value;
   }
-  const std::string truth_path = TruthPathForSequence(sequence_path);
-  SimulationTruth truth = ReadSimulationTruth(truth_path);
-  // The id the truth carries; a truth without one (written before ids) cannot be checked.
-  const json root = json::parse(ReadTextFile(truth_path, InputKind::kJson));
-  const auto id = root.find("scan_id");
-  const std::string truth_id = id != root.end() && id->is_string() ? id->get<std::string>() : "";
   if (truth_id != sequence_id) {
     ThrowInputError(truth_path, 0,
                     "scan_id '" + truth_id + "' is not the UscalScanId '" + sequence_id + "' of " +
                         sequence_path + ": the two files are from different runs of uscal simulate");
   }
-  return truth;
+}
+
+SimulationTruth ReadSimulationTruthOf(const std::string& sequence_path) {
+  const std::string truth_path = TruthPathForSequence(sequence_path);
+  CheckSameScan(sequence_path, truth_path);
+  return ReadSimulationTruth(truth_path);
 }
 
 void WriteSimulationTruth(const SimulationTruth& truth, const std::string& path) {

@@ -8,6 +8,7 @@
 // settings used), features (one entry per frame: frame, points [[u, v], ...], labels).
 // Extensions: tip_in_stylus, pivot_in_tracker, outlier_frames, dropout_frames, and the
 // noise-free poses true_tracker_from_probe / _phantom / _stylus (16 numbers per frame).
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 
 #include "core/io/sequence_metafile.h"
@@ -25,16 +26,26 @@ std::string SimulationTruthJson(const SimulationTruth& truth);  // with its "sca
 std::string ScanIdOf(const SimulationTruth& truth);
 inline constexpr const char* kScanIdHeaderKey = "UscalScanId";
 
-// S.igs.mha (or .mhd) and S.truth.json as a pair carrying one scan id. Both are made and
-// written to temporary files first; the truth is renamed right after the sequence, so only a
-// kill between two renames can leave a new sequence beside an old truth, and then the ids
-// differ and ReadSimulationTruthOf refuses the pair.
+// `sequence` and the JSON object `truth` beside it (TruthPathForSequence) as a pair carrying
+// one scan id: UscalScanId in the sequence's header, "scan_id" in the truth, the hash of the
+// truth without it. Both are made and written to temporary files first; the truth is renamed
+// right after the sequence, so only a kill between two renames can leave a new sequence
+// beside an old truth, and then the ids differ and CheckSameScan refuses the pair.
+void WriteSequenceWithTruth(TrackedSequence* sequence, nlohmann::json truth,
+                            const std::string& sequence_path,
+                            const SequenceWriteOptions& options = {});
+// S.igs.mha (or .mhd, .nrrd) and S.truth.json, as WriteSequenceWithTruth.
 void WriteSimulatedScan(SimulatedScan* scan, const std::string& sequence_path,
                         const SequenceWriteOptions& options = {});
 
-// The truth beside `sequence_path` (TruthPathForSequence), checked to belong to it: throws
-// InputError naming the truth when its scan_id is not the sequence's UscalScanId (a sequence
-// and a truth both without an id, written before ids, pass).
+// Wherever a sequence and its truth are read together: throws InputError naming the truth
+// when the JSON file `truth_path` carries a scan_id that is not the UscalScanId of
+// `sequence_path`. A JSON file without a scan_id (a truth written before ids, `uscal
+// pivot`'s TIP.json) cannot be checked and passes.
+void CheckSameScan(const std::string& sequence_path, const std::string& truth_path);
+
+// The truth beside `sequence_path` (TruthPathForSequence), checked to belong to it
+// (CheckSameScan).
 SimulationTruth ReadSimulationTruthOf(const std::string& sequence_path);
 
 // Throws InputError ("path: key 'x': what is wrong") on unreadable or malformed files.

@@ -51,6 +51,32 @@ TEST(RegisterPhantomCliTest, RecoversTheSimulatedRegistrationAndWritesTheDeviceS
               1e-5);
 }
 
+// simulate's sequence and truth carry one scan id (issue 21), the stylus-landmarks pair too;
+// register-phantom reads them together, so a truth of another run is refused.
+TEST(RegisterPhantomCliTest, ATruthOfAnotherRunIsRefused) {
+  USCAL_REQUIRE_SHARED_DATA(config, kConfig);
+  const std::string dir = testing::TempDir("RegisterPhantomCliScanId");
+  for (const char* run : {"a", "b"}) {
+    ASSERT_EQ(testing::RunUscal(dir, "simulate --phantom stylus-landmarks --plus-config " + config +
+                                         " --seed " + (run[0] == 'a' ? "4" : "5") + " --out " +
+                                         dir + "/" + run + ".igs.mha")
+                  .exit_code,
+              0);
+  }
+  const nlohmann::json truth = nlohmann::json::parse(ReadWholeFile(dir + "/a.truth.json"));
+  ASSERT_TRUE(truth.contains("scan_id"));
+  EXPECT_NE(ReadWholeFile(dir + "/a.igs.mha")
+                .find("UscalScanId = " + truth["scan_id"].get<std::string>() + "\n"),
+            std::string::npos);
+  const testing::CliRun run = testing::RunUscal(
+      dir, "register-phantom --plus-config " + config + " --sequence " + dir +
+               "/a.igs.mha --tip " + dir + "/b.truth.json --out " + dir + "/reg.json");
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_NE(run.err.find(dir + "/b.truth.json: scan_id"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("different runs of uscal simulate"), std::string::npos) << run.err;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/reg.json"));
+}
+
 // Three landmarks on a line, or two, cannot fix the phantom's rotation: exit code 3, no output.
 TEST(RegisterPhantomCliTest, DegenerateLandmarksExitWithCode3) {
   USCAL_REQUIRE_SHARED_DATA(config, kConfig);

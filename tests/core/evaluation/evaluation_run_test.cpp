@@ -81,8 +81,13 @@ TEST_F(EvaluationRunTest, PointMeasuresAreTheCoreMeasuresAndWhatTheCliWrites) {
 
   const EvaluationReport reconstruction =
       RunEvaluation(OneCalibration(EvaluationMeasure::kReconstruction, files_->cross_views));
-  EXPECT_EQ(reconstruction.tables.reconstruction_precision->distances_mm,
-            EvaluateReconstructionPrecision(ReadPointsCsv(files_->cross_views), calibration).distances_mm);
+  // The points streamed from the file give what the rows held in memory give.
+  const ReconstructionPrecisionReport held =
+      EvaluateReconstructionPrecision(ReadPointsCsv(files_->cross_views), calibration);
+  EXPECT_EQ(reconstruction.tables.reconstruction_precision->summary.ToJson(),
+            held.summary.ToJson());
+  EXPECT_EQ(reconstruction.tables.reconstruction_precision->histogram.ToJson(),
+            held.histogram.ToJson());
   EXPECT_EQ(reconstruction.tables.reconstruction_precision->summary.count, 49 * 48 / 2);
   EXPECT_EQ(CliEvaluation("evaluate reconstruction" + common + files_->cross_views),
             nlohmann::json::parse(reconstruction.ToJson()));

@@ -37,12 +37,16 @@ TEST(ReconstructionPrecisionTest, HandComputedThreeViews) {
   const TrackedPoints views = {View(0, 0), View(3, 4), View(0, 0, {0, 0, 12})};
   const ReconstructionPrecisionReport report =
       EvaluateReconstructionPrecision(views, AxisAlignedCalibration(1, 1));
-  ASSERT_EQ(report.distances_mm.size(), 3u);
-  EXPECT_NEAR(report.distances_mm[0], 5, 1e-12);
-  EXPECT_NEAR(report.distances_mm[1], 12, 1e-12);
-  EXPECT_NEAR(report.distances_mm[2], 13, 1e-12);
-  EXPECT_NEAR(report.summary.mean, 10, 1e-12);
+  EXPECT_EQ(report.summary.count, 3);
+  EXPECT_NEAR(report.summary.min, 5, 1e-12);
+  EXPECT_NEAR(report.summary.median, 12, 1e-12);
   EXPECT_NEAR(report.summary.max, 13, 1e-12);
+  EXPECT_NEAR(report.summary.mean, 10, 1e-12);
+  EXPECT_NEAR(report.summary.std_dev, std::sqrt(19.0), 1e-12);  // (25 + 4 + 9) / 2
+  EXPECT_EQ(report.histogram.total(), 3);
+  EXPECT_EQ(PairDistances({Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(3, 4, 0),
+                           Eigen::Vector3d(0, 0, 12)}),
+            (std::vector<double>{5, 12, 13}));
   ASSERT_EQ(report.targets.size(), 1u);
   EXPECT_MATRIX_NEAR(report.targets[0].cloud.mean, Eigen::Vector3d(1, 4.0 / 3, 4), 1e-12);
 }
@@ -86,7 +90,7 @@ TEST(PointCloudStatisticsTest, HandComputedCross) {
 }
 
 TEST(PointCloudStatisticsTest, SeedTwoRmsUncertaintyIsTheVectorSum) {
-  // Seed 002 Fig. 11: st. devs 1.5, 1.9, 1.7 mm give an RMS uncertainty of "3.0 mm"
+  // Detmer 1994 Fig. 11: st. devs 1.5, 1.9, 1.7 mm give an RMS uncertainty of "3.0 mm"
   // (sqrt(1.5^2 + 1.9^2 + 1.7^2) = 2.958). A cloud with exactly those standard deviations:
   // the six vertices (+-a_k on axis k) of an octahedron have sigma_k = a_k sqrt(2/5).
   const Eigen::Vector3d s(1.5, 1.9, 1.7);

@@ -2,7 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <random>
+#include <vector>
+
+#include "core/evaluation/streaming_summary.h"
 
 namespace uscal {
 namespace {
@@ -79,6 +84,40 @@ TEST(CorrelationTest, HandComputed) {
   // Deviations (-1.5, -0.5, 0.5, 1.5) and (-1.5, 0.5, -0.5, 1.5): 4 / sqrt(5 * 5).
   EXPECT_NEAR(Correlation({1, 2, 3, 4}, {1, 3, 2, 4}), 0.8, 1e-15);
   EXPECT_DOUBLE_EQ(Correlation({1, 2, 3}, {5, 5, 5}), 0);
+}
+
+}  // namespace
+}  // namespace uscal
+
+namespace uscal {
+namespace {
+
+TEST(StreamingSummaryTest, AgreesWithTheSummaryOfTheStoredSample) {
+  std::mt19937_64 rng(11);
+  std::gamma_distribution<double> distances(2.0, 1.5);
+  for (int n : {1, 2, 7, 1000, 200000}) {
+    std::vector<double> values;
+    for (int i = 0; i < n; ++i) values.push_back(distances(rng));
+    const double max_value = *std::max_element(values.begin(), values.end()) * 1.3;
+    StreamingSummary streamed(max_value, n);
+    for (double v : values) streamed.Add(v);
+    const SampleSummary exact = Summarize(values);
+    const SampleSummary s = streamed.Summary();
+    EXPECT_EQ(s.count, exact.count);
+    EXPECT_NEAR(s.mean, exact.mean, 1e-12 * exact.max);
+    EXPECT_NEAR(s.std_dev, exact.std_dev, 1e-9 * exact.max);
+    EXPECT_EQ(s.min, exact.min);
+    EXPECT_EQ(s.max, exact.max);
+    EXPECT_NEAR(s.rms, exact.rms, 1e-12 * exact.max);
+    // Within a fine bin (max_value / bins); exact when the middle values have bins to
+    // themselves (ReconstructionPrecisionTest.HandComputedThreeViews).
+    const double bin = max_value / std::min(n, StreamingSummary::kMaxBins);
+    EXPECT_NEAR(s.median, exact.median, bin) << n;
+    const Histogram coarse = streamed.Rebinned(24);
+    EXPECT_EQ(coarse.total(), n);
+    EXPECT_EQ(coarse.counts.size(), 24u);
+  }
+  EXPECT_EQ(StreamingSummary(1.0).Summary().count, 0);
 }
 
 }  // namespace
