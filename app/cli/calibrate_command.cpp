@@ -144,10 +144,8 @@ int RunCalibratePlusConfig(const CalibrateArguments& args, CalibrationOptions ca
     PlusTransformElement transform;
     transform.matrix = calibrated.probe_from_image.Matrix4();
     transform.error_mm = report.error_mm();
-    transform.date = PlusDateNow();
     outputs.emplace_back(args.plus_config_out,
-                         PlusConfigurationWithTransform(ReadWholeFile(args.plus_config),
-                                                        args.plus_config, transform));
+                         PlusConfigurationFileWithTransform(args.plus_config, transform));
   }
   WriteFilesAtomically(outputs);
   return kExitOk;

@@ -3,15 +3,15 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
-#include "core/util/atomic_file.h"
 #include "core/util/errors.h"
+#include "core/util/input_file.h"
 
 namespace uscal {
 
 Eigen::Vector3d ReadPivotTip(const std::string& path) {
   nlohmann::json json;
   try {
-    json = nlohmann::json::parse(ReadWholeFile(path));
+    json = nlohmann::json::parse(ReadTextFile(path, InputKind::kJson));
   } catch (const nlohmann::json::parse_error& e) {
     ThrowInputError(path, 0, std::string("not JSON: ") + e.what());
   }

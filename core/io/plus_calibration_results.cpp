@@ -5,6 +5,7 @@
 #include "core/io/text_fields.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
+#include "core/util/input_file.h"
 
 namespace uscal {
 namespace {
@@ -153,7 +154,7 @@ PlusCalibrationResults ParsePlusCalibrationResults(std::string_view text, const 
 }
 
 PlusCalibrationResults ReadPlusCalibrationResults(const std::string& path) {
-  return ParsePlusCalibrationResults(ReadWholeFile(path), path);
+  return ParsePlusCalibrationResults(ReadTextFile(path, InputKind::kXml), path);
 }
 
 int CountSegmentedFrames(const std::vector<PlusResultsFrame>& frames) {

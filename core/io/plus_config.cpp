@@ -10,6 +10,7 @@
 #include "core/io/text_fields.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
+#include "core/util/input_file.h"
 
 namespace uscal {
 
@@ -434,7 +435,7 @@ PlusConfiguration ParsePlusConfiguration(std::string_view text, const std::strin
 }
 
 PlusConfiguration ReadPlusConfiguration(const std::string& path) {
-  return ParsePlusConfiguration(ReadWholeFile(path), path);
+  return ParsePlusConfiguration(ReadTextFile(path, InputKind::kXml), path);
 }
 
 PhantomDefinition ReadPlusPhantomDefinition(std::string_view text, const std::string& path) {
@@ -482,11 +483,17 @@ std::string PlusConfigurationWithTransform(std::string_view text, const std::str
   return writer.text;
 }
 
+std::string PlusConfigurationFileWithTransform(const std::string& config_path,
+                                               PlusTransformElement transform) {
+  if (transform.date.empty()) transform.date = PlusDateNow();
+  return PlusConfigurationWithTransform(ReadTextFile(config_path, InputKind::kXml), config_path,
+                                        transform);
+}
+
 void WritePlusConfigurationWithTransform(const std::string& config_path,
                                          const PlusTransformElement& transform,
                                          const std::string& out_path) {
-  WriteFileAtomically(
-      out_path, PlusConfigurationWithTransform(ReadWholeFile(config_path), config_path, transform));
+  WriteFileAtomically(out_path, PlusConfigurationFileWithTransform(config_path, transform));
 }
 
 }  // namespace uscal

@@ -82,6 +82,10 @@ PhantomDefinition ReadPlusPhantomDefinition(std::string_view text, const std::st
 // ParsePlusConfiguration with only that transform changed.
 std::string PlusConfigurationWithTransform(std::string_view text, const std::string& path,
                                            const PlusTransformElement& transform);
+// The device set read from `config_path` (as every XML input: size cap, BOM, no folder or
+// FIFO) with `transform` set, dated now unless it has a date (`--plus-config-out`).
+std::string PlusConfigurationFileWithTransform(const std::string& config_path,
+                                               PlusTransformElement transform);
 // Reads `config_path`, sets the transform, writes `out_path` atomically.
 void WritePlusConfigurationWithTransform(const std::string& config_path,
                                          const PlusTransformElement& transform,

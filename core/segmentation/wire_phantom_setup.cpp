@@ -1,13 +1,13 @@
 #include "core/segmentation/wire_phantom_setup.h"
 
 #include "core/io/phantom_json.h"
-#include "core/util/atomic_file.h"
 #include "core/util/errors.h"
+#include "core/util/input_file.h"
 
 namespace uscal {
 
 WirePhantomSetup LoadWirePhantomSetup(const std::string& path) {
-  const std::string text = ReadWholeFile(path);
+  const std::string text = ReadTextFile(path);  // a JSON definition or a PLUS device set
   WirePhantomSetup setup;
   if (LooksLikePlusConfiguration(text)) {
     const PlusConfiguration config = ParsePlusConfiguration(text, path);

@@ -2,9 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <functional>
 #include <regex>
+#include <vector>
 
 #include "core/io/phantom_json.h"
+#include "core/segmentation/wire_phantom_setup.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
 #include "tests/core/io/io_test_support.h"
@@ -265,6 +269,27 @@ TEST(PlusConfigTest, RefusesToWriteFromAMalformedConfiguration) {
                                        ProbeFromImageExample());
       },
       "cfg.xml", "'x' is not a number");
+}
+
+// Before: the device-set readers read the whole file as it came (no size cap, a folder or a
+// FIFO read as whatever came, a UTF-8 BOM before the root element). Now as every XML input.
+TEST(PlusConfigTest, ReadersCheckTheFileAsEveryXmlInput) {
+  const std::string dir = ::uscal::testing::TempDir("PlusConfigInputFile");
+  WriteFileAtomically(dir + "/bom.xml", "\xEF\xBB\xBF" + SmallConfig());
+  EXPECT_EQ(ReadPlusConfiguration(dir + "/bom.xml").device_set_name, "test set");
+  EXPECT_EQ(LoadWirePhantomSetup(dir + "/bom.xml").phantom.patterns.size(), 1u);
+  PlusTransformElement transform = ProbeFromImageExample();
+  transform.date.clear();
+  EXPECT_NE(PlusConfigurationFileWithTransform(dir + "/bom.xml", transform).find("Date=\""),
+            std::string::npos)
+      << "dated now";
+  std::filesystem::create_directories(dir + "/folder.xml");
+  for (const auto& read : std::vector<std::function<void()>>{
+           [&] { ReadPlusConfiguration(dir + "/folder.xml"); },
+           [&] { LoadWirePhantomSetup(dir + "/folder.xml"); },
+           [&] { PlusConfigurationFileWithTransform(dir + "/folder.xml", transform); }}) {
+    ExpectInputError(read, dir + "/folder.xml", "is a directory");
+  }
 }
 
 // The fCal phantom 2.0 configuration shipped with PLUS: every number as the file has it.
