@@ -28,6 +28,7 @@ bool TemporalCalibrationOptions::IsValid(std::string* why) const {
   if (min_frames < 20) return fail("min_frames must be >= 20 (the fit has 13 coefficients)");
   if (!(min_line_motion_px >= 0)) return fail("min_line_motion_px must be >= 0");
   if (!(min_fit >= 0 && min_fit < 1)) return fail("min_fit must be in [0, 1)");
+  if (!(min_lag_contrast >= 1)) return fail("min_lag_contrast must be >= 1");
   return true;
 }
 
@@ -99,6 +100,33 @@ std::string Fixed(double value, int decimals) {
   char text[64];
   std::snprintf(text, sizeof(text), "%.*f", decimals, value);
   return text;
+}
+
+// Throws UnidentifiableError when the fits a little either side of the best lag are nearly as
+// good (TemporalCalibrationOptions::min_lag_contrast).
+void CheckTheLagStandsOut(const TemporalCalibrationReport& report, int best,
+                          const TemporalCalibrationOptions& options) {
+  const auto& fits = report.fit_by_lag;
+  const double best_lag = fits[best].first;
+  const double offset = std::max(2 * report.frame_period_s, 0.1);
+  double nearest_rival = std::numeric_limits<double>::infinity();  // 1 - R^2, the lower side
+  for (double lag : {best_lag - offset, best_lag + offset}) {
+    const auto at = std::lower_bound(fits.begin(), fits.end(), lag,
+                                     [](const auto& fit, double l) { return fit.first < l; });
+    if (at == fits.end() || std::abs(at->first - lag) > options.lag_step_s) continue;
+    nearest_rival = std::min(nearest_rival, 1 - at->second);
+  }
+  if (!std::isfinite(nearest_rival)) return;  // neither side searched: nothing to compare
+  const double contrast = nearest_rival / std::max(1 - fits[best].second, 1e-12);
+  if (contrast < options.min_lag_contrast) {
+    throw UnidentifiableError(
+        "temporal calibration: the fit barely depends on the lag (R^2 " +
+        Fixed(fits[best].second, 4) + " at " + Fixed(best_lag, 3) + " s, unexplained variance " +
+        Fixed(contrast, 2) + " times as large " + Fixed(offset, 2) + " s either side, " +
+        Fixed(options.min_lag_contrast, 1) +
+        " needed): the motion does not determine the latency; record the plane while moving "
+        "the probe mostly up and down, with little tilt, twist or sideways motion");
+  }
 }
 
 }  // namespace
@@ -239,6 +267,7 @@ TemporalCalibrationReport CalibrateVideoLatency(int width, int height, int frame
                               Fixed(report.fit, 2) +
                               "): record the plane with mostly up-and-down motion, little tilt");
   }
+  CheckTheLagStandsOut(report, best, options);
   if (report.frames_without_line > report.frames / 4) {
     report.warnings.push_back(std::to_string(report.frames_without_line) + " of " +
                               std::to_string(report.frames) + " frames had no line");

@@ -36,6 +36,12 @@ struct TemporalCalibrationOptions {
   int min_frames = 40;          // frames with a line and a pose needed (>= 20)
   double min_line_motion_px = 2.0;  // standard deviation of the line's height needed
   double min_fit = 0.5;         // R^2 of the best lag needed to trust it
+  // The lag must stand out: the unexplained variance (1 - R^2) at the lags two frame periods
+  // (at least 0.1 s) either side of the best must be at least this many times the best's. A
+  // scan that moves every degree of freedom at once lets the affine model absorb a shifted
+  // pose (1 - R^2 changes by 4-50 % over +-0.2 s), and the best lag is then one of the
+  // frame-rate ripples: 0.45 s found on a 0.05 s latency. Up-and-down scans give 5-24 times.
+  double min_lag_contrast = 2.0;
 
   bool IsValid(std::string* why) const;
 };

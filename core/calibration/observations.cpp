@@ -1,6 +1,7 @@
 #include "core/calibration/observations.h"
 
 #include <Eigen/LU>
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -69,9 +70,20 @@ void CheckPlaneObservations(const PlaneObservations& observations, const std::st
   }
 }
 
+TransformName ProbePoseIn(const TrackedSequence& sequence) {
+  const TransformName relative_to_reference{"Probe", "Reference"};
+  const std::vector<std::string> names = sequence.TransformNames();
+  const auto has = [&names](const TransformName& name) {
+    return std::find(names.begin(), names.end(), name.PlusName()) != names.end();
+  };
+  return !has(kTrackerFromProbe) && has(relative_to_reference) ? relative_to_reference
+                                                                 : kTrackerFromProbe;
+}
+
 PlaneObservations PlaneObservationsFromLines(const TrackedSequence& sequence,
                                              const LineRecords& lines,
                                              const std::string& lines_source) {
+  const TransformName probe_pose = ProbePoseIn(sequence);
   PlaneObservations observations;
   for (const LineRecord& line : lines) {
     if (!line.accepted || !line.has_line) continue;
@@ -81,7 +93,7 @@ PlaneObservations PlaneObservationsFromLines(const TrackedSequence& sequence,
                           std::to_string(sequence.frames.size()) + " frames)");
     }
     const TrackedFrame& frame = sequence.frames[line.frame];
-    const std::optional<Eigen::Matrix4d> probe = frame.Pose(kTrackerFromProbe);
+    const std::optional<Eigen::Matrix4d> probe = frame.Pose(probe_pose);
     if (!probe) continue;
     PlaneObservation o;
     o.frame = line.frame;

@@ -29,8 +29,14 @@ using PlaneObservations = std::vector<PlaneObservation>;
 Eigen::Matrix4d ReferenceFromProbe(const Eigen::Matrix4d& tracker_from_probe,
                                    const std::optional<Eigen::Matrix4d>& tracker_from_phantom);
 
-// One plane observation per accepted line with both ends whose frame has an OK
-// ProbeToTracker (and PhantomToTracker when the sequence has one). Throws InputError naming
+// The probe's pose as the recording names it: ProbeToTracker, or else ProbeToReference (a
+// recording of the probe relative to a reference sensor, `record --probe-device
+// ProbeToReference`; the equations are then written in the Reference frame, which is fixed
+// to the phantom as the tracker is).
+TransformName ProbePoseIn(const TrackedSequence& sequence);
+
+// One plane observation per accepted line with both ends whose frame has an OK probe pose
+// (ProbePoseIn; and PhantomToTracker when the sequence has one). Throws InputError naming
 // `lines_source` when a line refers to a frame the sequence does not have.
 PlaneObservations PlaneObservationsFromLines(const TrackedSequence& sequence,
                                              const LineRecords& lines,

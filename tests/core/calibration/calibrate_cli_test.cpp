@@ -70,9 +70,11 @@ TEST(CalibrateCliTest, AnUnwritableHtmlPathWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/cal.xml"));
 }
 
-TEST(CalibrateCliTest, CambridgeFromSequenceAndLinesMatchesTheTruth) {
-  const std::string dir = testing::TempDir("CalibrateCliCambridge");
-  const SimulatedScan scan = Scan(Phantom::kCambridge);
+// A Cambridge scan with its lines as detected (the true ends plus noise), calibrated by the
+// CLI from --sequence and --lines; `probe_pose`: what the recording names the probe's pose.
+void ExpectSequenceAndLinesMatchTheTruth(const std::string& test, const std::string& probe_pose) {
+  const std::string dir = testing::TempDir(test);
+  SimulatedScan scan = Scan(Phantom::kCambridge);
   LineRecords lines;
   for (const PlaneObservation& o : PlaneObservationsFromPoints(testing::PointsFromScan(scan, 0.5, 7), "sim")) {
     LineRecord line;
@@ -83,11 +85,27 @@ TEST(CalibrateCliTest, CambridgeFromSequenceAndLinesMatchesTheTruth) {
     lines.push_back(line);
   }
   WriteLinesCsv(lines, dir + "/lines.csv");
+  for (TrackedFrame& frame : scan.sequence.frames) {
+    auto pose = frame.transforms.extract(kTrackerFromProbe.PlusName());
+    ASSERT_FALSE(pose.empty());
+    pose.key() = probe_pose;
+    frame.transforms.insert(std::move(pose));
+  }
   WriteSequenceMetafile(scan.sequence, dir + "/scan.igs.mha");
   const testing::CliRun run = testing::RunUscal(dir, "calibrate --phantom cambridge --sequence " + dir + "/scan.igs.mha --lines " + dir +
                                           "/lines.csv --ransac --out " + dir + "/cal.xml --report " + dir + "/report.json");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   ExpectXmlMatchesTruth(dir, scan);
+}
+
+TEST(CalibrateCliTest, CambridgeFromSequenceAndLinesMatchesTheTruth) {
+  ExpectSequenceAndLinesMatchTheTruth("CalibrateCliCambridge", "ProbeToTracker");
+}
+
+// Before: a recording made with `record --probe-device ProbeToReference` had no frame with a
+// ProbeToTracker, so no line had a pose. The recorded name is taken.
+TEST(CalibrateCliTest, ARecordingOfProbeToReferenceIsCalibratedFromIt) {
+  ExpectSequenceAndLinesMatchTheTruth("CalibrateCliProbeToReference", "ProbeToReference");
 }
 
 TEST(CalibrateCliTest, TranslationOnlyExitsWithThreeAndSaysWhatToDo) {

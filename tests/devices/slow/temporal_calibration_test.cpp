@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "core/simulation/simulator.h"
 #include "core/util/errors.h"
@@ -10,7 +11,7 @@
 namespace uscal {
 namespace {
 
-// A plane scanned with one motion at a time (seed 000, Fig. 6's minimal sequence), which
+// A plane scanned with one motion at a time (Prager 1998, Fig. 6's minimal sequence), which
 // includes moving the probe up and down: the recording temporal calibration asks for.
 SimulationOptions PlaneScan(Phantom phantom, double latency_s, uint64_t seed) {
   SimulationOptions options;
@@ -59,6 +60,25 @@ TEST(TemporalCalibrationTest, AStillProbeCannotDetermineTheLag) {
   // Freeze the scene: every frame shows the first image.
   for (TrackedFrame& frame : scan.sequence.frames) frame.image = scan.sequence.frames.front().image;
   EXPECT_THROW(CalibrateVideoLatency(scan.sequence, TemporalCalibrationOptions{}), UnidentifiableError);
+}
+
+// Before: a paper-protocol scan (every degree of freedom at once) gave a lag of 0.451 s, R^2
+// 0.991, on a 0.05 s latency. Its fit hardly depends on the lag (1 - R^2 within 10 % over
+// +-0.3 s, with a ripple at the frame rate), so the latency is refused as undetermined.
+TEST(TemporalCalibrationTest, AScanThatDoesNotDetermineTheLagIsRefusedNotGuessed) {
+  SimulationOptions options = PlaneScan(Phantom::kSingleWall, 0.05, 1);
+  options.protocol = ScanProtocol::kPaper;
+  options.frames = 200;
+  options.frame_rate_hz = 10;
+  try {
+    const TemporalCalibrationReport report =
+        CalibrateVideoLatency(Simulate(options).sequence, TemporalCalibrationOptions{});
+    ADD_FAILURE() << "a lag was given: " << report.BriefReport();
+  } catch (const UnidentifiableError& e) {
+    const std::string message = e.what();
+    EXPECT_NE(message.find("the fit barely depends on the lag"), std::string::npos) << message;
+    EXPECT_NE(message.find("mostly up and down"), std::string::npos) << message;
+  }
 }
 
 TEST(TemporalCalibrationTest, BadOptionsAndTrackerOnlyInputAreInputErrors) {
