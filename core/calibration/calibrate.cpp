@@ -34,7 +34,7 @@ constexpr int kPlaneSample = 10;        // minimum 7
 constexpr ParameterMask kProbeOnly = {true, true, true, true, true, true, true, true,
                                       false, false, false, false, false, false};
 
-// Seed 000, Table 1.
+// Prager 1998, Table 1.
 ParameterMask IdentifiableParameters(CalibrationMethod method, bool has_phantom_pose) {
   ParameterMask mask = kProbeOnly;
   if (!has_phantom_pose) return mask;
@@ -143,7 +143,7 @@ typename Estimator::Model BestStart(const Estimator& estimator, const std::vecto
   return starts[best];
 }
 
-// Seed 001's RANSAC recipe: a hypothesis from a small sample, the agreement test, then the
+// Yaniv 2011's RANSAC recipe: a hypothesis from a small sample, the agreement test, then the
 // least-squares estimate (the same closed form) on the consensus set, repeated until the
 // consensus set stops changing (Chum's locally optimised RANSAC): a hypothesis from a few
 // noisy points is only near the truth, and its refit on the consensus is much nearer.

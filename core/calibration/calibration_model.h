@@ -67,7 +67,7 @@ class CalibrationModel {
 
   const std::vector<CalibrationEquation>& equations() const { return equations_; }
   bool has_phantom_pose() const { return has_phantom_pose_; }
-  // Seed 000, Table 1: the parameters the method's equations can determine.
+  // Prager 1998, Table 1: the parameters the method's equations can determine.
   const ParameterMask& identifiable() const { return identifiable_; }
   // The parameters the equations contain at all: 14 with a phantom pose, else 8.
   int num_model_parameters() const {

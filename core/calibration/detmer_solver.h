@@ -1,5 +1,5 @@
 #pragma once
-// Seed 002's constrained iterative least squares for a point target (App. eq. 7-20), the
+// Detmer 1994's constrained iterative least squares for a point target (App. eq. 7-20), the
 // `--solver detmer` alternative to Levenberg-Marquardt. With S' = (t, a1, a2) the nine
 // numbers of probe_from_image's affine (Detmer's S_a..S_c, the row and the column axes),
 // every image point estimates the target at P_i = t_i + R_i (t + u a1 + v a2) (eq. 9-10).

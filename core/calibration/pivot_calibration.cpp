@@ -92,7 +92,7 @@ PivotReport CalibratePivot(const std::vector<Eigen::Matrix4d>& all_poses, const 
   report.tip_in_tool = model.tip_in_tool;
   report.pivot_in_tracker = model.pivot_in_tracker;
 
-  // Seed 002's statistics of the scatter around the mean.
+  // Detmer 1994's statistics of the scatter around the mean.
   const int n = static_cast<int>(poses.size());
   Eigen::MatrixXd deviations(n, 3);
   for (int i = 0; i < n; ++i) {

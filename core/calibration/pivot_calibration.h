@@ -37,7 +37,7 @@ struct PivotReport {
   Eigen::Vector3d tip_in_tool = Eigen::Vector3d::Zero();
   Eigen::Vector3d pivot_in_tracker = Eigen::Vector3d::Zero();
   double rms_mm = 0;  // RMS distance of the tip estimates from the pivot
-  // Seed 002: scatter of R_i tip + t_i around the pivot, per tracker axis.
+  // Detmer 1994: scatter of R_i tip + t_i around the pivot, per tracker axis.
   Eigen::Vector3d standard_deviation_mm = Eigen::Vector3d::Zero();
   Eigen::Vector3d range_mm = Eigen::Vector3d::Zero();  // max - min deviation
   double rms_uncertainty_mm = 0;  // |standard_deviation_mm|, the vector sum

@@ -33,7 +33,7 @@ struct PivotIterationResult {
   bool converged = false;
 };
 
-// Seed 002, eq. 5-6, from the guess `start_tip` (the tool origin by default).
+// Detmer 1994, eq. 5-6, from the guess `start_tip` (the tool origin by default).
 PivotIterationResult SolvePivotIteratively(const std::vector<Eigen::Matrix4d>& tracker_from_tool,
                                            const Eigen::Vector3d& start_tip, int max_iterations,
                                            double tolerance_mm);

@@ -19,7 +19,7 @@ using LiftedGram = Eigen::Matrix<double, 31, 31>;
 // and t (centred, below) and the plane's distance.
 using PlaneUnknowns = Eigen::Matrix<double, 10, 1>;
 
-// Seed 001's lifted system, as A^T A of its 31 columns on centred data (Hartley's
+// Yaniv 2011's lifted system, as A^T A of its 31 columns on centred data (Hartley's
 // normalisation: pixels and sensor positions are centred first. The constraint |x| = 1 is
 // not invariant to a change of unknowns, and uncentred columns (u ~ 300 px, t_i ~ 300 mm
 // with small spread) are nearly collinear with the constant ones, which makes the smallest
@@ -134,7 +134,7 @@ std::optional<PlaneModel> ModelAt(const CentredGram& g, const Eigen::Vector3d& n
   return PlaneModel{ProbeFromImage::FromAffine(affine), n, y[9] - n.dot(g.position_mean)};
 }
 
-// Seed 001's A.1: the right singular vector of the smallest singular value, scaled so
+// Yaniv 2011's A.1: the right singular vector of the smallest singular value, scaled so
 // |n| = 1 (the sign only flips n and d together); sx r1 = sum_p n_p x(block p), the
 // least-squares recovery given |n| = 1, likewise sy r2 and t.
 std::optional<PlaneModel> LiftedSolution(const CentredGram& g) {

@@ -2,7 +2,7 @@
 // Plane phantom: single wall or Cambridge phantom (Prager 1998, eq. 8; Yaniv 2011, App. A). Every
 // point of the detected line lies on a fixed plane n . p + d = 0 in the reference frame.
 //
-// Seed 001's A.1 lifts the products of n with the calibration to 31 redundant unknowns
+// Yaniv 2011's A.1 lifts the products of n with the calibration to 31 redundant unknowns
 //   x = (n_p sx r1 (p = 1..3), n_p sy r2, n_p t, n, d),
 // each point giving one homogeneous linear equation
 //   [u R_i(1,:) u R_i(2,:) u R_i(3,:) v R_i(1,:) ... R_i(3,:) t_i^T 1] x = 0,

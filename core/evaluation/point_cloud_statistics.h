@@ -1,5 +1,5 @@
 #pragma once
-// Seed 002's description of a cloud of reconstructions of one fixed point (Tables 1-2,
+// Detmer 1994's description of a cloud of reconstructions of one fixed point (Tables 1-2,
 // Fig. 9, 11): per-axis standard deviation and range around the mean, the RMS location
 // uncertainty (the vector sum of the three standard deviations), the correlations of the
 // x, y and z scatter, and a Kolmogorov-Smirnov test that each axis is normal.

@@ -37,7 +37,7 @@ struct PointViewOptions {
   bool IsValid(std::string* why) const;
 };
 
-// Seed 000 Fig. 10 as we read it: eight pins in a plane, two rows of four 100 mm apart, at
+// Prager 1998 Fig. 10 as we read it: eight pins in a plane, two rows of four 100 mm apart, at
 // height z = 0 around (x0, y0); its ten inter-pin distances are the six neighbours along the
 // rows and the four across (all 100 mm). Labels "pin1" .. "pin8".
 std::vector<LabelledPoint> EightPinPhantom(const Eigen::Vector3d& centre);

@@ -1,7 +1,7 @@
 #pragma once
 // What the user clicked on each frame of a point-target scan (issue 8): the cross centre of
 // a cross-wire phantom, a wire's dot (three-wire, N-wire) or the pointer tip, in pixels at
-// sub-pixel precision; or "skipped" (no target visible); or nothing yet. Seed 000 located
+// sub-pixel precision; or "skipped" (no target visible); or nothing yet. Prager 1998 located
 // the crosses by hand; these records are what the session file keeps of that work.
 #include <map>
 #include <optional>

@@ -186,7 +186,7 @@ void BScanRenderer::DrawPlane(const Eigen::Matrix4d& plane_from_phantom, float* 
     if (centre <= 0) continue;
     const double incidence = std::acos(std::min(1.0, -approach));
     if (phantom_.physical_wall) {
-      // Seed 000, Fig. 5: each slice of the beam's thickness meets the floor at its own
+      // Prager 1998, Fig. 5: each slice of the beam's thickness meets the floor at its own
       // depth; the slice nearest the floor returns first, so the echo smears toward the
       // probe. Specular reflection sends most energy away at oblique incidence.
       const double spread = incidence / Radians(echo_.specular_width_deg);

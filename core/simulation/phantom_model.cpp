@@ -72,14 +72,14 @@ FeatureTruth ComputeFeatures(int frame, const PhantomModel& phantom, const Probe
       if (a.z() * b.z() > 0 || a.z() == b.z()) continue;  // both ends on one side
       const Eigen::Vector3d along = b - a;
       if (std::abs(along.z()) < std::sin(kMinWireCrossingAngle) * along.norm()) continue;
-      // Seed 000, eq. 7: the wire's point in the plane (elevation exactly 0).
+      // Prager 1998, eq. 7: the wire's point in the plane (elevation exactly 0).
       Eigen::Vector3d crossing = a + along * (a.z() / (a.z() - b.z()));
       crossing.z() = 0;
       AddIfVisible(probe, crossing, wire.name, &features);
     }
   }
   if (phantom.plane_target) {
-    // Seed 000, eq. 8: image points whose phantom z is 0. Phantom z of a plane point p is
+    // Prager 1998, eq. 8: image points whose phantom z is 0. Phantom z of a plane point p is
     // row 2 of phantom_from_plane applied to p, i.e. column 2 of plane_from_phantom's
     // rotation dotted with (p - translation).
     const Eigen::Vector3d normal = plane_from_phantom.block<3, 1>(0, 2);

@@ -9,7 +9,7 @@ namespace uscal {
 namespace {
 
 // Where the position sensor sits relative to the probe face (face frame: x lateral, y along
-// the beam, z elevational): up the handle, to the side, off the plane. Seed 000 mounted its
+// the beam, z elevational): up the handle, to the side, off the plane. Prager 1998 mounted its
 // receiver ~25 cm away on an extension bar; nearer is the common practice today.
 const Eigen::Vector3d kSensorInFace(10, -90, 15);
 // Orientation of the face frame in the sensor frame (Prager 1998, eq. 2 angles).

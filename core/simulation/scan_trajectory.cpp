@@ -170,7 +170,7 @@ ScanTrajectory::ScanTrajectory(const SimulationOptions& options, const ProbeMode
       break;
     case Phantom::kSingleWall:
     case Phantom::kCambridge:
-      // Seed 000, Fig. 4 and 6: all six degrees of freedom, one after the other.
+      // Prager 1998, Fig. 4 and 6: all six degrees of freedom, one after the other.
       minimal_sequence_ = {kX, kY, kDepth, kInPlaneTilt, kOutOfPlaneTilt, kTwist};
       break;
     case Phantom::kPivot:
@@ -326,7 +326,7 @@ Eigen::Matrix4d ScanTrajectory::PhantomFromStylus(int frame, double t) const {
   const int group = GroupOf(frame);
   const MotionRanges& ranges = ranges_;
   if (phantom_ == Phantom::kPivot) {
-    // Seed 002, Fig. 5: the sensor rotated about a fixed point (the origin), the shaft in a
+    // Detmer 1994, Fig. 5: the sensor rotated about a fixed point (the origin), the shaft in a
     // cone about the vertical, rolled about itself.
     Eigen::Vector2d lean(Value(group, kOutOfPlaneTilt, t), Value(group, kInPlaneTilt, t));
     if (lean.norm() > 1) lean.normalize();

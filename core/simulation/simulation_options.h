@@ -22,7 +22,7 @@ std::optional<ProbeGeometry> ParseProbeGeometry(const std::string& text);
 // "paper|minimal|..." for help texts and error messages.
 std::string AllProtocolNames();
 
-// Seed 000, Table 2: ~53 (cross-wire), ~193 (three-wire), ~578 (single-wall), ~530
+// Prager 1998, Table 2: ~53 (cross-wire), ~193 (three-wire), ~578 (single-wall), ~530
 // (Cambridge) B-scans; a wire phantom from a definition as the three-wire one; 60 for the
 // pointer; 40 poses for the pivot (Detmer 1994 used 33 to 41).
 int DefaultFrameCount(Phantom phantom);

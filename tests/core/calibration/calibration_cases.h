@@ -14,11 +14,11 @@ struct MethodCase {
   bool moving_phantom = false;
   CalibrationMethod method = CalibrationMethod::kPointTarget;
   // Issue 4: Levenberg-Marquardt from the closed form in <= 15 iterations, the single wall
-  // included (seed 000 finds it "slightly ill-conditioned": its scaled condition number is
+  // included (Prager 1998 finds it "slightly ill-conditioned": its scaled condition number is
   // 250-400 here, against < 100 for the others).
   int max_iterations = 15;
   // Whether the simulator's degenerate protocols are degenerate for this method. The
-  // pointer's tip moves, so translations alone determine its 8 parameters (seed 001, B.1);
+  // pointer's tip moves, so translations alone determine its 8 parameters (Yaniv 2011, B.1);
   // the three wires' three directions make up for a beam that stays vertical.
   bool translation_only_degenerate = true;
   bool no_tilt_degenerate = true;

@@ -108,7 +108,7 @@ TEST(ClosedFormTest, PlaneFromSevenFrames) {
   EXPECT_LT(testing::CornerError(models[0].probe_from_image, scan), 0.1);
 }
 
-// On the single wall's narrow motion (19 degrees of tilt, seed 000 Table 2) the lift alone
+// On the single wall's narrow motion (19 degrees of tilt, Prager 1998 Table 2) the lift alone
 // put the normal 3 to 71 degrees and the corner 37 mm to 13 m off on these seeds; the minimum
 // over the normal finds the plane (measured: within 0.11 degrees, the corner within 6.3 mm).
 TEST(ClosedFormTest, PlaneOnTheSingleWallsNarrowMotion) {

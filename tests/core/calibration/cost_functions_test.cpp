@@ -93,7 +93,7 @@ TEST(CalibrationCostFunctionTest, SeesColumnScaledParameters) {
   JacobianMatrix expected_j;
   model.Evaluate(phi, &expected_r, &expected_j);
   EXPECT_MATRIX_NEAR(r, expected_r, 1e-9);
-  EXPECT_MATRIX_NEAR(j, expected_j * h.asDiagonal(), 1e-9);  // seed 000, eq. 14: J H
+  EXPECT_MATRIX_NEAR(j, expected_j * h.asDiagonal(), 1e-9);  // Prager 1998, eq. 14: J H
 }
 
 TEST(CalibrationModelTest, RebasingKeepsTheStateAndTheResiduals) {

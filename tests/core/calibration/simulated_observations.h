@@ -31,7 +31,7 @@ TrackedPoints PointsFromScan(const SimulatedScan& scan, double pixel_noise, uint
 // The recorded StylusToTracker of every frame where it is OK (the pivot phantom).
 std::vector<Eigen::Matrix4d> StylusPoses(const SimulatedScan& scan);
 
-// Distance between where two calibrations put an image point in the Probe frame (seed 000,
+// Distance between where two calibrations put an image point in the Probe frame (Prager 1998,
 // eq. 9), for the bottom-right corner of the scan's image.
 double CornerError(const ProbeFromImage& estimate, const SimulatedScan& scan);
 

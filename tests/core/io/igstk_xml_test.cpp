@@ -15,7 +15,7 @@ namespace {
 
 using testing::ExpectInputError;
 
-// Seed 001, Table 1, as printed.
+// Yaniv 2011, Table 1, as printed.
 const char kTable1[] =
     "<?xml version=\"1.0\" encoding=\"ISO-8859-1\"?>\n"
     "\n"

@@ -192,7 +192,7 @@ TEST(LineDetectorTest, SteepLineCrossesFewerScanLinesSoMIsSmallerThanN) {
   EXPECT_EQ(detector.MaximumConsensus(line), 40);
 }
 
-// Seed 000, Fig. 14: a curvilinear probe's sector ROI, n = 11 scan lines, a line high in the
+// Prager 1998, Fig. 14: a curvilinear probe's sector ROI, n = 11 scan lines, a line high in the
 // image that only the middle scan lines' spans reach. Their points are the consensus but
 // for one outlier above the line (the paper's point 2); the outer scan lines (points 1, 10,
 // 11) could not lie on the line, so m < n and the acceptance test uses m.

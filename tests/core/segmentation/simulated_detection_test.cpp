@@ -1,7 +1,7 @@
 // The line and point-target detectors on simulated scans, scored against the simulator's
 // ground truth (issue "line detection", Must show): Cambridge and single-wall lines within a
 // pixel at both ends, frames with no visible line rejected, the m < n acceptance test on a
-// sector ROI, the beam-thickness bias against the angle of incidence (seed 000, Fig. 5), and
+// sector ROI, the beam-thickness bias against the angle of incidence (Prager 1998, Fig. 5), and
 // the hit rate and pixel error of the point-target proposals. The measured figures are in
 // docs/line-detection.md; this test prints them (run it with --gtest_filter and read stdout).
 #include <gtest/gtest.h>
@@ -53,7 +53,7 @@ Eigen::Vector3d PlaneNormal(const SimulationTruth& truth, int f) {
 }
 
 // The elevational part of the angle of incidence: how far the floor's normal leans out of
-// the B-scan plane, seen along the beam (linear probe, beam along +v). Seed 000, Fig. 5:
+// the B-scan plane, seen along the beam (linear probe, beam along +v). Prager 1998, Fig. 5:
 // only this tilt spreads the slices of the beam's thickness over different depths.
 double ElevationalIncidenceDeg(const SimulationTruth& truth, int f) {
   const Eigen::Vector3d n = PlaneNormal(truth, f);
@@ -203,7 +203,7 @@ TEST(SimulatedDetectionTest, FramesWithNoVisibleLineAreRejected) {
 }
 
 TEST(SimulatedDetectionTest, SectorRoiUsesTheScanLinesTheLineCrosses) {
-  // A curvilinear probe's sector (seed 000, Fig. 14): a line near the top of the sector
+  // A curvilinear probe's sector (Prager 1998, Fig. 14): a line near the top of the sector
   // crosses only the middle scan lines' spans, so m < n, and a line that would fail
   // consensus >= p n is rightly accepted with consensus >= p m.
   SimulationOptions sim;

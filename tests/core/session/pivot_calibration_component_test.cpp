@@ -24,7 +24,7 @@ TEST(PivotCalibrationComponentTest, RecoversTheTrueTipWithinItsPredictedSpreadOv
     ASSERT_EQ(component.job().state(), JobState::kSucceeded) << component.job().last_error();
     const PivotReport& report = *component.report();
     // The pivot is the mean of the n tip positions R_i tip + t_i, each scattered by the
-    // per-axis standard deviations: its standard error is that over sqrt(n) (seed 002).
+    // per-axis standard deviations: its standard error is that over sqrt(n) (Detmer 1994).
     const double n = report.poses_used;
     const Eigen::Vector3d pivot_error = report.pivot_in_tracker - truth.pivot_in_tracker;
     for (int axis = 0; axis < 3; ++axis) {

@@ -1,6 +1,6 @@
 // The images carry what the physics says (docs/simulation.md): a line's leading edge at the
 // true plane for the Cambridge phantom, the single-wall phantom's beam-thickness bias toward
-// the probe (seed 000, Fig. 5), a bright cross at the true crossing, a dark area outside a
+// the probe (Prager 1998, Fig. 5), a bright cross at the true crossing, a dark area outside a
 // curvilinear sector.
 #include "core/simulation/bscan_renderer.h"
 
@@ -16,7 +16,7 @@ namespace uscal {
 namespace {
 
 // Signed offsets (pixels, + = deeper) of the strongest dark-to-light edge along image columns
-// from the true line, searched within +-25 pixels of it (seed 000, Appendix: the derivative
+// from the true line, searched within +-25 pixels of it (Prager 1998, Appendix: the derivative
 // of the Gaussian-smoothed column, sigma 2 pixels), refined to sub-pixel by a parabola.
 // max_slope limits the lines used (|dv/du|).
 std::vector<double> EdgeOffsets(const SimulatedScan& scan, double max_slope = 1e9) {
@@ -87,7 +87,7 @@ TEST(BScanRenderer, CambridgeLeadingEdgeIsTheTruePlane) {
 
 TEST(BScanRenderer, SingleWallEdgeIsBiasedTowardTheProbeWhenTilted) {
   // Tilt out of the plane only (rotation about the image's lateral axis): the beam's edge
-  // nearest the floor echoes first (seed 000, Fig. 5), by about tan(tilt) x half the beam's
+  // nearest the floor echoes first (Prager 1998, Fig. 5), by about tan(tilt) x half the beam's
   // thickness.
   SimulationOptions o = PlaneScan(Phantom::kSingleWall, 4);
   o.protocol = ScanProtocol::kMinimal;

@@ -45,7 +45,7 @@ TEST(SimulationOptions, DefaultsArePinned) {
   EXPECT_FALSE(o.moving_phantom);
   EXPECT_TRUE(o.render_images);
   EXPECT_EQ(o.phantom_definition.wires.size(), 3u);
-  // Seed 000, Table 2.
+  // Prager 1998, Table 2.
   EXPECT_EQ(o.FrameCount(), 530);
   EXPECT_EQ(DefaultFrameCount(Phantom::kCrossWire), 53);
   EXPECT_EQ(DefaultFrameCount(Phantom::kThreeWire), 193);

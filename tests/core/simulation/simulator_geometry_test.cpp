@@ -1,6 +1,6 @@
 // The ground truth is exact: every true feature, mapped through the true calibration and the
-// true (noise-free) pose, lands on the phantom's geometry to 1e-9 mm (seed 000, eq. 3, 7, 8;
-// seed 001, App. B), for every phantom, protocol, probe and moving or fixed phantom.
+// true (noise-free) pose, lands on the phantom's geometry to 1e-9 mm (Prager 1998, eq. 3, 7, 8;
+// Yaniv 2011, App. B), for every phantom, protocol, probe and moving or fixed phantom.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>

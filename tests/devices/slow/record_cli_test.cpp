@@ -121,7 +121,7 @@ TEST(RecordCliTest, TheSimulatedPairRecordsAndTemporalCalibrationFindsItsLatency
 }
 
 // The tracker alone: a simulated stylus pivoting in its divot, recorded pose by pose, then
-// pivot-calibrated from the recording (seed 002, App. eq. 1-6): the tip the simulator used.
+// pivot-calibrated from the recording (Detmer 1994, App. eq. 1-6): the tip the simulator used.
 TEST(RecordCliTest, RecordsTheSimulatedStylusPoseByPoseForAPivotCalibration) {
   const std::string dir = testing::TempDir("record_cli_pivot");
   const std::string out = dir + "/pivot.igs.mha";
