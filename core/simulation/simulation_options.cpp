@@ -102,7 +102,8 @@ bool SimulationOptions::IsValid(std::string* why) const {
                                     {"rock", rock_range_deg},
                                     {"twist", twist_range_deg}}) {
     if (range != -1 && !InRange(range, 0, 180)) {
-      return Fail(why, std::string(name) + "-range must be 0 to 180 degrees (or -1: the protocol's)");
+      return Fail(why, std::string(name) +
+                           "-range must be 0 to 180 degrees (or -1: the protocol's)");
     }
     if (range != -1 && phantom == Phantom::kPivot) {
       return Fail(why, std::string("--") + name + "-range does not apply to --phantom pivot");

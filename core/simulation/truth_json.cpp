@@ -119,9 +119,10 @@ json TruthJson(const SimulationTruth& truth) {
                    {"moving_phantom", o.moving_phantom},
                    {"phantom_definition", o.phantom_definition.name}};
   // Only when asked for: the protocol's ranges otherwise.
-  for (const auto& [key, range] : {std::pair<const char*, double>{"tilt_range_deg", o.tilt_range_deg},
-                                   {"rock_range_deg", o.rock_range_deg},
-                                   {"twist_range_deg", o.twist_range_deg}}) {
+  using Range = std::pair<const char*, double>;
+  for (const auto& [key, range] : {Range{"tilt_range_deg", o.tilt_range_deg},
+                                   Range{"rock_range_deg", o.rock_range_deg},
+                                   Range{"twist_range_deg", o.twist_range_deg}}) {
     if (range >= 0) root["noise"][key] = range;
   }
   json features = json::array();

@@ -337,7 +337,8 @@ TEST(AcquisitionComponentTest, TheEndOfTheSourceIsAStateThatRefusesEveryRecordin
   for (I request : {I::kRequestStartRecording, I::kRequestStartCapturing, I::kRequestStop,
                     I::kRequestCapture}) {
     EXPECT_FALSE(component.Accepts(request)) << AcquisitionInputName(request);
-    EXPECT_TRUE(Eventually([&] { return seen.Rejected(request); })) << AcquisitionInputName(request);
+    EXPECT_TRUE(Eventually([&] { return seen.Rejected(request); }))
+        << AcquisitionInputName(request);
     EXPECT_TRUE(seen.SaidSomethingWith(std::string("rejected ") + AcquisitionInputName(request) +
                                        ": not valid while SourceEnded (the source has ended"))
         << AcquisitionInputName(request);

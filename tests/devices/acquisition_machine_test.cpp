@@ -16,8 +16,9 @@ namespace {
 using S = AcquisitionState;
 using I = AcquisitionInput;
 
-const std::vector<S> kStates = {S::kIdle,      S::kConnecting, S::kConnectionFailed, S::kConnected,
-                                S::kRecording, S::kCapturing,  S::kStopping,         S::kSourceEnded};
+const std::vector<S> kStates = {S::kIdle,      S::kConnecting, S::kConnectionFailed,
+                                S::kConnected, S::kRecording,  S::kCapturing,
+                                S::kStopping,  S::kSourceEnded};
 const std::vector<I> kInputs = {
     I::kRequestConnect,    I::kRequestDisconnect, I::kRequestStartRecording, I::kRequestStartCapturing,
     I::kRequestCapture,    I::kRequestStop,       I::kConnectSucceeded,      I::kConnectFailed,
