@@ -27,5 +27,6 @@ void AddBenchCalibrate(CLI::App& bench, int* exit_code);
 void AddBenchMemory(CLI::App& bench, int* exit_code);
 void AddBenchLive(CLI::App& bench, int* exit_code);
 void AddBenchCoverage(CLI::App& bench, int* exit_code);
+void AddBenchMotionRange(CLI::App& bench, int* exit_code);
 
 }  // namespace uscal::cli

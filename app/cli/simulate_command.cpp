@@ -56,6 +56,10 @@ int RunSimulateStylusLandmarks(const SimulateArguments& args) {
   const StylusLandmarkScan scan = SimulateStylusOnLandmarks(config.phantom->landmarks, options);
   nlohmann::json truth;
   truth["scenario"] = kStylusLandmarks;
+  // The settings too, so that another run (another seed, other noise) has another scan id.
+  truth["seed"] = args.options.seed;
+  truth["noise"] = {{"noise_position_mm", options.noise_position_mm},
+                    {"noise_rotation_deg", options.noise_rotation_deg}};
   truth["tip_in_tool"] = {scan.tip_in_stylus.x(), scan.tip_in_stylus.y(), scan.tip_in_stylus.z()};
   std::vector<double> matrix;
   for (int row = 0; row < 4; ++row) {
@@ -63,8 +67,8 @@ int RunSimulateStylusLandmarks(const SimulateArguments& args) {
   }
   truth["reference_from_phantom"] = matrix;
   const std::string truth_path = TruthPathForSequence(args.out);
-  WriteSequenceMetafile(scan.sequence, args.out);
-  WriteFileAtomically(truth_path, truth.dump(2) + "\n");
+  TrackedSequence sequence = scan.sequence;  // gains the pair's scan id
+  WriteSequenceWithTruth(&sequence, truth, args.out);
   std::printf("stylus on %zu landmarks, seed %llu, noise %.3f mm / %.3f deg RMS\nwrote %s and %s\n",
               config.phantom->landmarks.size(), static_cast<unsigned long long>(args.options.seed),
               options.noise_position_mm, options.noise_rotation_deg, args.out.c_str(),
@@ -185,6 +189,13 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--depth", o.depth_mm, "imaging depth, mm (sx = sy = depth / height)")
       ->capture_default_str();
   cmd->add_option("--probe", args->probe, "linear|curvilinear")->capture_default_str();
+  cmd->add_option("--tilt-range", o.tilt_range_deg,
+                  "peak-to-peak tilt about the image's lateral axis, degrees (default: the "
+                  "protocol's)");
+  cmd->add_option("--rock-range", o.rock_range_deg,
+                  "peak-to-peak rocking within the scan plane, degrees (default: the protocol's)");
+  cmd->add_option("--twist-range", o.twist_range_deg,
+                  "peak-to-peak twist about the beam, degrees (default: the protocol's)");
   cmd->add_flag("--moving-phantom", o.moving_phantom, "the phantom carries a sensor");
   cmd->add_option("--out", args->out,
                   "sequence to write, S.igs.mha, .igs.mhd or .igs.nrrd (and S.truth.json)");

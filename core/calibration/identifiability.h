@@ -42,7 +42,7 @@ struct MotionCoverage {
   // False when the calibration's own rotation is undetermined: the image axes above are then
   // only a guess, and the advice speaks of the number of axes the probe turned about.
   bool axes_known = true;
-  int axes_turned = 3;  // principal rotation axes with a range of 10 degrees or more
+  int axes_turned = 3;  // principal rotation axes with the range needed (20 degrees) or more
   double largest_rotation_deg = 0;
 };
 
@@ -57,14 +57,16 @@ MotionCoverage MeasureMotion(const CalibrationModel& model, const Eigen::Matrix3
 enum class ProbeMotion { kTilt, kRock, kTwist, kDepth, kLateral };
 
 // The advice for one motion in the words of the scanning room, with the range measured and
-// the range needed (`needed_deg`; 0: the 10 degrees this check accepts), e.g.
-// "rotate the probe about the beam axis (twist) (twist range was 0.2 degrees; ...)".
+// the range needed (`needed_deg`; 0: the 20 degrees about two of the three axes that this
+// check asks for), e.g. "rotate the probe about the beam axis (twist) (twist range was 0.2
+// degrees; at least 20 are needed about two of the three axes ...)".
 std::string MotionAdviceFor(ProbeMotion motion, const MotionCoverage& coverage,
                             double needed_deg = 0);
 
-// The advice for each motion that was too small (below 10 degrees, or a quarter of the
-// image), in ProbeMotion order; with the image axes unknown and one axis turned, one line
-// that asks for tilt and rocking.
+// The advice, when fewer than two of the three rotations reached the range needed, for each
+// that did not (in ProbeMotion order), and for too little depth or lateral spread of the
+// features (a quarter of the image); with the image axes unknown and one axis turned, one
+// line that asks for tilt and rocking.
 std::vector<std::string> MotionAdvice(const MotionCoverage& coverage);
 
 // Empty when the data determine the calibration; else one line naming the undetermined

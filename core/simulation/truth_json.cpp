@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <nlohmann/json.hpp>
+#include <utility>
 
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
@@ -117,6 +118,13 @@ json TruthJson(const SimulationTruth& truth) {
                    {"probe", ProbeGeometryName(o.probe)},
                    {"moving_phantom", o.moving_phantom},
                    {"phantom_definition", o.phantom_definition.name}};
+  // Only when asked for: the protocol's ranges otherwise.
+  using Range = std::pair<const char*, double>;
+  for (const auto& [key, range] : {Range{"tilt_range_deg", o.tilt_range_deg},
+                                   Range{"rock_range_deg", o.rock_range_deg},
+                                   Range{"twist_range_deg", o.twist_range_deg}}) {
+    if (range >= 0) root["noise"][key] = range;
+  }
   json features = json::array();
   for (const FeatureTruth& f : truth.features) {
     json points = json::array();
@@ -159,38 +167,52 @@ std::string SimulationTruthJson(const SimulationTruth& truth) {
   return root.dump(1) + "\n";
 }
 
-void WriteSimulatedScan(SimulatedScan* scan, const std::string& sequence_path,
-                        const SequenceWriteOptions& options) {
-  const std::string id = ScanIdOf(scan->truth);
-  auto& header = scan->sequence.extra_header;
+void WriteSequenceWithTruth(TrackedSequence* sequence, json truth,
+                            const std::string& sequence_path, const SequenceWriteOptions& options) {
+  const std::string id = Fingerprint(truth.dump(1));
+  truth["scan_id"] = id;
+  auto& header = sequence->extra_header;
   header.erase(std::remove_if(header.begin(), header.end(),
                               [](const auto& field) { return field.first == kScanIdHeaderKey; }),
                header.end());
   header.emplace_back(kScanIdHeaderKey, id);
-  AtomicFileWriter truth(TruthPathForSequence(sequence_path));
-  truth.Write(SimulationTruthJson(scan->truth));
-  WriteSequenceMetafile(scan->sequence, sequence_path, options);
-  truth.Commit();
+  AtomicFileWriter truth_file(TruthPathForSequence(sequence_path));
+  truth_file.Write(truth.dump(1) + "\n");
+  WriteSequenceMetafile(*sequence, sequence_path, options);
+  truth_file.Commit();
 }
 
-SimulationTruth ReadSimulationTruthOf(const std::string& sequence_path) {
+void WriteSimulatedScan(SimulatedScan* scan, const std::string& sequence_path,
+                        const SequenceWriteOptions& options) {
+  WriteSequenceWithTruth(&scan->sequence, TruthJson(scan->truth), sequence_path, options);
+}
+
+void CheckSameScan(const std::string& sequence_path, const std::string& truth_path) {
+  json root;
+  try {
+    root = json::parse(ReadTextFile(truth_path, InputKind::kJson));
+  } catch (const json::parse_error& e) {
+    ThrowInputError(truth_path, 0, std::string("not JSON: ") + e.what());
+  }
+  const auto id = root.is_object() ? root.find("scan_id") : root.end();
+  if (id == root.end()) return;  // no id to check
+  const std::string truth_id = id->is_string() ? id->get<std::string>() : "";
   const TrackedSequence header = SequenceMetafileReader(sequence_path).sequence_header();
   std::string sequence_id;
   for (const auto& [key, value] : header.extra_header) {
     if (key == kScanIdHeaderKey) sequence_id = value;
   }
-  const std::string truth_path = TruthPathForSequence(sequence_path);
-  SimulationTruth truth = ReadSimulationTruth(truth_path);
-  // The id the truth carries; a truth without one (written before ids) cannot be checked.
-  const json root = json::parse(ReadTextFile(truth_path, InputKind::kJson));
-  const auto id = root.find("scan_id");
-  const std::string truth_id = id != root.end() && id->is_string() ? id->get<std::string>() : "";
   if (truth_id != sequence_id) {
     ThrowInputError(truth_path, 0,
                     "scan_id '" + truth_id + "' is not the UscalScanId '" + sequence_id + "' of " +
                         sequence_path + ": the two files are from different runs of uscal simulate");
   }
-  return truth;
+}
+
+SimulationTruth ReadSimulationTruthOf(const std::string& sequence_path) {
+  const std::string truth_path = TruthPathForSequence(sequence_path);
+  CheckSameScan(sequence_path, truth_path);
+  return ReadSimulationTruth(truth_path);
 }
 
 void WriteSimulationTruth(const SimulationTruth& truth, const std::string& path) {
@@ -252,6 +274,9 @@ SimulationTruth ReadSimulationTruth(const std::string& path) {
   number("dropout_fraction", &o.dropout_fraction);
   number("frame_rate_hz", &o.frame_rate_hz);
   number("depth_mm", &o.depth_mm);
+  number("tilt_range_deg", &o.tilt_range_deg);
+  number("rock_range_deg", &o.rock_range_deg);
+  number("twist_range_deg", &o.twist_range_deg);
   if (noise.contains("protocol")) {
     const json& value = noise.at("protocol");
     const auto protocol = value.is_string() ? ParseScanProtocol(value.get<std::string>())

@@ -48,7 +48,7 @@ TEST(SimulationOptions, DefaultsArePinned) {
   EXPECT_FALSE(o.moving_phantom);
   EXPECT_TRUE(o.render_images);
   EXPECT_EQ(o.phantom_definition.wires.size(), 3u);
-  // Seed 000, Table 2.
+  // Prager 1998, Table 2.
   EXPECT_EQ(o.FrameCount(), 530);
   EXPECT_EQ(DefaultFrameCount(Phantom::kCrossWire), 53);
   EXPECT_EQ(DefaultFrameCount(Phantom::kThreeWire), 193);
@@ -103,6 +103,17 @@ TEST(SimulationOptions, RejectsBadSettingsWithAReason) {
   EXPECT_TRUE(rejected(o));
   o.phantom_definition.wires = {{"short", Eigen::Vector3d::Zero(), Eigen::Vector3d(0.5, 0, 0)}};
   EXPECT_TRUE(rejected(o));
+  o = SimulationOptions();
+  o.twist_range_deg = 0;
+  EXPECT_FALSE(rejected(o)) << "a twist range of 0 is a scan without twist";
+  o.twist_range_deg = 181;
+  EXPECT_TRUE(rejected(o));
+  o.twist_range_deg = std::nan("");
+  EXPECT_TRUE(rejected(o));
+  o = SimulationOptions();
+  o.phantom = Phantom::kPivot;
+  o.tilt_range_deg = 20;
+  EXPECT_TRUE(rejected(o)) << "the pivot's stylus has its own motion";
 }
 
 TEST(DemoOptions, AreSmallAndValid) {
