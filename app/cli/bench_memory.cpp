@@ -128,7 +128,9 @@ std::vector<MeasuredCommand> Commands(const MemoryBenchArguments& args, const st
         "--out", dir + "/plane.xml"}},
       {"pivot_sequence",
        {"pivot", "--sequence", seq, "--tool", "Stylus", "--out", dir + "/tip.json"}},
-      {"temporal_calibrate", {"temporal-calibrate", seq, "--roi", roi}},
+      // Its paper-protocol scan barely determines the lag (devices.md); the memory is what
+      // is measured here, so the lag is taken whatever its contrast.
+      {"temporal_calibrate", {"temporal-calibrate", seq, "--roi", roi, "--min-lag-contrast", "1"}},
       {"info_points", {"info", dir + "/points.csv"}},
       {"info_many_points", {"info", dir + "/many_points.csv"}},
       {"calibrate_points",

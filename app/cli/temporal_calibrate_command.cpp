@@ -90,6 +90,10 @@ void AddTemporalCalibrateCommand(CLI::App& app, int* exit_code) {
   cmd->add_option("--fraction", d.fraction, "acceptance fraction p")->capture_default_str();
   cmd->add_option("--max-lag", o.max_lag_s, "lags searched: -S..S seconds")->capture_default_str();
   cmd->add_option("--step", o.lag_step_s, "search grid, seconds")->capture_default_str();
+  cmd->add_option("--min-lag-contrast", o.min_lag_contrast,
+                  "1 - R^2 two frame periods from the best lag over that at it, needed (1: "
+                  "accept a lag the motion barely determines)")
+      ->capture_default_str();
   cmd->add_option("--probe", o.probe_transform, "the probe's transform")->capture_default_str();
   cmd->add_option("--curve", args->curve, "write lag_s,r2 of every searched lag to this CSV");
   cmd->callback([args, exit_code] {
