@@ -217,6 +217,11 @@ void LiveCalibrationComponent::Segment() {
       return;
     }
     run->detector = std::make_shared<LineDetector>(detector, image.width(), image.height());
+    if (image.width() > 1) {
+      const double span = (detector.roi.max_corner().x() - detector.roi.min_corner().x()) /
+                          (image.width() - 1);
+      options_.needs.lateral_fraction = LateralNeedWithin(span, options_.needs.lateral_fraction);
+    }
   }
   run->segmenting = true;
   std::vector<TrackedFrame> batch(std::make_move_iterator(run->unsegmented.begin()),

@@ -28,6 +28,10 @@ CoverageNeeds CoverageNeedsFor(Phantom phantom) {
   return needs;
 }
 
+double LateralNeedWithin(double roi_width_fraction, double need) {
+  return std::clamp(roi_width_fraction - 0.05, 0.0, need);
+}
+
 double MotionCoverageItem::fill() const {
   if (needed <= 0) return 1;
   return std::clamp(measured / needed, 0.0, 1.0);

@@ -27,6 +27,12 @@ struct CoverageNeeds {
 
 CoverageNeeds CoverageNeedsFor(Phantom phantom);
 
+// The lateral need within a ROI whose columns span `roi_width_fraction` of the image: a line
+// cannot reach further than the ROI, so the need is the ROI's span less the 5 % that keeps a
+// rounding of the line's ends from hiding it (CoverageNeedsFor's 75 % of the default 80 %),
+// and never more than `need`.
+double LateralNeedWithin(double roi_width_fraction, double need);
+
 struct MotionCoverageItem {
   LiveMotion motion = LiveMotion::kTilt;
   std::string name;     // "tilt", "rock", "twist", "depth", "lateral"

@@ -218,5 +218,29 @@ TEST(LiveCalibrationComponentTest, StatusFollowsTheSolvesAndStopKeepsTheLastCali
   EXPECT_NE(last.ToJson().find("\"live\""), std::string::npos);
 }
 
+TEST(LiveCalibrationComponentTest, TheLateralNeedFollowsTheRoi) {
+  // A line cannot reach past the ROI: a ROI over 40 % of the width needs 35 %, not 75 %.
+  InlineJobRunner runner;
+  LiveCalibrationComponent live(&runner, {});
+  LiveCalibrationOptions options = SmallOptions();
+  options.solve_every_frames = 10;
+  const GrayImage& image = SmallCambridgeScan().frames.front().image;
+  const int roi_width = (image.width() - 1) * 2 / 5;
+  options.detector.roi = RegionOfInterest::Rectangle(image.width() / 4, image.height() / 10,
+                                                     roi_width, image.height() * 8 / 10);
+  ASSERT_TRUE(live.RequestSetOptions(options));
+  ASSERT_TRUE(live.RequestStart());
+  for (const TrackedFrame& frame : SmallCambridgeScan().frames) live.RequestAddFrame(frame);
+  ASSERT_TRUE(live.RequestStop());
+  const LiveCalibrationStatus& last = live.status();
+  ASSERT_EQ(last.coverage.size(), 5u);
+  const MotionCoverageItem& lateral = last.coverage.back();
+  EXPECT_EQ(lateral.motion, LiveMotion::kLateral);
+  const double span = static_cast<double>(roi_width) / (image.width() - 1);
+  EXPECT_NEAR(lateral.needed, 100 * (span - 0.05), 1e-9);
+  EXPECT_LE(lateral.measured, 100 * span + 1e-9);
+  EXPECT_TRUE(lateral.met()) << lateral.measured << " of " << lateral.needed;
+}
+
 }  // namespace
 }  // namespace uscal
