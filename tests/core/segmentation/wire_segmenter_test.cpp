@@ -251,7 +251,9 @@ TEST(WireSegmentationJobTest, SameResultsOnAnyNumberOfThreadsAndCancelKeepsAPref
   });
   const WireSegmentationJobReport cancelled = run(2, &control);
   EXPECT_TRUE(cancelled.cancelled);
-  EXPECT_GE(cancelled.frames.size(), 5u);
+  // Progress counts frames done in any order; the report keeps the unbroken prefix, so of the
+  // 5 done on 2 threads one may lie beyond a frame still running (it failed once in CI with 4).
+  EXPECT_GE(cancelled.frames.size(), 4u);
   EXPECT_LT(cancelled.frames.size(), 16u);
 }
 
