@@ -40,6 +40,8 @@ class CalibrationSessionComponent {
   // Autosave target; empty turns autosave off. Saves at once when data is loaded.
   void SetAutosavePath(const std::string& path);
   const std::string& autosave_path() const { return autosave_path_; }
+  // A write going on or waiting: the edits since the last complete write are not on disk yet.
+  bool autosave_in_progress() const { return autosave_job_.busy(); }
 
   // --- Requests. Each returns false when rejected (state unchanged, observers told). ---
   // Simulates a scan in the background (the default data source: no files, no hardware).

@@ -1,10 +1,11 @@
-// Killing uscal-studio mid-annotation loses at most the click being saved (issue 8): this
-// test runs its own binary again as a child that annotates a simulated cross-wire scan by
-// synthetic mouse clicks and reports each click on stdout once the session has taken it (the
-// session autosaves it in the background, the newest state first). After some clicks the
-// parent kills the child with SIGKILL (no chance to save anything more), reopens the session
-// file and finds every reported click but the last there with its exact coordinates, and a
-// new window reopens the session with them.
+// Killing uscal-studio mid-annotation loses no click that was saved, and leaves a readable
+// session (issue 8): this test runs its own binary again as a child that annotates a
+// simulated cross-wire scan by synthetic mouse clicks. The session autosaves in the background
+// (one write going on and the newest state waiting), so the clicks made while a write runs
+// are on disk only when the next write ends: the child reports each click on stdout once the
+// autosave is idle again. After some clicks the parent kills the child with SIGKILL (no
+// chance to save anything more), reopens the session file and finds every reported click
+// there with its exact coordinates, and a new window reopens the session with them.
 #include <gtest/gtest.h>
 
 #include <QComboBox>
@@ -61,6 +62,7 @@ TEST(AnnotationKillTest, ChildAnnotatesUntilKilled) {
     QTest::mouseClick(workspace->view(), Qt::LeftButton, Qt::NoModifier,
                       testing::WidgetPoint(workspace->view(), u, v));
     const AnnotatedPoint& point = session.document().annotations.at(frame).points.at(0);
+    ASSERT_TRUE(QTest::qWaitFor([&] { return !session.autosave_in_progress(); }, 30000));
     std::printf("CLICK %d %.17g %.17g\n", frame, point.u, point.v);
     std::fflush(stdout);
     QTest::qWait(20);  // the event loop runs between clicks, as for a user
@@ -95,12 +97,12 @@ TEST(AnnotationKillTest, KilledMidAnnotationLosesNoClick) {
   ASSERT_TRUE(child.waitForFinished(30000));
   EXPECT_EQ(child.exitStatus(), QProcess::CrashExit);
 
-  // The last report of each frame is what the file must hold (a frame may be clicked twice),
-  // but for the very last click, whose write the kill may have interrupted.
+  // Every reported click is what the file must hold: each was reported once written, and
+  // the clicks after it went to other frames (the scan has far more than kClicksBeforeKill).
   const SessionDocument saved = ReadSessionFile(session_path);
   std::map<int, ReportedClick> last;
   for (const ReportedClick& click : clicks) last[click.frame] = click;
-  last.erase(clicks.back().frame);
+  ASSERT_EQ(last.size(), clicks.size());
   for (const auto& [frame, click] : last) {
     ASSERT_EQ(saved.annotations.count(frame), 1u) << "frame " << frame;
     const AnnotatedPoint& point = saved.annotations.at(frame).points.at(0);
