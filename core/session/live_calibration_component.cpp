@@ -10,6 +10,7 @@
 #include "core/calibration/calibration_data.h"
 #include "core/io/lines_csv_appender.h"
 #include "core/segmentation/line_detector.h"
+#include "core/session/roi_shape.h"
 #include "core/util/errors.h"
 
 namespace uscal {
@@ -22,12 +23,6 @@ using I = LiveInput;
 double NowSeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
       .count();
-}
-
-// The middle 80 % of the image: docs/line-detection.md's ROI for the simulator's images.
-RegionOfInterest DefaultRoi(int width, int height) {
-  const int x = width / 10, y = height / 10;
-  return RegionOfInterest::Rectangle(x, y, width - 2 * x, height - 2 * y);
 }
 
 // A frame as the observations keep it: poses and timestamps, no pixels.
@@ -204,7 +199,10 @@ void LiveCalibrationComponent::Segment() {
   if (!run->detector) {
     const GrayImage& image = run->unsegmented.front().image;
     LineDetectorOptions detector = options_.detector;
-    if (detector.roi.boundary().empty()) detector.roi = DefaultRoi(image.width(), image.height());
+    if (detector.roi.boundary().empty()) {
+      // The session's default: the middle 80 % (docs/line-detection.md).
+      detector.roi = RoiShape::DefaultFor(image.width(), image.height()).ToRegion();
+    }
     std::string why;
     if (!detector.roi.FitsInImage(image.width(), image.height())) {
       why = "the ROI " + detector.roi.description() + " extends beyond the " +
