@@ -68,6 +68,7 @@ if(USCAL_BUILD_GUI)
   add_library(uscal_studio_demo STATIC
     studio_demo/annotation_demo.cpp
     studio_demo/demo_workflow.cpp
+    studio_demo/live_bench.cpp
     studio_demo/plus_demo.cpp
   )
   target_link_libraries(uscal_studio_demo PUBLIC uscal_ui)

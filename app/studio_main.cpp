@@ -1,11 +1,16 @@
 // uscal-studio: the desktop application (cli.md):
 //   uscal-studio [--version] [--demo] [--session FILE] [--read-only]
 //                [--screenshot FILE.png [--screenshot-step STEP] [--plus-data DIR]]
+//                [--bench-live [--bench-phantom P] [--bench-seconds S] [--bench-frame-rate R]
+//                 [--bench-size WxH]]
 // The session (--session FILE, default: the user's data folder) is restored when it exists,
 // autosaved into once data is loaded, and locked against a second window; --read-only opens
 // a locked one without asking. --demo opens on the embedded default, a simulated Cambridge
 // scan (no files, no hardware), unless a session was restored. --screenshot walks the demo
 // to STEP, writes a PNG of the window and exits (without a session unless one is given).
+// --bench-live live-calibrates the simulated source in the Live tab, prints the frames shown
+// and the pipeline's figures (app/studio_demo/live_bench.h; `uscal bench live` runs it) and
+// exits, without a session unless one is given.
 #include <QApplication>
 #include <QCommandLineParser>
 #include <QDir>
@@ -20,6 +25,7 @@
 #include <vector>
 
 #include "app/studio_demo/demo_workflow.h"
+#include "app/studio_demo/live_bench.h"
 #include "app/version.h"
 #include "core/util/resource_paths.h"
 #include "ui/main_window.h"
@@ -102,8 +108,36 @@ int main(int argc, char** argv) {
   const QCommandLineOption plus_data("plus-data", "Where the plus-* screenshot steps find PLUS's "
                                      "fCal 2.0 test data (default ../shared/data).", "DIR",
                                      "../shared/data");
-  parser.addOptions({demo, session, read_only, screenshot, step, export_path, plus_data});
+  const QCommandLineOption bench_live("bench-live", "Live-calibrate the simulated source in the "
+                                      "Live tab, print frames shown, solves and latencies, exit.");
+  const QCommandLineOption bench_phantom("bench-phantom", "--bench-live's phantom: cambridge "
+                                         "or single-wall.", "P", "cambridge");
+  const QCommandLineOption bench_seconds("bench-seconds", "--bench-live's scan length.", "S", "20");
+  const QCommandLineOption bench_rate("bench-frame-rate", "--bench-live's frames/s.", "R", "30");
+  const QCommandLineOption bench_size("bench-size", "--bench-live's image size.", "WxH", "820x616");
+  parser.addOptions({demo, session, read_only, screenshot, step, export_path, plus_data,
+                     bench_live, bench_phantom, bench_seconds, bench_rate, bench_size});
   parser.process(application);
+  uscal::ui::LiveBenchOptions bench;
+  if (parser.isSet(bench_live)) {
+    bool seconds_ok = false, rate_ok = false, width_ok = false, height_ok = false;
+    const QStringList size = parser.value(bench_size).split('x');
+    bench.phantom = parser.value(bench_phantom);
+    bench.seconds = parser.value(bench_seconds).toDouble(&seconds_ok);
+    bench.frame_rate = parser.value(bench_rate).toDouble(&rate_ok);
+    if (size.size() == 2) {
+      bench.width = size[0].toInt(&width_ok);
+      bench.height = size[1].toInt(&height_ok);
+    }
+    QString why;
+    if (!seconds_ok) why = "--bench-seconds: '" + parser.value(bench_seconds) + "' is not a number";
+    if (!rate_ok) why = "--bench-frame-rate: '" + parser.value(bench_rate) + "' is not a number";
+    if (!width_ok || !height_ok) why = "--bench-size: '" + parser.value(bench_size) + "' is not WxH";
+    if (!why.isEmpty() || !bench.IsValid(&why)) {
+      std::fprintf(stderr, "uscal-studio: %s\n", qPrintable(why));
+      return 2;
+    }
+  }
 
   const auto target = uscal::ui::ParseDemoStep(parser.value(step));
   if (!target) {
@@ -112,11 +146,11 @@ int main(int argc, char** argv) {
     return 2;
   }
   uscal::ui::MainWindow window;
-  // A screenshot run walks the demo from scratch: it neither restores nor overwrites the
+  // A screenshot or bench run starts from scratch: it neither restores nor overwrites the
   // user's autosave unless a session is named.
   using Outcome = uscal::ui::SessionKeeper::Outcome;
   Outcome outcome = Outcome::kStarted;
-  if (session_argument || !parser.isSet(screenshot)) {
+  if (session_argument || (!parser.isSet(screenshot) && !parser.isSet(bench_live))) {
     const QString path =
         session_argument ? QString::fromStdString(*session_argument) : DefaultSessionPath();
     outcome = window.OpenSession(path, parser.isSet(read_only) ? uscal::ui::WhenLocked::kOpenReadOnly
@@ -132,7 +166,12 @@ int main(int argc, char** argv) {
   }
   window.show();
 
-  if (parser.isSet(screenshot)) {
+  if (parser.isSet(bench_live)) {
+    auto* run = new uscal::ui::LiveBench(&window, bench, &window);
+    QObject::connect(run, &uscal::ui::LiveBench::finished, &window,
+                     [](int exit_code) { QApplication::exit(exit_code); });
+    QTimer::singleShot(0, run, &uscal::ui::LiveBench::Start);
+  } else if (parser.isSet(screenshot)) {
     const QString png = parser.value(screenshot);
     const QString xml = parser.isSet(export_path)
                             ? parser.value(export_path)

@@ -19,6 +19,7 @@ add_library(uscal_ui STATIC
   frame_browser_widget.cpp
   frame_review_widget.cpp
   frame_status_strip.cpp
+  gray_image_renderer.cpp
   histogram_chart_widget.cpp
   image_view.cpp
   job_progress_bar.cpp
@@ -42,6 +43,7 @@ add_library(uscal_ui STATIC
   results_panel.cpp
   roi_editor.cpp
   roi_numbers_widget.cpp
+  scene3d_page.cpp
   scene3d_widget.cpp
   send_to_slicer_widget.cpp
   session_controller.cpp

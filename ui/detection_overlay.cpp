@@ -33,15 +33,19 @@ void PaintLineDetection(QPainter* painter, const QTransform& image_to_widget,
                         std::optional<bool> by_hand) {
   const bool accepted = by_hand.value_or(detection.accepted);
   painter->save();
-  painter->setRenderHint(QPainter::Antialiasing);
+  // The scan lines are vertical: drawn in one call and without antialiasing, which made
+  // them the costliest part of a live repaint (40 translucent lines the image's height).
   QPen scan_pen(kScanLine, 1);
   scan_pen.setCosmetic(true);
+  painter->setPen(scan_pen);
+  QVector<QLineF> spans;
   for (const ScanLineResult& scan : detection.scan_lines) {
-    painter->setPen(scan_pen);
     for (const ColumnSpan& span : scan.spans) {
-      painter->drawLine(image_to_widget.map(QLineF(scan.x, span.top, scan.x, span.bottom)));
+      spans.push_back(image_to_widget.map(QLineF(scan.x, span.top, scan.x, span.bottom)));
     }
   }
+  painter->drawLines(spans);
+  painter->setRenderHint(QPainter::Antialiasing);
   if (detection.has_line) {
     QPen line_pen(accepted ? kInlier : kOutlier, 2, accepted ? Qt::SolidLine : Qt::DashLine);
     line_pen.setCosmetic(true);

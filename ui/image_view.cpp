@@ -22,6 +22,7 @@ ImageView::ImageView(QWidget* parent) : QWidget(parent) {
 void ImageView::SetImage(const GrayImage& image) {
   const bool same_size = image.width() == image_.width() && image.height() == image_.height();
   image_ = image;
+  ++image_serial_;
   if (image_.empty()) {
     qimage_ = QImage();
   } else {
@@ -117,7 +118,9 @@ void ImageView::RebuildColourTable() {
   for (int i = 0; i < 256; ++i) {
     const int grey = static_cast<int>(std::clamp((i - low) / window_ * 255.0, 0.0, 255.0));
     table[i] = qRgb(grey, grey, grey);
+    table_[i] = table[i];
   }
+  ++table_serial_;
   qimage_.setColorTable(table);
 }
 
@@ -161,12 +164,19 @@ void ImageView::paintEvent(QPaintEvent*) {
                      empty_text_);
     return;
   }
-  const QTransform transform = ImageToWidget();
-  painter.save();
-  painter.setTransform(transform);
-  painter.setRenderHint(QPainter::SmoothPixmapTransform, transform.m11() < 1);
-  painter.drawImage(QRectF(-0.5, -0.5, image_.width(), image_.height()), qimage_);
-  painter.restore();
+  if (painted_serial_ != image_serial_) {
+    painted_serial_ = image_serial_;
+    ++new_images_painted_;
+  }
+  const QTransform transform = ImageToWidget();  // a scale and a shift: pixel (u, v) at
+  const ScreenKey key{image_serial_, table_serial_, transform.m11(), transform.dx(),
+                      transform.dy(), rect()};  // (dx + scale u, dy + scale v)
+  if (!(key == screen_key_)) {
+    screen_rect_ = RenderGrayImage(image_, table_, key.scale, key.offset_x, key.offset_y,
+                                   key.target, &screen_);
+    screen_key_ = key;
+  }
+  if (!screen_rect_.isEmpty()) painter.drawImage(screen_rect_.topLeft(), screen_);
   if (detection_) PaintLineDetection(&painter, transform, *detection_, fraction_p_, by_hand_);
   editor_.Paint(&painter, transform);
   // The window/level readout, bottom left, on a dark band.

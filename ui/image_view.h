@@ -11,6 +11,7 @@
 
 #include "core/data/gray_image.h"
 #include "core/segmentation/line_detection.h"
+#include "ui/gray_image_renderer.h"
 #include "ui/roi_editor.h"
 
 namespace uscal::ui {
@@ -47,6 +48,10 @@ class ImageView : public QWidget {
   Eigen::Vector2d WidgetToImage(const QPointF& point) const;
   const RoiEditor& roi_editor() const { return editor_; }
   const std::optional<LineDetection>& detection() const { return detection_; }
+  // Paints that put an image given to SetImage since the previous paint on screen: the
+  // frames shown, counted where they are drawn (`uscal bench live`). An image replaced
+  // before it was painted is not counted.
+  long long new_images_painted() const { return new_images_painted_; }
 
  signals:
   // A finished ROI edit (drawn shape closed, handle or shape released after a drag).
@@ -83,6 +88,26 @@ class ImageView : public QWidget {
   enum class Drag { kNone, kPan, kWindowLevel, kRoi };
   Drag drag_ = Drag::kNone;
   QPointF drag_last_;
+  // The frame as put on screen (RenderGrayImage), redrawn only when the frame, the table or
+  // the view's zoom, pan or size changed: a repaint for the overlay or the ROI is a blit.
+  struct ScreenKey {
+    long long image_serial = -1, table_serial = -1;
+    double scale = 0, offset_x = 0, offset_y = 0;
+    QRect target;
+    bool operator==(const ScreenKey& o) const {
+      return image_serial == o.image_serial && table_serial == o.table_serial &&
+             scale == o.scale && offset_x == o.offset_x && offset_y == o.offset_y &&
+             target == o.target;
+    }
+  };
+  GreyTable table_{};
+  long long table_serial_ = 0;
+  QImage screen_;
+  QRect screen_rect_;
+  ScreenKey screen_key_;
+  long long image_serial_ = 0;    // SetImage calls
+  long long painted_serial_ = 0;  // the serial of the image painted last
+  long long new_images_painted_ = 0;
 };
 
 }  // namespace uscal::ui

@@ -139,8 +139,14 @@ LiveCalibrationPanel::LiveCalibrationPanel(LiveCalibrationController* controller
   connect(start_, &QPushButton::clicked, this, &LiveCalibrationPanel::startRequested);
   connect(controller_, &LiveCalibrationController::statusChanged, this,
           &LiveCalibrationPanel::ShowStatus);
-  connect(controller_, &LiveCalibrationController::stateChanged, this, [this] {
-    ShowStatus();
+  // A state change (a solve starting or ending, four a second) changes the signal and the
+  // buttons; the bars, chart and figures change with a solve's status only.
+  connect(controller_, &LiveCalibrationController::stateChanged, this, [this](LiveState state) {
+    if (state == LiveState::kIdle || state == LiveState::kStopped) {
+      ShowStatus();
+    } else {
+      ShowSignal(controller_->status());
+    }
     UpdateEditable();
   });
   connect(phantom_, &QComboBox::currentIndexChanged, this, [this] {

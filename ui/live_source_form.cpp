@@ -127,6 +127,7 @@ DeviceSetOptions LiveSourceForm::Options() const {
   switch (kind()) {
     case LiveSourceKind::kSimulated:
       options.simulated = address;
+      options.simulation = simulation_;
       options.protocol = protocol_->currentText().toStdString();
       break;
     case LiveSourceKind::kPlayback: options.playback = address; break;

@@ -26,6 +26,9 @@ class LiveSourceForm : public QWidget {
   DeviceSetOptions Options() const;
   // The source can be changed only while no devices run.
   void SetEditable(bool editable);
+  // The simulated scan's size, rate and length (the form chooses its phantom and protocol;
+  // the defaults are simulate's). `uscal-studio --bench-live` asks for 820 x 616 at 30/s.
+  void SetSimulation(const SimulationOptions& simulation) { simulation_ = simulation; }
 
  private:
   void ShowKind();
@@ -38,6 +41,7 @@ class LiveSourceForm : public QWidget {
   QComboBox* protocol_;  // the simulated operator's scan (`uscal record --protocol`)
   QLineEdit* pedal_;
   QLineEdit* poses_only_;  // a tool: a frame per pose, no images (`uscal record --poses-only`)
+  SimulationOptions simulation_;
 };
 
 }  // namespace uscal::ui

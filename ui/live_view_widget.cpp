@@ -36,6 +36,7 @@ QString DefaultRecordingFolder() {
 }
 
 constexpr int kFlashMs = 350;
+constexpr int kStatsMs = 250;
 const char* kIndicatorIdle = "QLabel { background: #e6e6e6; color: #444; padding: 4px; border-radius: 4px; }";
 const char* kIndicatorLit = "QLabel { background: #2ea043; color: white; padding: 4px; border-radius: 4px; "
                             "font-weight: bold; }";
@@ -126,6 +127,10 @@ LiveViewWidget::LiveViewWidget(LiveController* controller,
   trigger_indicator_->setStyleSheet(kIndicatorIdle);
   trigger_indicator_->setText("Triggers (pedal, space bar): 0");
   message_ = label("liveMessageLabel");
+  stats_timer_ = new QTimer(this);
+  stats_timer_->setSingleShot(true);
+  stats_timer_->setInterval(kStatsMs);
+  connect(stats_timer_, &QTimer::timeout, this, &LiveViewWidget::ShowStats);
   open_recording_ = Button("Calibrate this recording", "liveOpenRecordingButton");
   open_recording_->hide();
   pivot_recording_ = Button("Pivot-calibrate this recording", "livePivotRecordingButton");
@@ -363,7 +368,9 @@ void LiveViewWidget::ShowFrame() {
   const auto& frame = controller_->latest_frame();
   if (frame && !frame->image.empty()) view_->SetImage(frame->image);  // poses only: no image
   if (!LiveRunning() && view_->detection()) view_->SetDetection(std::nullopt, 0);
-  ShowStats();
+  // The rates and counters at most every kStatsMs, not with every frame: each new text
+  // lays its labels out again, which at 30 frames/s cost the GUI thread more than the image.
+  if (!stats_timer_->isActive()) stats_timer_->start();
 }
 
 bool LiveViewWidget::LiveRunning() const {

@@ -16,6 +16,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QTimer>
 #include <QWidget>
 
 #include "ui/live_calibration_controller.h"
@@ -95,6 +96,7 @@ class LiveViewWidget : public QWidget {
   QLabel* failure_;
   QLabel* trigger_indicator_;
   QLabel* message_;
+  QTimer* stats_timer_;  // the stats shown after a frame, at most four times a second
   QPushButton* open_recording_;
   QPushButton* pivot_recording_;
   QPushButton* review_calibration_;

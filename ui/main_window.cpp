@@ -35,7 +35,7 @@
 #include "ui/pivot_panel.h"
 #include "ui/residual_list_widget.h"
 #include "ui/results_panel.h"
-#include "ui/scene3d_widget.h"
+#include "ui/scene3d_page.h"
 
 namespace uscal::ui {
 
@@ -185,8 +185,8 @@ QWidget* MainWindow::BuildTabs() {
   review_ = new FrameReviewWidget(controller_, this);
   results_ = new ResultsPanel(controller_, this);
   results_->setObjectName("resultsPanel");
-  scene_view_ = new Scene3DWidget(this);
-  scene_view_->setObjectName("sceneView");
+  scene_view_ = new Scene3DPage(this);  // makes its OpenGL view when first shown
+  scene_view_->setObjectName("scenePage");
   residual_list_ = new ResidualListWidget(this);
   residual_list_->setObjectName("residualList");
   frames_pages_ = new QStackedWidget(this);

@@ -37,7 +37,7 @@ class LogPanel;
 class PivotPanel;
 class ResidualListWidget;
 class ResultsPanel;
-class Scene3DWidget;
+class Scene3DPage;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -97,7 +97,7 @@ class MainWindow : public QMainWindow {
   FrameBrowserWidget* frame_browser_ = nullptr;
   FrameReviewWidget* review_ = nullptr;
   ResultsPanel* results_ = nullptr;
-  Scene3DWidget* scene_view_ = nullptr;
+  Scene3DPage* scene_view_ = nullptr;
   LogPanel* log_ = nullptr;
   LiveViewWidget* live_view_ = nullptr;
   AnnotationPanel* annotation_panel_ = nullptr;

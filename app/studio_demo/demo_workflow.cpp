@@ -15,6 +15,7 @@
 #include "ui/evaluation_panel.h"
 #include "ui/live_view_widget.h"
 #include "ui/pivot_panel.h"
+#include "ui/scene3d_page.h"
 #include "ui/scene3d_widget.h"
 
 namespace uscal::ui {
@@ -117,7 +118,7 @@ void DemoWorkflow::Advance(SessionState state) {
       if (target_ == DemoStep::kCalibrate) return Finish(true, "calibrated");
       if (target_ == DemoStep::kScene) {
         window_->ShowTab(MainWindow::Tab::kScene);
-        WindowPart<Scene3DWidget>(window_, "sceneView")->RotateCamera(35, 20);
+        WindowPart<Scene3DPage>(window_, "scenePage")->view()->RotateCamera(35, 20);
         return Finish(true, "3-D view");
       }
       session.calibration().RequestExport(export_path_.toStdString(),
