@@ -58,9 +58,9 @@ CoverageBarsWidget::CoverageBarsWidget(QWidget* parent) : QWidget(parent) {
     row.bar->setStyleSheet(kBarLacking);
     row.figures = new QLabel(this);
     row.figures->setObjectName(QString("liveCoverageFigures%1").arg(r));
-    // Wide enough for "100.0 of 25 deg" and "100 of 30 % of the image": no reflow.
+    // Wide enough for "100.0 of 25 deg" and "100 of 75 % of the image  ok": no reflow.
     row.figures->setMinimumWidth(
-        row.figures->fontMetrics().horizontalAdvance("100 of 30 % of the image") + 4);
+        row.figures->fontMetrics().horizontalAdvance("100 of 75 % of the image  ok") + 4);
     grid->addWidget(row.name, r, 0);
     grid->addWidget(row.bar, r, 1);
     grid->addWidget(row.figures, r, 2);
@@ -82,7 +82,9 @@ void CoverageBarsWidget::SetCoverage(const std::vector<MotionCoverageItem>& item
     const bool met = measured && item.met();
     row.name->setText(QString::fromStdString(item.name));
     row.bar->setValue(measured ? static_cast<int>(item.fill() * kFillScale) : 0);
-    row.bar->setStyleSheet(met ? kBarMet : kBarLacking);
+    // A new style sheet re-polishes the bar: set only when the colour changes.
+    const char* style = met ? kBarMet : kBarLacking;
+    if (row.bar->styleSheet() != style) row.bar->setStyleSheet(style);
     row.figures->setText(CoverageFigures(item, measured) + (met ? "  ok" : ""));
     const QString words = MotionWords(item.motion);
     for (QWidget* w : {static_cast<QWidget*>(row.name), static_cast<QWidget*>(row.bar),

@@ -1,5 +1,6 @@
 #include "ui/detection_overlay.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace uscal::ui {
@@ -33,18 +34,20 @@ void PaintLineDetection(QPainter* painter, const QTransform& image_to_widget,
                         std::optional<bool> by_hand) {
   const bool accepted = by_hand.value_or(detection.accepted);
   painter->save();
-  // The scan lines are vertical: drawn in one call and without antialiasing, which made
-  // them the costliest part of a live repaint (40 translucent lines the image's height).
-  QPen scan_pen(kScanLine, 1);
-  scan_pen.setCosmetic(true);
-  painter->setPen(scan_pen);
-  QVector<QLineF> spans;
+  // The scan lines are vertical: filled as one-pixel-wide rectangles, not stroked with
+  // antialiasing, which made them the costliest part of a live repaint (40 translucent
+  // lines the image's height, 30 times a second).
   for (const ScanLineResult& scan : detection.scan_lines) {
     for (const ColumnSpan& span : scan.spans) {
-      spans.push_back(image_to_widget.map(QLineF(scan.x, span.top, scan.x, span.bottom)));
+      const QLineF on_screen =
+          image_to_widget.map(QLineF(scan.x, span.top, scan.x, span.bottom));
+      const int top = static_cast<int>(std::lround(std::min(on_screen.y1(), on_screen.y2())));
+      const int bottom = static_cast<int>(std::lround(std::max(on_screen.y1(), on_screen.y2())));
+      painter->fillRect(QRect(static_cast<int>(std::floor(on_screen.x1())), top, 1,
+                              bottom - top + 1),
+                        kScanLine);
     }
   }
-  painter->drawLines(spans);
   painter->setRenderHint(QPainter::Antialiasing);
   if (detection.has_line) {
     QPen line_pen(accepted ? kInlier : kOutlier, 2, accepted ? Qt::SolidLine : Qt::DashLine);

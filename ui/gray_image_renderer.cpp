@@ -53,7 +53,10 @@ QRect RenderGrayImage(const GrayImage& image, const GreyTable& table, double sca
                                  image.width());
   const Spans rows = SpansFor(covered.top(), covered.bottom() + 1, scale, offset_y,
                               image.height());
-  std::vector<unsigned> sums(covered.width());
+  // The source columns the target reads, summed down each screen row's source rows (one
+  // contiguous pass per source row), then across each screen pixel's columns.
+  const int u_begin = columns.first.front(), u_end = columns.last.back();
+  std::vector<unsigned> column_sums(u_end - u_begin);
   for (int y = 0; y < covered.height(); ++y) {
     auto* line = reinterpret_cast<QRgb*>(out->scanLine(y));
     const int v0 = rows.first[y], v1 = rows.last[y];
@@ -62,19 +65,17 @@ QRect RenderGrayImage(const GrayImage& image, const GreyTable& table, double sca
       for (int x = 0; x < covered.width(); ++x) line[x] = table[source[columns.first[x]]];
       continue;
     }
-    std::fill(sums.begin(), sums.end(), 0u);
+    std::fill(column_sums.begin(), column_sums.end(), 0u);
     for (int v = v0; v < v1; ++v) {
-      const uint8_t* source = image.row(v);
-      for (int x = 0; x < covered.width(); ++x) {
-        unsigned sum = 0;
-        for (int u = columns.first[x]; u < columns.last[x]; ++u) sum += source[u];
-        sums[x] += sum;
-      }
+      const uint8_t* source = image.row(v) + u_begin;
+      for (size_t u = 0; u < column_sums.size(); ++u) column_sums[u] += source[u];
     }
     for (int x = 0; x < covered.width(); ++x) {
+      unsigned sum = 0;
+      for (int u = columns.first[x]; u < columns.last[x]; ++u) sum += column_sums[u - u_begin];
       const unsigned count =
           static_cast<unsigned>((v1 - v0) * (columns.last[x] - columns.first[x]));
-      line[x] = table[(sums[x] + count / 2) / count];
+      line[x] = table[(sum + count / 2) / count];
     }
   }
   return covered;

@@ -110,26 +110,28 @@ LiveCalibrationPanel::LiveCalibrationPanel(LiveCalibrationController* controller
   chart_->setObjectName("livePrecisionChartWidget");
   advice_ = new ElidedLabel(this);  // one line; the whole advice in its tooltip
   advice_->setObjectName("liveCalibrateAdvice");
-  figures_ = new QLabel(this);
+  figures_ = new ElidedLabel(this);  // a line that grows must not widen the pane
   figures_->setObjectName("liveCalibrateFigures");
-  figures_->setTextInteractionFlags(Qt::TextSelectableByMouse);
 
+  // Three short rows: the pane beside the centre's live image is narrow.
   auto* choice = new QHBoxLayout;
   choice->addWidget(new QLabel("phantom", this));
-  choice->addWidget(phantom_);
+  choice->addWidget(phantom_, 1);
   choice->addWidget(new QLabel("target", this));
   choice->addWidget(target_);
-  choice->addStretch(1);
-  choice->addWidget(start_);
   auto* detector = new QHBoxLayout;
   detector->addWidget(new QLabel("ROI", this));
   detector->addWidget(roi_, 1);
-  detector->addWidget(stop_when_good_);
+  auto* start = new QHBoxLayout;
+  start->addWidget(stop_when_good_);
+  start->addStretch(1);
+  start->addWidget(start_);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
   layout->setSpacing(4);
   layout->addLayout(choice);
   layout->addLayout(detector);
+  layout->addLayout(start);
   layout->addWidget(signal_);
   layout->addWidget(bars_);
   layout->addWidget(chart_, 1);
@@ -223,7 +225,7 @@ void LiveCalibrationPanel::ShowStatus() {
                      status.state == LiveState::kIdle ? target_->value() : status.target_mm);
   advice_->SetFullText(status.advice.empty() ? QString()
                                              : "Advice: " + QString::fromStdString(status.advice));
-  figures_->setText(
+  figures_->SetFullText(
       status.state == LiveState::kIdle
           ? QString()
           : QString("%1 frames (%2 with lines, %3 waiting), %4 solves, latency %5 s (at most %6 s)")

@@ -62,7 +62,7 @@ class LiveCalibrationPanel : public QWidget {
   CoverageBarsWidget* bars_;
   PrecisionChartWidget* chart_;
   ElidedLabel* advice_;
-  QLabel* figures_;
+  ElidedLabel* figures_;
   bool start_enabled_ = false;
 };
 

@@ -8,7 +8,6 @@
 #include <QHBoxLayout>
 #include <QScrollArea>
 #include <QShortcut>
-#include <QSplitter>
 #include <QStandardPaths>
 #include <QTabWidget>
 #include <QTimer>
@@ -161,11 +160,13 @@ LiveViewWidget::LiveViewWidget(LiveController* controller,
   layout->addLayout(connection);
   layout->addLayout(path_row);
   layout->addLayout(recording);
-  // The image with its rates above, and one of two pages below: the live calibration (its
-  // mode) or the devices' readouts. A divider between them moves only when dragged, so
-  // neither page moves the image when its content changes (issue 18).
-  auto* image_pane = new QWidget(this);
-  auto* image_layout = new QVBoxLayout(image_pane);
+  // The image with its rates is a pane of its own, which the window shows in its centre
+  // while this tab is shown (the centre's session image is not needed then, and the live
+  // image gets the room); below the controls, one of two pages: the live calibration (its
+  // mode) or the devices' readouts.
+  image_pane_ = new QWidget(this);
+  image_pane_->setObjectName("liveImagePane");
+  auto* image_layout = new QVBoxLayout(image_pane_);
   image_layout->setContentsMargins(0, 0, 0, 0);
   image_layout->addWidget(view_, 1);
   image_layout->addLayout(rates);
@@ -188,17 +189,7 @@ LiveViewWidget::LiveViewWidget(LiveController* controller,
   calibration_scroll->setFrameShape(QFrame::NoFrame);
   calibration_scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   details->addTab(calibration_scroll, "Live calibrate");
-  auto* splitter = new QSplitter(Qt::Vertical, this);
-  splitter->setObjectName("liveSplitter");
-  splitter->setChildrenCollapsible(false);
-  splitter->addWidget(image_pane);
-  splitter->addWidget(details);
-  splitter->setStretchFactor(0, 1);
-  splitter->setStretchFactor(1, 0);
-  // The pages start at the live calibration's whole height where the screen has it.
-  splitter->setSizes({view_->minimumHeight(), calibration_panel_->sizeHint().height() +
-                                                  details->tabBar()->sizeHint().height()});
-  layout->addWidget(splitter, 1);
+  layout->addWidget(details, 1);
   layout->addWidget(failure_);
   layout->addWidget(message_);
   layout->addWidget(open_recording_);

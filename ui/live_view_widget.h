@@ -37,6 +37,9 @@ class LiveViewWidget : public QWidget {
 
   LiveSourceForm* source_form() { return source_; }
   ImageView* image_view() { return view_; }
+  // The live image with its state, rates and counters: the window shows it in its centre
+  // while the Live tab is shown (MainWindow), so it is not in this widget's layout.
+  QWidget* image_pane() { return image_pane_; }
   // The recording's target (default: uscal-recording.igs.mha in the documents folder).
   void SetRecordingPath(const QString& path);
   // Where a live calibration run keeps its marker (beside the session). A marker already
@@ -87,6 +90,7 @@ class LiveViewWidget : public QWidget {
   QLineEdit* recording_path_;
   QPushButton* choose_path_;
   ImageView* view_;
+  QWidget* image_pane_;
   QLabel* state_;
   QLabel* video_rate_;
   QLabel* tracker_rate_;

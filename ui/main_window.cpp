@@ -208,6 +208,9 @@ QWidget* MainWindow::BuildTabs() {
   tabs_->addTab(live_view_, "Live");
   tabs_->addTab(pivot_panel_, "Pivot");
   tabs_->addTab(evaluation_panel_, "Evaluation");
+  // The Live tab's image takes the centre while the tab is shown (ShowCentrePage).
+  centre_pages_->addWidget(live_view_->image_pane());
+  connect(tabs_, &QTabWidget::currentChanged, this, &MainWindow::ShowCentrePage);
   tabs_->setUsesScrollButtons(false);
   tabs_->setDocumentMode(true);
   tabs_->setMinimumSize(std::max(380, tabs_->tabBar()->sizeHint().width() + 8), 300);
@@ -349,9 +352,21 @@ void MainWindow::ShowWorkflowStep2() {
   // The step is as tall as the page shown, not as the tallest page.
   annotation_panel_->setSizePolicy(QSizePolicy::Preferred, annotating ? QSizePolicy::Preferred : QSizePolicy::Ignored);
   detector_panel_->setSizePolicy(QSizePolicy::Preferred, annotating ? QSizePolicy::Ignored : QSizePolicy::Preferred);
-  centre_pages_->setCurrentWidget(annotating ? static_cast<QWidget*>(annotation_workspace_) : image_view_);
+  ShowCentrePage();
   frames_pages_->setCurrentWidget(annotating ? static_cast<QWidget*>(residual_list_) : review_);
   step2_box_->setTitle(annotating ? "2. Annotate the targets" : "2. ROI and line detection");
+}
+
+void MainWindow::ShowCentrePage() {
+  // The live image while the Live tab is shown (the session's frame waits behind it), else
+  // the session's image or, for point targets, the annotation workspace.
+  const bool live = tabs_->currentWidget() == live_view_;
+  QWidget* page = live ? live_view_->image_pane()
+                  : controller_->session().annotating()
+                      ? static_cast<QWidget*>(annotation_workspace_)
+                      : image_view_;
+  centre_pages_->setCurrentWidget(page);
+  frame_browser_->setVisible(!live);
 }
 
 void MainWindow::ShowFrame(int frame) {

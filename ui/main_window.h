@@ -75,6 +75,7 @@ class MainWindow : public QMainWindow {
   void OnDocumentChanged();
   void ShowFrame(int frame);
   // Line detection (plane phantoms) or annotation (point targets) in step 2 and the centre.
+  void ShowCentrePage();
   void ShowWorkflowStep2();
   void ShowBanner(const QString& message, bool is_error);
   void HideBanner();

@@ -160,8 +160,6 @@ void DemoWorkflow::StartLive() {
 
 void DemoWorkflow::StartLiveCalibration() {
   LiveController* live = ShowLiveTabFailingOnErrors();
-  // The picture wants the Live tab wide: the dividers dragged, as a user would.
-  WindowPart<QSplitter>(window_, "mainSplitter")->setSizes({300, 380, 920});
   WindowPart<QTabWidget>(window_, "liveDetailTabs")->setCurrentIndex(1);
   connect(live, &LiveController::stateChanged, this, [this](AcquisitionState state) {
     // Connected: start live-calibrating, as the button does (once).
