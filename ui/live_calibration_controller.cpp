@@ -2,7 +2,6 @@
 
 #include <exception>
 
-#include "core/io/igstk_xml.h"
 #include "core/simulation/truth_json.h"
 #include "core/util/atomic_file.h"
 
@@ -55,11 +54,7 @@ QStringList LiveCalibrationController::KeepCalibration(const QString& recording,
   const CalibrationReport& report = *final_status.calibration;
   try {
     WriteFilesAtomically(
-        {{xml, CalibrationXmlText(report.probe_from_image, report.rms_mm,
-                                  std::string("US calibration - ") +
-                                      PhantomName(options().phantom) + " phantom (uscal, live)",
-                                  xml)},
-         {json, final_status.ToJson()}});
+        {{xml, LiveCalibrationXml(report, options().phantom, xml)}, {json, final_status.ToJson()}});
   } catch (const std::exception& e) {
     *error = QString::fromStdString(e.what());
     return {};

@@ -4,6 +4,8 @@
 #include <QHBoxLayout>
 #include <QVBoxLayout>
 
+#include "core/session/roi_text.h"
+#include "core/util/errors.h"
 #include "ui/coverage_bars_widget.h"
 #include "ui/elided_label.h"
 #include "ui/precision_chart_widget.h"
@@ -94,8 +96,9 @@ LiveCalibrationPanel::LiveCalibrationPanel(LiveCalibrationController* controller
   roi_->setObjectName("liveCalibrateRoi");
   roi_->setPlaceholderText("x, y, w, h (empty: the middle 80 % of the image)");
   roi_->setToolTip(
-      "The rectangle the line detector searches, in pixels (PLUS users type their "
-      "clip rectangle, e.g. 225, 40, 350, 510)");
+      "Where the line detector searches, in pixels, as uscal's --roi flags take it: a "
+      "rectangle x, y, w, h (PLUS users type their clip rectangle, e.g. 225, 40, 350, 510), "
+      "a polygon x,y; x,y; ... or a sector apex x, apex y, inner r, outer r, from, to (deg)");
   start_ = new QPushButton("Live calibrate", this);
   start_->setObjectName("liveCalibrateButton");
   start_->setToolTip("Record (to the file above) and calibrate while you scan; Stop ends both");
@@ -159,15 +162,22 @@ LiveCalibrationPanel::LiveCalibrationPanel(LiveCalibrationController* controller
 }
 
 std::optional<RoiShape> LiveCalibrationPanel::roi() const {
-  const QStringList parts = roi_->text().split(',', Qt::SkipEmptyParts);
-  if (parts.size() != 4) return std::nullopt;
-  int numbers[4];
-  for (int i = 0; i < 4; ++i) {
-    bool ok = false;
-    numbers[i] = parts[i].trimmed().toInt(&ok);
-    if (!ok) return std::nullopt;
+  QString why;
+  return ParsedRoi(&why);
+}
+
+std::optional<RoiShape> LiveCalibrationPanel::ParsedRoi(QString* why) const {
+  const std::string text = roi_->text().trimmed().toStdString();
+  if (text.empty()) return std::nullopt;
+  try {
+    const RoiShape shape = ParseRoiText(text, "ROI");  // the parser of `--roi` (core)
+    std::string invalid;
+    if (!shape.IsValid(&invalid)) throw InputError(invalid);
+    return shape;
+  } catch (const InputError& e) {
+    *why = QString::fromStdString(e.what());
+    return std::nullopt;
   }
-  return RoiShape::Rectangle(numbers[0], numbers[1], numbers[2], numbers[3]);
 }
 
 bool LiveCalibrationPanel::Options(LiveCalibrationOptions* options, QString* why) const {
@@ -175,16 +185,15 @@ bool LiveCalibrationPanel::Options(LiveCalibrationOptions* options, QString* why
   options->phantom = phantom();
   options->needs = CoverageNeedsFor(options->phantom);
   options->target_mm = target_->value();
-  if (roi_->text().trimmed().isEmpty()) return true;
-  const std::optional<RoiShape> shape = roi();
-  if (!shape) {
-    *why = QString(
-               "ROI '%1': type four whole numbers x, y, w, h (e.g. 225, 40, 350, 510), or "
-               "leave it empty for the middle 80 % of the image.")
-               .arg(roi_->text());
+  QString problem;
+  const std::optional<RoiShape> shape = ParsedRoi(&problem);
+  if (!problem.isEmpty()) {
+    *why = problem + ". Type four whole numbers x, y, w, h (e.g. 225, 40, 350, 510), a polygon "
+                     "x,y; x,y; ..., or a sector of six numbers as --roi-sector takes it; or "
+                     "leave it empty for the middle 80 % of the image.";
     return false;
   }
-  options->detector.roi = shape->ToRegion();
+  if (shape) options->detector.roi = shape->ToRegion();
   return true;
 }
 

@@ -30,7 +30,9 @@ class LiveCalibrationPanel : public QWidget {
   LiveCalibrationPanel(LiveCalibrationController* controller, QWidget* parent = nullptr);
 
   // What a run starts with: the phantom, the target and the ROI typed here (the rest
-  // default). False (with `why`) when the ROI text is not "x, y, w, h".
+  // default). False (with `why`) when the ROI text does not parse (core/session/roi_text.h:
+  // a rectangle "x, y, w, h", a polygon "x,y; x,y; ...", a sector of six numbers) or its
+  // shape is degenerate.
   bool Options(LiveCalibrationOptions* options, QString* why) const;
   // The ROI typed ("225, 40, 350, 510"), none when empty (the detector's default, the middle
   // 80 % of the image) or malformed.
@@ -48,6 +50,8 @@ class LiveCalibrationPanel : public QWidget {
   void startRequested();
 
  private:
+  // The ROI typed; none when empty, or (with `why`) when it does not parse or is degenerate.
+  std::optional<RoiShape> ParsedRoi(QString* why) const;
   void ShowStatus();
   void ShowSignal(const LiveCalibrationStatus& status);
   void UpdateEditable();

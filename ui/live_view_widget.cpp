@@ -13,6 +13,8 @@
 #include <QTimer>
 #include <QVBoxLayout>
 
+#include <exception>
+
 #include "core/geometry/frames.h"
 #include "core/simulation/truth_json.h"
 #include "ui/image_view.h"
@@ -235,7 +237,8 @@ LiveViewWidget::LiveViewWidget(LiveController* controller,
           [this] { emit pivotRecordingRequested(finished_path_, poses_only_tool_); });
   connect(review_calibration_, &QPushButton::clicked, this, [this] {
     review_calibration_->hide();
-    emit liveCalibrationReviewRequested(run_.recording, run_.phantom, run_.roi);
+    emit liveCalibrationReviewRequested(QString::fromStdString(run_.recording), run_.phantom,
+                                        run_.roi);
   });
   connect(calibration_panel_, &LiveCalibrationPanel::startRequested, this,
           &LiveViewWidget::StartLiveCalibration);
@@ -387,12 +390,16 @@ void LiveViewWidget::StartLiveCalibration() {
   options.observations_path = PathBesideSequence(path.toStdString(), ".lines.csv");
   options.calibration.source = options.observations_path;
   if (!calibration_->RequestStart(options)) return;  // refused in words (the signals)
-  run_ = LiveRunMarker{path, QString::fromStdString(options.observations_path), options.phantom,
+  run_ = LiveRunMarker{path.toStdString(), options.observations_path, options.phantom,
                        options.target_mm, calibration_panel_->roi()};
   QString error;
-  if (!run_marker_path_.isEmpty() && !WriteLiveRunMarker(run_marker_path_, run_, &error)) {
-    ShowMessage("The live calibration runs, but a kill would not be offered for review at the "
-                "next start: " + error, true);
+  if (!run_marker_path_.isEmpty()) {
+    try {
+      WriteLiveRunMarker(run_marker_path_.toStdString(), run_);
+    } catch (const std::exception& e) {
+      ShowMessage("The live calibration runs, but a kill would not be offered for review at "
+                  "the next start: " + QString::fromStdString(e.what()), true);
+    }
   }
   open_recording_->hide();
   pivot_recording_->hide();
@@ -411,10 +418,11 @@ void LiveViewWidget::EndLiveRun() {
 
 void LiveViewWidget::OnLiveStateChanged(LiveState state) {
   if (state != LiveState::kStopped) return;
-  if (!run_marker_path_.isEmpty()) RemoveLiveRunMarker(run_marker_path_);
+  if (!run_marker_path_.isEmpty()) RemoveLiveRunMarker(run_marker_path_.toStdString());
+  const QString recording = QString::fromStdString(run_.recording);
   const LiveCalibrationStatus& status = calibration_->status();
   QString error;
-  const QStringList kept = calibration_->KeepCalibration(run_.recording, &error);
+  const QStringList kept = calibration_->KeepCalibration(recording, &error);
   if (!error.isEmpty()) {
     ShowMessage("The live calibration could not be kept beside the recording: " + error, true);
   } else if (!kept.isEmpty()) {
@@ -426,9 +434,9 @@ void LiveViewWidget::OnLiveStateChanged(LiveState state) {
                          QFileInfo(kept[1]).fileName()),
                 false);
   }
-  if (status.frames_received > 0 && QFileInfo::exists(run_.recording)) {
+  if (status.frames_received > 0 && QFileInfo::exists(recording)) {
     OfferReview(QString("Review this calibration in the session: %1 (%2 frames)")
-                    .arg(QFileInfo(run_.recording).fileName())
+                    .arg(QFileInfo(recording).fileName())
                     .arg(status.frames_received));
   }
 }
@@ -451,14 +459,23 @@ void LiveViewWidget::ShowSegmentedFrame() {
 
 bool LiveViewWidget::SetRunMarkerPath(const QString& path) {
   run_marker_path_ = path;
-  const std::optional<LiveRunMarker> found = ReadLiveRunMarker(path);
-  if (!found || !QFileInfo::exists(found->recording)) return false;
+  if (path.isEmpty()) return false;
+  std::optional<LiveRunMarker> found;
+  try {
+    found = ReadLiveRunMarker(path.toStdString());
+  } catch (const std::exception& e) {  // left for the user to look at, never acted on
+    ShowMessage(QString("A live calibration's marker could not be read, so nothing is offered "
+                        "from it: %1").arg(QString::fromStdString(e.what())), true);
+    return false;
+  }
+  const QString recording = found ? QString::fromStdString(found->recording) : QString();
+  if (!found || !QFileInfo::exists(recording)) return false;
   run_ = *found;
   calibration_panel_->SetPhantom(run_.phantom);
   ShowMessage(QString("A live calibration did not end (the studio was closed or killed while "
                       "scanning): its recording %1 and its observations were kept.")
-                  .arg(run_.recording), false);
-  OfferReview(QString("Calibrate what was kept: %1").arg(QFileInfo(run_.recording).fileName()));
+                  .arg(recording), false);
+  OfferReview(QString("Calibrate what was kept: %1").arg(QFileInfo(recording).fileName()));
   return true;
 }
 

@@ -9,7 +9,7 @@
 // while the user scans: the video then shows the newest segmented frame's detected line,
 // and the panel the coverage, the precision chart, the advice and the stop signal; when it
 // stops, the calibration opens in the session for review and export. A run in progress
-// leaves a marker beside the session (live_run_marker.h), so a studio killed mid-scan offers
+// leaves a marker beside the session (core/session/live_run_marker.h), so a studio killed mid-scan offers
 // the calibration of what was kept at its next start. Buttons are enabled from the
 // controllers' Accepts(input) on every state change; the widget only sends requests and
 // shows what the components report.
@@ -21,7 +21,7 @@
 
 #include "ui/live_calibration_controller.h"
 #include "ui/live_controller.h"
-#include "ui/live_run_marker.h"
+#include "core/session/live_run_marker.h"
 
 namespace uscal::ui {
 

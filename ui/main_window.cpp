@@ -28,7 +28,6 @@
 #include "ui/frame_review_widget.h"
 #include "ui/image_view.h"
 #include "ui/line_detector_panel.h"
-#include "ui/live_run_marker.h"
 #include "ui/live_view_widget.h"
 #include "ui/recording_review.h"
 #include "ui/log_panel.h"
@@ -115,7 +114,9 @@ MainWindow::MainWindow(QWidget* parent)
   // offered in the Live tab (a read-only window neither writes nor acts on markers).
   connect(keeper_, &SessionKeeper::sessionChanged, this,
           [this](const QString& path, bool read_only) {
-            if (live_view_->SetRunMarkerPath(read_only ? QString() : LiveRunMarkerPath(path))) {
+            if (live_view_->SetRunMarkerPath(
+                    read_only ? QString()
+                              : QString::fromStdString(LiveRunMarkerPath(path.toStdString())))) {
               ShowTab(Tab::kLive);
             }
           });

@@ -3,6 +3,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "core/calibration/calibration_model.h"
 #include "core/geometry/fixed_angles.h"
@@ -66,11 +67,10 @@ QString ReportHtml(const CalibrationReport& r) {
   html += Row("&beta;", Degrees(p.angles.beta), Degrees(s.angles.beta), "degrees", 3);
   html += Row("&gamma;", Degrees(p.angles.gamma), Degrees(s.angles.gamma), "degrees", 3);
   html += "</table>";
-  html += QString("RMS residual <b>%1 mm</b> over %2 equations; %3 of %4 frames used.<br>")
+  html += QString("RMS residual <b>%1 mm</b> over %2 equations; %3.<br>")
               .arg(r.rms_mm, 0, 'f', 3)
               .arg(r.num_equations)
-              .arg(r.num_inliers())
-              .arg(r.inlier_mask.size());
+              .arg(ObservationsUsedText(r));
   html += ConditionNumbersHtml(r);
   html += QString("Predicted precision of the image corner (%1, %2): %3 mm.<br>")
               .arg(r.corner.x(), 0, 'f', 0)
@@ -88,6 +88,29 @@ QString ReportHtml(const CalibrationReport& r) {
 }
 
 }  // namespace
+
+QString ObservationsUsedText(const CalibrationReport& r) {
+  const int observations = static_cast<int>(r.inlier_mask.size());
+  if (r.equations == CalibrationMethod::kPlane) {
+    return QString("%1 of %2 frames used (a line each)").arg(r.num_inliers()).arg(observations);
+  }
+  // A point target's observation is a point, and a frame may hold several: an N-wire
+  // frame's three N-fiducials give three, so "570 of 570 frames" was 570 points of 190
+  // frames.
+  std::set<int> frames, frames_used;
+  for (size_t i = 0; i < r.residuals.size(); ++i) {
+    frames.insert(r.residuals[i].frame);
+    if (i < r.inlier_mask.size() && r.inlier_mask[i]) frames_used.insert(r.residuals[i].frame);
+  }
+  if (frames.size() == r.residuals.size()) {
+    return QString("%1 of %2 frames used (a point each)").arg(r.num_inliers()).arg(observations);
+  }
+  return QString("%1 of %2 points used, from %3 of %4 frames")
+      .arg(r.num_inliers())
+      .arg(observations)
+      .arg(frames_used.size())
+      .arg(frames.size());
+}
 
 ResultsPanel::ResultsPanel(SessionController* controller, QWidget* parent)
     : QWidget(parent), controller_(controller) {

@@ -18,6 +18,11 @@
 
 namespace uscal::ui {
 
+// What a calibration used, counted in its observations: "55 of 55 frames used (a line
+// each)" for a plane, and for point targets, whose frames may hold several points (an N-wire
+// frame's three N-fiducials), "570 of 570 points used, from 190 of 190 frames".
+QString ObservationsUsedText(const CalibrationReport& report);
+
 class ResultsPanel : public QWidget {
   Q_OBJECT
  public:

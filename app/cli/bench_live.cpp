@@ -69,6 +69,9 @@ int RunStudioBench(const BenchLiveArguments& args) {
     throw InputError("bench live: no uscal-studio beside this uscal (a build without the GUI?): "
                      "give --studio PATH, or --pipeline-only for the pipeline without a window");
   }
+  if (!std::filesystem::exists(studio)) {
+    throw InputError("bench live: --studio '" + studio + "': no such file");
+  }
   if (args.platform != "xvfb" && args.platform != "offscreen" && args.platform != "current") {
     throw InputError("bench live: --platform '" + args.platform +
                      "' is not xvfb, offscreen or current");
@@ -104,8 +107,10 @@ int RunStudioBench(const BenchLiveArguments& args) {
   int status = 0;
   if (::waitpid(pid, &status, 0) != pid) throw InputError("bench live: waitpid failed");
   if (WIFEXITED(status) && WEXITSTATUS(status) == 127) {
-    throw InputError("bench live: could not run '" + command.front() +
-                     "' (is xvfb installed? --platform offscreen needs no X server)");
+    throw InputError("bench live: could not run " + command.front() +
+                     (args.platform == "xvfb"
+                          ? " (is xvfb installed? --platform offscreen needs no X server)"
+                          : std::string()));
   }
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }

@@ -6,7 +6,6 @@
 
 #include "app/cli/exit_codes.h"
 #include "app/cli/progress_line.h"
-#include "core/io/igstk_xml.h"
 #include "core/simulation/simulator.h"
 #include "core/simulation/truth_json.h"
 #include "core/util/atomic_file.h"
@@ -95,9 +94,7 @@ int LiveRecording::Finish(const DeviceSetOptions& source) {
   if (!args_.calibration_out.empty() && calibrated) {
     const CalibrationReport& report = *status.calibration;
     outputs.emplace_back(args_.calibration_out,
-                         CalibrationXmlText(report.probe_from_image, report.rms_mm,
-                                            "US calibration - " + args_.phantom +
-                                                " phantom (uscal, live)",
+                         LiveCalibrationXml(report, component_->options().phantom,
                                             args_.calibration_out));
   }
   WriteFilesAtomically(outputs);

@@ -19,10 +19,12 @@ target_sources(uscal_core PRIVATE
   live_calibration_options.cpp
   live_calibration_status.cpp
   live_coverage.cpp
+  live_run_marker.cpp
   machine_diagrams.cpp
   n_wire_session.cpp
   point_target_segmentation.cpp
   roi_shape.cpp
+  roi_text.cpp
   session_context.cpp
   session_document.cpp
   session_file.cpp

@@ -4,6 +4,7 @@
 
 #include <cstdio>
 
+#include "core/io/igstk_xml.h"
 #include "core/util/json_number.h"
 
 namespace uscal {
@@ -105,6 +106,14 @@ std::string LiveCalibrationStatus::ToJson() const {
   live["history"] = history_json;
   j["live"] = live;
   return j.dump(2) + "\n";
+}
+
+std::string LiveCalibrationXml(const CalibrationReport& report, Phantom phantom,
+                               const std::string& path) {
+  return CalibrationXmlText(report.probe_from_image, report.rms_mm,
+                            std::string("US calibration - ") + PhantomName(phantom) +
+                                " phantom (uscal, live)",
+                            path);
 }
 
 }  // namespace uscal

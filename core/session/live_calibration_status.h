@@ -60,4 +60,10 @@ struct LiveCalibrationStatus {
   std::string ToJson() const;
 };
 
+// The IGSTK XML of a live run's calibration, as `uscal record --calibration-out` and the
+// studio (NAME.calibration.xml) write it, described as "US calibration - cambridge phantom
+// (uscal, live)". `path` is where it goes (IGSTK XML names it).
+std::string LiveCalibrationXml(const CalibrationReport& report, Phantom phantom,
+                               const std::string& path);
+
 }  // namespace uscal

@@ -1,6 +1,7 @@
 #pragma once
 // The parts of the session file (session_file.h), one converter pair per struct, and the
-// typed access to a JSON object they read with. Only session_file*.cpp use it.
+// typed access to a JSON object they read with. Used by session_file*.cpp and by the live
+// calibration's run marker (live_run_marker.h), which stores its ROI as the session does.
 #include <cstdint>
 #include <nlohmann/json.hpp>
 #include <string>

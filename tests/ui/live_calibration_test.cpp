@@ -28,7 +28,7 @@
 #include "tests/ui/gui_test_support.h"
 #include "ui/coverage_bars_widget.h"
 #include "ui/live_calibration_panel.h"
-#include "ui/live_run_marker.h"
+#include "core/session/live_run_marker.h"
 #include "ui/live_source_form.h"
 #include "ui/live_view_widget.h"
 #include "ui/precision_chart_widget.h"
@@ -134,7 +134,7 @@ TEST(LiveCalibrationTest, PoorThenGoodOperatorStopsWhenGoodEnoughAndOpensForRevi
   Find<QCheckBox>(window, "liveCalibrateStopWhenGood")->setChecked(true);
   QTest::mouseClick(Find<QPushButton>(window, "liveCalibrateButton"), Qt::LeftButton);
   ASSERT_NE(live->state(), LiveState::kIdle) << Text(window, "liveMessageLabel").toStdString();
-  EXPECT_TRUE(QFile::exists(LiveRunMarkerPath(QString::fromStdString(session))));
+  EXPECT_TRUE(QFile::exists(QString::fromStdString(LiveRunMarkerPath(session))));
 
   // The poor motion (translation only): a few solves in, the panel names the missing tilt,
   // its bar is not full, and the signal says to keep scanning.
@@ -163,7 +163,7 @@ TEST(LiveCalibrationTest, PoorThenGoodOperatorStopsWhenGoodEnoughAndOpensForRevi
     EXPECT_TRUE(bars->RowText(row).endsWith("ok")) << bars->RowText(row).toStdString();
   }
   EXPECT_GE(Find<PrecisionChartWidget>(window, "livePrecisionChartWidget")->point_count(), 3);
-  EXPECT_FALSE(QFile::exists(LiveRunMarkerPath(QString::fromStdString(session))));
+  EXPECT_FALSE(QFile::exists(QString::fromStdString(LiveRunMarkerPath(session))));
 
   // No frame lost: the recording, the observations and the component hold the same frames.
   ASSERT_TRUE(QTest::qWaitFor(

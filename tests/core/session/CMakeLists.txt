@@ -9,7 +9,9 @@ uscal_add_gtest(core_session_tests LABELS unit LIBS uscal_demo_files SOURCES
   previous_session_test.cpp
   machine_diagrams_test.cpp
   n_wire_session_test.cpp
+  live_run_marker_test.cpp
   roi_shape_test.cpp
+  roi_text_test.cpp
   session_file_test.cpp
   session_machine_test.cpp)
 
