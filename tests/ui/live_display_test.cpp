@@ -142,6 +142,27 @@ TEST(LiveDisplayTest, TheRoiFieldTakesTheShapesOfTheCliFlags) {
   EXPECT_FALSE(panel.roi().has_value()) << "empty: the default";
 }
 
+// `uscal bench live` runs the real studio (Qt's offscreen platform here) and passes its
+// figures on; no figure is judged for speed (that is the benchmark's, never a test's), but
+// none may be missing, and no frame may be lost from the recording or the observations.
+TEST(LiveBenchTest, TheCliRunsTheStudioAndNoFrameIsLost) {
+  const std::string out = ::uscal::ui::testing::RunUscal(
+      {"bench", "live", "--seconds", "3", "--platform", "offscreen"});
+  const auto figure = [&out](const std::string& key) {
+    const size_t at = out.find("\n" + key + ": ");
+    EXPECT_NE(at, std::string::npos) << key << " missing in:\n" << out;
+    return at == std::string::npos ? -1.0 : std::stod(out.substr(at + key.size() + 3));
+  };
+  for (const char* key : {"frames_shown_per_s", "solves_per_s", "solve_latency_mean",
+                          "segmentation_latency_mean", "gui_longest_stall"}) {
+    EXPECT_GE(figure(key), 0) << key;
+  }
+  EXPECT_GT(figure("frames_shown"), 0);
+  EXPECT_GT(figure("frames_recorded"), 0);
+  EXPECT_EQ(figure("frames_observed"), figure("frames_recorded"));
+  EXPECT_EQ(figure("frames_lost"), 0);
+}
+
 TEST(ResultsWordingTest, CountsWhatWasUsedInTheUnitsOfTheObservations) {
   CalibrationReport plane;
   plane.equations = CalibrationMethod::kPlane;
