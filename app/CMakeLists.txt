@@ -46,6 +46,7 @@ add_executable(uscal
   cli/bench_memory.cpp
   cli/bench_live.cpp
   cli/bench_coverage.cpp
+  cli/bench_needs.cpp
   cli/bench_motion_range.cpp
   cli/evaluate_command.cpp
   cli/reproduce_command.cpp

@@ -65,7 +65,7 @@ std::shared_ptr<Device> MakeSimulatedPair(const DeviceSetOptions& options,
                                           const PlaybackOptions& playback) {
   const SimulationOptions simulation = SimulationFor(options);
   if (simulation.phantom != Phantom::kPivot) {
-    return MakeSimulatedUltrasound(simulation, playback);
+    return MakeSimulatedUltrasound(simulation, playback, options.simulated_operator);
   }
   // The stylus pivoting in its divot: a tracker without images.
   if (options.poses_only.empty()) {

@@ -14,6 +14,8 @@
 
 namespace uscal {
 
+class SimulatedOperatorLink;
+
 struct DeviceSetOptions {
   // Sources: exactly one of these is set.
   std::string igtl;       // HOST:PORT of an OpenIGTLink server (PLUS Server, 3D Slicer)
@@ -26,6 +28,9 @@ struct DeviceSetOptions {
   IgtlClientOptions igtl_options;  // the address is set from `igtl` / `tracker`
   SimulationOptions simulation;    // the phantom and protocol are set from the names
   std::string protocol = "paper";  // simulated scan protocol (AllProtocolNames())
+  // With a protocol whose operator follows advice: how the live calibration's advice
+  // reaches it (devices/simulated_ultrasound.h); none: the operator hears nothing.
+  std::shared_ptr<SimulatedOperatorLink> simulated_operator;
   double speed = 1;                // simulated/playback speed; 1: real time
   // Optional USB HID foot pedal as a trigger: VID:PID (hex), button (0: any), layout.
   std::string pedal;

@@ -38,9 +38,24 @@ SequencePlayback::SequencePlayback(const std::string& path, PlaybackOptions opti
 
 SequencePlayback::SequencePlayback(std::string name, std::string orientation,
                                    std::function<TrackedSequence()> make, PlaybackOptions options)
+    : SequencePlayback(
+          std::move(name), std::move(orientation),
+          [make = std::move(make)]() -> FrameStream {
+            auto sequence = std::make_shared<TrackedSequence>(make());
+            auto next = std::make_shared<size_t>(0);
+            return [sequence, next](TrackedFrame* frame) {
+              if (*next >= sequence->frames.size()) return false;
+              *frame = sequence->frames[(*next)++];
+              return true;
+            };
+          },
+          options) {}
+
+SequencePlayback::SequencePlayback(std::string name, std::string orientation,
+                                   std::function<FrameStream()> open, PlaybackOptions options)
     : name_(std::move(name)),
       orientation_(std::move(orientation)),
-      make_(std::move(make)),
+      open_(std::move(open)),
       options_(options) {
   CheckOptions(options_);
 }
@@ -58,25 +73,19 @@ void SequencePlayback::Start(DeviceSink* sink) {
 
 void SequencePlayback::Stop() { thread_.Stop(); }
 
-SequencePlayback::FrameReader SequencePlayback::Open() {
+SequencePlayback::FrameStream SequencePlayback::Open() {
   if (!path_.empty()) {
     auto reader = std::make_shared<SequenceMetafileReader>(path_);
     return [reader](TrackedFrame* frame) { return reader->ReadNextFrame(frame); };
   }
-  auto sequence = std::make_shared<TrackedSequence>(make_());
-  auto next = std::make_shared<size_t>(0);
-  return [sequence, next](TrackedFrame* frame) {
-    if (*next >= sequence->frames.size()) return false;
-    *frame = sequence->frames[(*next)++];
-    return true;
-  };
+  return open_();
 }
 
 void SequencePlayback::Play(DeviceSink* sink, const DeviceThread& thread) {
   using Clock = std::chrono::steady_clock;
   long long index = 0;
   try {
-    FrameReader read = Open();
+    FrameStream read = Open();
     sink->OnDeviceStatus({name_, DeviceStatus::kConnected, ""});
     const Clock::time_point start = Clock::now();
     double first_timestamp = 0;

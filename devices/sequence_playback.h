@@ -3,8 +3,9 @@
 // (or faster): each frame's transforms are delivered as tool poses, then its image, both
 // with the recorded timestamp, so the acquisition component pairs them as they were paired.
 // Sources: an .igs.mha/.igs.mhd file, streamed frame by frame (a long recording need not fit
-// in memory), or a sequence made when the device starts (the simulated device pair,
-// devices/simulated_ultrasound.h).
+// in memory), a sequence made when the device starts (the simulated device pair,
+// devices/simulated_ultrasound.h), or frames made one at a time as they are due (the
+// simulated operator who follows the live calibration's advice).
 #include <functional>
 #include <mutex>
 #include <string>
@@ -28,12 +29,19 @@ struct PlaybackOptions {
 
 class SequencePlayback : public VideoSource, public Tracker {
  public:
+  // Yields the frames in order; false at the end.
+  using FrameStream = std::function<bool(TrackedFrame*)>;
+
   // Reads the file's header now (InputError if it is not a readable sequence), the frames
   // while playing (a file truncated in the middle ends the playback with kFailed).
   SequencePlayback(const std::string& path, PlaybackOptions options);
   // `make` runs on the device's thread when it starts (it may take a while: the simulator
   // renders); an InputError it throws becomes kFailed.
   SequencePlayback(std::string name, std::string orientation, std::function<TrackedSequence()> make,
+                   PlaybackOptions options);
+  // `open` runs on the device's thread when it starts; the stream it gives runs there too,
+  // once per frame just before the frame is due.
+  SequencePlayback(std::string name, std::string orientation, std::function<FrameStream()> open,
                    PlaybackOptions options);
   ~SequencePlayback() override;
 
@@ -45,16 +53,14 @@ class SequencePlayback : public VideoSource, public Tracker {
   void Stop() override;
 
  private:
-  // Yields the frames in order; false at the end.
-  using FrameReader = std::function<bool(TrackedFrame*)>;
   void Play(DeviceSink* sink, const DeviceThread& thread);
-  FrameReader Open();
+  FrameStream Open();
   void Deliver(DeviceSink* sink, const TrackedFrame& frame, long long index);
 
   std::string name_;
   std::string orientation_;
   std::string path_;                        // file playback
-  std::function<TrackedSequence()> make_;   // made playback
+  std::function<FrameStream()> open_;      // made or streamed playback
   PlaybackOptions options_;
   mutable std::mutex tools_mutex_;
   std::vector<std::string> tools_;

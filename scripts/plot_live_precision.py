@@ -3,7 +3,9 @@
 
 Reads the reports of `uscal record --live-calibrate ... --report R.json` (their "live" history,
 docs/formats.md 2.5) and writes one SVG chart, one line per report, the target as a dashed
-line. Standard library only, so it runs wherever uscal's tests run.
+line. A report of an operator who follows advice (--protocol operator-follows-advice) also
+marks where the operator started each motion it was advised ("+tilt"). Standard library
+only, so it runs wherever uscal's tests run.
 
     scripts/plot_live_precision.py OUT.svg LABEL=R.json [LABEL=R.json ...] [--target 0.5]
 """
@@ -12,13 +14,20 @@ import sys
 
 WIDTH, HEIGHT = 720, 420
 LEFT, RIGHT, TOP, BOTTOM = 70, 20, 30, 60
-COLOURS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd"]
+COLOURS = ["#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"]
 
 
 def series(path):
     with open(path, encoding="utf-8") as f:
-        history = json.load(f)["live"]["history"]
-    return [(s["frames"], s["precision_mm"]) for s in history if s["determined"]]
+        report = json.load(f)
+    history = report["live"]["history"]
+    points = [(s["frames"], s["precision_mm"]) for s in history if s["determined"]]
+    # Reaction times in frames: the history's frames per second of scan time.
+    last = history[-1] if history else {"frames": 0, "time_s": 0}
+    rate = last["frames"] / last["time_s"] if last["time_s"] > 0 else 0
+    reactions = [(r["start_s"] * rate, r["motion"])
+                 for r in (report.get("operator") or {}).get("reactions", [])]
+    return points, reactions
 
 
 def main(argv):
@@ -30,8 +39,8 @@ def main(argv):
     if len(argv) < 3:
         sys.exit(__doc__)
     out, pairs = argv[1], [a.split("=", 1) for a in argv[2:]]
-    data = [(label, series(path)) for label, path in pairs]
-    max_frames = max([f for _, s in data for f, _ in s] + [1])
+    data = [(label, *series(path)) for label, path in pairs]
+    max_frames = int(max([f for _, s, _ in data for f, _ in s] + [1]))
     y_max = 2.0
     plot_w, plot_h = WIDTH - LEFT - RIGHT, HEIGHT - TOP - BOTTOM
 
@@ -63,12 +72,18 @@ def main(argv):
                  'stroke="black" stroke-dasharray="6,4"/>')
     parts.append(f'<text x="{WIDTH - RIGHT - 4}" y="{y(target) - 6}" text-anchor="end">'
                  f'target {target} mm</text>')
-    for i, (label, points) in enumerate(data):
+    for i, (label, points, reactions) in enumerate(data):
         colour = COLOURS[i % len(COLOURS)]
         if points:
             path = " ".join(f"{x(f):.1f},{y(p):.1f}" for f, p in points)
             parts.append(f'<polyline points="{path}" fill="none" stroke="{colour}" '
                          'stroke-width="2"/>')
+        for k, (frames, motion) in enumerate(reactions):
+            top = TOP + plot_h - 40 - 14 * (i % 2) - 28 * k
+            parts.append(f'<line x1="{x(frames):.1f}" x2="{x(frames):.1f}" y1="{top:.1f}" '
+                         f'y2="{TOP + plot_h}" stroke="{colour}" stroke-dasharray="2,3"/>')
+            parts.append(f'<text x="{x(frames) + 3:.1f}" y="{top + 10:.1f}" fill="{colour}">'
+                         f'+{motion}</text>')
         parts.append(f'<text x="{LEFT + 10}" y="{TOP + 16 + 16 * i}" fill="{colour}">'
                      f'{label}</text>')
     parts.append(f'<rect x="{LEFT}" y="{TOP}" width="{plot_w}" height="{plot_h}" fill="none" '

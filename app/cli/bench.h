@@ -27,6 +27,7 @@ void AddBenchCalibrate(CLI::App& bench, int* exit_code);
 void AddBenchMemory(CLI::App& bench, int* exit_code);
 void AddBenchLive(CLI::App& bench, int* exit_code);
 void AddBenchCoverage(CLI::App& bench, int* exit_code);
+void AddBenchNeeds(CLI::App& bench, int* exit_code);
 void AddBenchMotionRange(CLI::App& bench, int* exit_code);
 
 }  // namespace uscal::cli

@@ -38,6 +38,7 @@ void AddBenchCommand(CLI::App& app, int* exit_code) {
   AddBenchMemory(*bench, exit_code);
   AddBenchLive(*bench, exit_code);
   AddBenchCoverage(*bench, exit_code);
+  AddBenchNeeds(*bench, exit_code);
   AddBenchMotionRange(*bench, exit_code);
 }
 

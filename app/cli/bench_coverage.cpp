@@ -3,7 +3,8 @@
 // protocol, the simulator's tracker noise and images) is fed to the live calibration frame
 // by frame; at its first good enough solve (corner precision below the target, scaled
 // condition number below the limit) the coverage of each motion is printed. The least of
-// each over the seeds is what a scan held before it could be good enough.
+// each over the seeds is what a scan held before it could be good enough. The needs
+// themselves are minima found by narrowing one motion at a time (`uscal bench needs`).
 #include <algorithm>
 #include <memory>
 #include <string>
@@ -11,7 +12,7 @@
 
 #include "app/cli/bench.h"
 #include "app/cli/exit_codes.h"
-#include "core/session/live_calibration_component.h"
+#include "core/session/live_needs_sweep.h"
 #include "core/simulation/simulator.h"
 #include "core/util/errors.h"
 
@@ -43,14 +44,6 @@ int RunBenchCoverage(const BenchCoverageArguments& args) {
     simulation.frames = args.frames;
     simulation.frame_rate_hz = args.frame_rate;
     const SimulatedScan scan = Simulate(simulation);
-    // The live calibration itself, every step on the calling thread (deterministic).
-    InlineJobRunner runner;
-    std::optional<LiveCalibrationStatus> first_good;
-    LiveCalibrationEvents events;
-    events.status_changed = [&](const LiveCalibrationStatus& status) {
-      if (status.good_enough && !first_good) first_good = status;
-    };
-    LiveCalibrationComponent live(&runner, events);
     LiveCalibrationOptions options;
     options.phantom = *phantom;
     options.solve_every_frames = args.step;
@@ -58,12 +51,8 @@ int RunBenchCoverage(const BenchCoverageArguments& args) {
     options.max_condition = args.max_condition;
     std::string why;
     if (!options.IsValid(&why)) throw InputError("bench coverage: " + why);
-    live.RequestSetOptions(options);
-    live.RequestStart();
-    for (const TrackedFrame& frame : scan.sequence.frames) {
-      if (first_good) break;
-      live.RequestAddFrame(frame);
-    }
+    // The live calibration itself, every step on the calling thread (deterministic).
+    const std::optional<LiveCalibrationStatus> first_good = FirstGoodEnough(scan.sequence, options);
     const std::string key = "seed_" + std::to_string(seed) + "_";
     if (!first_good) {
       PrintFigure(key + "frames", -1, "(never good enough)");

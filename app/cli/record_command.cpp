@@ -173,7 +173,17 @@ int RunRecord(const RecordArguments& args) {
     throw InputError("--pedal: the pedal captures single frames; add --on-trigger");
   }
 
-  std::vector<std::shared_ptr<Device>> devices = MakeDeviceSet(args.devices);
+  DeviceSetOptions source = args.devices;
+  const std::optional<ScanProtocol> protocol = ParseScanProtocol(source.protocol);
+  if (!source.simulated.empty() && protocol && FollowsAdvice(*protocol)) {
+    if (args.live.phantom.empty()) {
+      throw InputError("--protocol " + source.protocol +
+                       ": the operator follows the live calibration's advice; add "
+                       "--live-calibrate PHANTOM");
+    }
+    source.simulated_operator = std::make_shared<SimulatedOperatorLink>();
+  }
+  std::vector<std::shared_ptr<Device>> devices = MakeDeviceSet(source);
   std::shared_ptr<ManualTrigger> enter_key;
   if (args.on_trigger) {
     enter_key = std::make_shared<ManualTrigger>("Enter key");
@@ -186,8 +196,8 @@ int RunRecord(const RecordArguments& args) {
   AcquisitionComponent* acquiring = nullptr;
   std::unique_ptr<LiveRecording> live;
   if (!args.live.phantom.empty()) {
-    live = std::make_unique<LiveRecording>(args.live, args.out,
-                                           [&acquiring] { acquiring->RequestStop(); });
+    live = std::make_unique<LiveRecording>(
+        args.live, args.out, [&acquiring] { acquiring->RequestStop(); }, source.simulated_operator);
   }
 
   g_interrupted.store(false);

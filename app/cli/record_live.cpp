@@ -1,6 +1,8 @@
 #include "app/cli/record_live.h"
 
+#include <cmath>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <utility>
 #include <vector>
 
@@ -13,10 +15,43 @@
 #include "core/util/errors.h"
 
 namespace uscal::cli {
+namespace {
+
+// What the simulated operator heard and when it replied, in scan seconds and frames.
+void PrintOperatorLog(const SimulationOptions& simulation) {
+  const auto at = [&simulation](double time_s) {
+    char text[64];
+    std::snprintf(text, sizeof(text), "%.2f s (frame %lld)", time_s,
+                  static_cast<long long>(std::ceil(time_s * simulation.frame_rate_hz)));
+    return std::string(text);
+  };
+  for (const HeardAdvice& advice : simulation.operator_advice) {
+    std::string named;
+    for (const ProbeMotion motion : advice.motions) {
+      named += (named.empty() ? "" : ", ") + std::string(ProbeMotionName(motion));
+    }
+    std::printf("operator: at %s heard advice naming %s\n", at(advice.time_s).c_str(),
+                named.empty() ? "no motion" : named.c_str());
+  }
+  const std::optional<AdviceFollowingOperator> person =
+      OperatorFor(simulation.protocol, simulation.seed, simulation.operator_advice);
+  for (const OperatorReaction& r : person->reactions()) {
+    std::printf("operator: %s advised at %s; started at %s, full range from %s\n",
+                ProbeMotionName(r.motion), at(r.advised_s).c_str(), at(r.start_s).c_str(),
+                at(r.full_s).c_str());
+  }
+}
+
+}  // namespace
 
 LiveRecording::LiveRecording(const LiveRecordArguments& args, const std::string& recording_path,
-                             std::function<void()> stop)
-    : args_(args), recording_path_(recording_path), stop_(std::move(stop)), runner_(2) {
+                             std::function<void()> stop,
+                             std::shared_ptr<SimulatedOperatorLink> person)
+    : args_(args),
+      recording_path_(recording_path),
+      stop_(std::move(stop)),
+      person_(std::move(person)),
+      runner_(2) {
   const std::optional<Phantom> phantom = ParsePhantom(args.phantom);
   if (!phantom) {
     throw InputError("--live-calibrate: '" + args.phantom +
@@ -37,6 +72,7 @@ LiveRecording::LiveRecording(const LiveRecordArguments& args, const std::string&
   LiveCalibrationEvents events;
   events.status_changed = [this](const LiveCalibrationStatus& status) {
     PrintLineAboveProgress("live: " + status.BriefReport());
+    if (person_) person_->Advise(MotionsNamedBy(status.advice));
     if (status.good_enough && args_.stop_when_good && !stop_sent_) {
       stop_sent_ = true;
       PrintLineAboveProgress("live: good enough; stopping (--stop-when-good)");
@@ -81,15 +117,26 @@ int LiveRecording::Finish(const DeviceSetOptions& source) {
   std::printf("observations: %s (%lld frames)\n",
               component_->options().observations_path.c_str(), status.frames_segmented);
 
-  std::vector<std::pair<std::string, std::string>> outputs;
-  if (!args_.report.empty()) outputs.emplace_back(args_.report, status.ToJson());
+  std::optional<SimulationOptions> simulation;
   if (!source.simulated.empty()) {
-    // The truth of the scan the device played: the simulator is deterministic for its
-    // options, and the truth does not depend on the pixels.
-    SimulationOptions simulation = SimulationFor(source);
-    simulation.render_images = false;
+    // The scan the device played: the simulator is deterministic for its options and, for
+    // an operator who follows advice, the advice it heard; the truth needs no pixels.
+    simulation = SimulationFor(source);
+    simulation->render_images = false;
+    if (person_) simulation->operator_advice = person_->Heard();
+  }
+  std::vector<std::pair<std::string, std::string>> outputs;
+  if (!args_.report.empty()) {
+    nlohmann::json report = nlohmann::json::parse(status.ToJson());
+    if (simulation && FollowsAdvice(simulation->protocol)) {
+      report["operator"] = nlohmann::json::parse(OperatorLogJson(*simulation));
+    }
+    outputs.emplace_back(args_.report, report.dump(1) + "\n");
+  }
+  if (simulation) {
+    if (FollowsAdvice(simulation->protocol)) PrintOperatorLog(*simulation);
     outputs.emplace_back(TruthPathForSequence(recording_path_),
-                         SimulationTruthJson(Simulate(simulation).truth));
+                         SimulationTruthJson(Simulate(*simulation).truth));
   }
   const bool calibrated = status.calibration.has_value();
   if (!args_.calibration_out.empty() && calibrated) {

@@ -12,6 +12,7 @@
 #include "core/session/thread_job_runner.h"
 #include "devices/acquisition_component.h"
 #include "devices/device_set.h"
+#include "devices/simulated_ultrasound.h"
 
 namespace uscal::cli {
 
@@ -30,9 +31,11 @@ struct LiveRecordArguments {
 class LiveRecording {
  public:
   // Checks the arguments (InputError naming the flag). `stop` ends the acquisition (at
-  // "good enough" with --stop-when-good).
+  // "good enough" with --stop-when-good). `person`: the simulated operator who follows the
+  // advice (--protocol operator-follows-advice), told the motion each status names.
   LiveRecording(const LiveRecordArguments& args, const std::string& recording_path,
-                std::function<void()> stop);
+                std::function<void()> stop,
+                std::shared_ptr<SimulatedOperatorLink> person = nullptr);
 
   // Sends every recorded frame of `observer` to the live calibration.
   void Attach(AcquisitionObserver* observer);
@@ -46,6 +49,7 @@ class LiveRecording {
   LiveRecordArguments args_;
   std::string recording_path_;
   std::function<void()> stop_;
+  std::shared_ptr<SimulatedOperatorLink> person_;
   bool stop_sent_ = false;
   bool started_ = false;
   std::string start_error_;  // why the component refused to start

@@ -18,6 +18,7 @@ target_sources(uscal_core PRIVATE
   live_calibration_machine.cpp
   live_calibration_options.cpp
   live_calibration_status.cpp
+  live_needs_sweep.cpp
   live_coverage.cpp
   machine_diagrams.cpp
   n_wire_session.cpp

@@ -55,4 +55,23 @@ const MotionCoverageItem* MostLacking(const std::vector<MotionCoverageItem>& ite
   return lacking;
 }
 
+std::vector<LiveMotion> MotionsNamedBy(const std::string& advice) {
+  // The words of each motion in calibrate's advice (identifiability.cpp); a unit test
+  // checks each MotionAdviceFor line and the "one axis only" line are read back.
+  static const std::pair<LiveMotion, const char*> kWords[] = {
+      {LiveMotion::kTilt, "tilt the probe"}, {LiveMotion::kRock, "rock"},
+      {LiveMotion::kTwist, "twist"},         {LiveMotion::kDepth, "more depths"},
+      {LiveMotion::kLateral, "sideways"}};
+  std::vector<std::pair<size_t, LiveMotion>> found;
+  for (const auto& [motion, words] : kWords) {
+    const size_t at = advice.find(words);
+    if (at != std::string::npos) found.emplace_back(at, motion);
+  }
+  std::sort(found.begin(), found.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<LiveMotion> motions;
+  for (const auto& entry : found) motions.push_back(entry.second);
+  return motions;
+}
+
 }  // namespace uscal

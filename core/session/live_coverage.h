@@ -51,4 +51,10 @@ std::vector<MotionCoverageItem> CompareCoverage(const MotionCoverage& coverage,
 // The motion whose coverage is furthest below its need; none when every need is met.
 const MotionCoverageItem* MostLacking(const std::vector<MotionCoverageItem>& items);
 
+// The motions a line of advice asks for, in the order it names them, read as the person at
+// the probe reads it (the words of MotionAdviceFor and MotionAdvice: "tilt the probe",
+// "rock", "twist", "more depths", "sideways"); none for advice that names no motion
+// ("keep scanning", "good enough", a failure).
+std::vector<LiveMotion> MotionsNamedBy(const std::string& advice);
+
 }  // namespace uscal

@@ -3,6 +3,8 @@ target_sources(uscal_core PRIVATE
   simulation_options.cpp
   probe_model.cpp
   phantom_model.cpp
+  advice_following_operator.cpp
+  frame_simulator.cpp
   scan_trajectory.cpp
   tracker_noise.cpp
   bscan_renderer.cpp

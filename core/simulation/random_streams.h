@@ -15,6 +15,7 @@ enum class RandomStream : uint64_t {
   kDropouts = 4,
   kTexture = 5,
   kFrameImage = 6,  // combined with the frame index
+  kOperator = 7,    // the reaction times of an operator who follows advice
 };
 
 // SplitMix64 finaliser (Steele, Lea, Flood 2014): well-mixed seeds from similar inputs.

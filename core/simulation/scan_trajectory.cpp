@@ -63,6 +63,19 @@ constexpr ScanTrajectory::Channel kPointChannels[] = {
     ScanTrajectory::kLateral, ScanTrajectory::kDepth, ScanTrajectory::kInPlaneTilt,
     ScanTrajectory::kOutOfPlaneTilt, ScanTrajectory::kTwist};
 
+// The motion of the identifiability analysis that a channel moves (operators follow advice
+// in those words); none for translations along the floor and the stylus's own motion.
+std::optional<ProbeMotion> MotionOf(ScanTrajectory::Channel channel) {
+  switch (channel) {
+    case ScanTrajectory::kOutOfPlaneTilt: return ProbeMotion::kTilt;
+    case ScanTrajectory::kInPlaneTilt: return ProbeMotion::kRock;
+    case ScanTrajectory::kTwist: return ProbeMotion::kTwist;
+    case ScanTrajectory::kDepth: return ProbeMotion::kDepth;
+    case ScanTrajectory::kLateral: return ProbeMotion::kLateral;
+    default: return std::nullopt;
+  }
+}
+
 }  // namespace
 
 SmoothSignal::SmoothSignal(std::mt19937_64& rng) {
@@ -141,11 +154,17 @@ MotionRanges WithRequestedRanges(MotionRanges ranges, const SimulationOptions& o
   if (options.tilt_range_deg >= 0) ranges.max_out_of_plane = Radians(options.tilt_range_deg / 2);
   if (options.rock_range_deg >= 0) ranges.max_in_plane = Radians(options.rock_range_deg / 2);
   if (options.twist_range_deg >= 0) ranges.max_twist = Radians(options.twist_range_deg / 2);
+  if (options.depth_range_fraction >= 0) {
+    const double middle = 0.5 * (ranges.depth_low + ranges.depth_high);
+    const double half = std::min(options.depth_range_fraction / 2, std::min(middle, 1 - middle));
+    ranges.depth_low = middle - half;
+    ranges.depth_high = middle + half;
+  }
   return ranges;
 }
 
 ScanTrajectory::ScanTrajectory(const SimulationOptions& options, const ProbeModel& probe,
-                               const PhantomModel& phantom)
+                               const PhantomModel& phantom, const AdviceFollowingOperator* person)
     : phantom_(options.phantom),
       protocol_(options.protocol),
       frame_count_(options.FrameCount()),
@@ -156,7 +175,11 @@ ScanTrajectory::ScanTrajectory(const SimulationOptions& options, const ProbeMode
       ranges_(WithRequestedRanges(MotionRangesFor(options.phantom, probe), options)),
       rotation_vector_(options.tilt_range_deg >= 0 || options.rock_range_deg >= 0 ||
                        options.twist_range_deg >= 0),
-      groups_(phantom.wires_are_features ? static_cast<int>(phantom.wires.size()) : 1) {
+      groups_(phantom.wires_are_features ? static_cast<int>(phantom.wires.size()) : 1),
+      person_(person) {
+  if (person_ == nullptr) {
+    own_person_ = OperatorFor(options.protocol, options.seed, options.operator_advice);
+  }
   switch (phantom_) {
     case Phantom::kCrossWire:
       minimal_sequence_.assign(std::begin(kPointChannels), std::end(kPointChannels));
@@ -227,6 +250,12 @@ double ScanTrajectory::Value(int group, Channel channel, double t) const {
       if (!held) return signal;
       const double scan_fraction = t * frame_rate_hz_ / frame_count_;
       return signal * std::clamp((scan_fraction - kPoorFraction) / kFadeFraction, 0.0, 1.0);
+    }
+    case ScanProtocol::kOperatorFollowsAdvice:
+    case ScanProtocol::kOperatorNoTiltFollowsAdvice: {
+      const std::optional<ProbeMotion> motion = MotionOf(channel);
+      const AdviceFollowingOperator& person = person_ != nullptr ? *person_ : *own_person_;
+      return motion ? signal * person.Gain(*motion, t) : signal;
     }
     case ScanProtocol::kMinimal: {
       if (stylus) return signal;

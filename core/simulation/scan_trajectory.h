@@ -7,12 +7,15 @@
 // within the ranges of Table 2 for the phantom (inclination of the beam to the vertical,
 // twist about the beam's centre line, translations); `minimal` exercises one degree of
 // freedom at a time, back and forth, as in Fig. 4 and 6; `translation-only` keeps the
-// orientation fixed and `no-tilt` keeps the beam vertical (both degenerate on purpose).
+// orientation fixed and `no-tilt` keeps the beam vertical (both degenerate on purpose); the
+// operator protocols start so and add the paper's rotations, scripted or as advised.
 #include <Eigen/Core>
 #include <array>
+#include <optional>
 #include <random>
 #include <vector>
 
+#include "core/simulation/advice_following_operator.h"
 #include "core/simulation/phantom_model.h"
 #include "core/simulation/probe_model.h"
 #include "core/simulation/simulation_options.h"
@@ -49,13 +52,18 @@ struct MotionRanges {
 };
 
 MotionRanges MotionRangesFor(Phantom phantom, const ProbeModel& probe);
-// `ranges` with the rotation ranges the options ask for (SimulationOptions::tilt_range_deg...).
+// `ranges` with the rotation and depth ranges the options ask for
+// (SimulationOptions::tilt_range_deg, ..., depth_range_fraction).
 MotionRanges WithRequestedRanges(MotionRanges ranges, const SimulationOptions& options);
 
 class ScanTrajectory {
  public:
+  // `person`: the operator of a protocol that follows advice, when the advice arrives while
+  // the scan is made (a live source; it must outlive the trajectory, and only the motion
+  // after its newest advice may still be asked for). Null: the operator who heard the
+  // options' operator_advice.
   ScanTrajectory(const SimulationOptions& options, const ProbeModel& probe,
-                 const PhantomModel& phantom);
+                 const PhantomModel& phantom, const AdviceFollowingOperator* person = nullptr);
 
   int frame_count() const { return frame_count_; }
   double FrameTime(int frame) const { return frame / frame_rate_hz_; }
@@ -96,6 +104,8 @@ class ScanTrajectory {
   std::vector<std::array<SmoothSignal, kChannelCount>> signals_;  // per group
   std::array<SmoothSignal, 5> phantom_drift_;
   std::vector<double> elevation_offset_mm_;  // per frame: cross-wire frames off the crossing
+  const AdviceFollowingOperator* person_;     // a live source's operator, or null
+  std::optional<AdviceFollowingOperator> own_person_;  // the options' operator otherwise
 };
 
 }  // namespace uscal

@@ -7,13 +7,15 @@
 namespace uscal {
 namespace {
 
-constexpr std::array<std::pair<ScanProtocol, const char*>, 6> kProtocolNames = {{
+constexpr std::array<std::pair<ScanProtocol, const char*>, 8> kProtocolNames = {{
     {ScanProtocol::kPaper, "paper"},
     {ScanProtocol::kMinimal, "minimal"},
     {ScanProtocol::kTranslationOnly, "translation-only"},
     {ScanProtocol::kNoTilt, "no-tilt"},
     {ScanProtocol::kOperatorTranslationFirst, "operator-translation-first"},
     {ScanProtocol::kOperatorNoTiltFirst, "operator-no-tilt-first"},
+    {ScanProtocol::kOperatorFollowsAdvice, "operator-follows-advice"},
+    {ScanProtocol::kOperatorNoTiltFollowsAdvice, "operator-no-tilt-follows-advice"},
 }};
 constexpr std::array<std::pair<ProbeGeometry, const char*>, 2> kProbeNames = {{
     {ProbeGeometry::kLinear, "linear"},
@@ -73,6 +75,11 @@ std::optional<ProbeGeometry> ParseProbeGeometry(const std::string& text) {
 }
 std::string AllProtocolNames() { return JoinNames(kProtocolNames); }
 
+bool FollowsAdvice(ScanProtocol protocol) {
+  return protocol == ScanProtocol::kOperatorFollowsAdvice ||
+         protocol == ScanProtocol::kOperatorNoTiltFollowsAdvice;
+}
+
 int DefaultFrameCount(Phantom phantom) {
   switch (phantom) {
     case Phantom::kCrossWire: return 53;
@@ -110,6 +117,26 @@ bool SimulationOptions::IsValid(std::string* why) const {
     if (range != -1 && phantom == Phantom::kPivot) {
       return Fail(why, std::string("--") + name + "-range does not apply to --phantom pivot");
     }
+  }
+  if (depth_range_fraction != -1 && !InRange(depth_range_fraction, 0, 1)) {
+    return Fail(why, "depth-range must be 0 to 100 % (or -1: the protocol's)");
+  }
+  if (depth_range_fraction != -1 && phantom == Phantom::kPivot) {
+    return Fail(why, "--depth-range does not apply to --phantom pivot");
+  }
+  if (!operator_advice.empty() && !FollowsAdvice(protocol)) {
+    return Fail(why, "advice was given to a protocol that does not follow it");
+  }
+  for (size_t i = 0; i < operator_advice.size(); ++i) {
+    const double t = operator_advice[i].time_s;
+    if (!std::isfinite(t) || t < 0 || (i > 0 && t < operator_advice[i - 1].time_s)) {
+      return Fail(why, "the operator's advice times must be finite, >= 0 and in order");
+    }
+  }
+  if (FollowsAdvice(protocol) && phantom != Phantom::kSingleWall &&
+      phantom != Phantom::kCambridge) {
+    return Fail(why, std::string("--protocol ") + ProtocolName(protocol) +
+                         " follows the live calibration's advice: single-wall or cambridge");
   }
   if (render_images && phantom != Phantom::kPivot &&
       static_cast<double>(width) * height * FrameCount() > kMaxImageBytes) {

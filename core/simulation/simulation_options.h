@@ -6,13 +6,18 @@
 #include <optional>
 #include <string>
 
+#include <vector>
+
 #include "core/data/phantom.h"
+#include "core/simulation/heard_advice.h"
 
 namespace uscal {
 
-// The operator protocols scan like a person at a live calibration: the first third of the
-// scan translation only (or without tilt), then, as if following the advice, the paper's
-// motion, its rotations faded in over a twentieth of the scan.
+// The scripted operator protocols scan like a person at a live calibration: the first third
+// of the scan translation only (or without tilt), then, as if following the advice, the
+// paper's motion, its rotations faded in over a twentieth of the scan. The operators that
+// follow advice start the same way and add each held rotation only when the live
+// calibration's advice names it (core/simulation/advice_following_operator.h).
 enum class ScanProtocol {
   kPaper,
   kMinimal,
@@ -20,11 +25,16 @@ enum class ScanProtocol {
   kNoTilt,
   kOperatorTranslationFirst,
   kOperatorNoTiltFirst,
+  kOperatorFollowsAdvice,        // translation only until advised
+  kOperatorNoTiltFollowsAdvice,  // the beam vertical until advised
 };
+// True for the protocols whose operator replies to advice (SimulationOptions::operator_advice).
+bool FollowsAdvice(ScanProtocol protocol);
 enum class ProbeGeometry { kLinear, kCurvilinear };
 
 // CLI names (cli.md): "paper", "minimal", "translation-only", "no-tilt",
-// "operator-translation-first", "operator-no-tilt-first"; "linear",
+// "operator-translation-first", "operator-no-tilt-first", "operator-follows-advice",
+// "operator-no-tilt-follows-advice"; "linear",
 // "curvilinear". Parse* return nullopt for any other text. The phantom's are core/data's.
 const char* ProtocolName(ScanProtocol protocol);
 const char* ProbeGeometryName(ProbeGeometry probe);
@@ -77,6 +87,15 @@ struct SimulationOptions {
   double tilt_range_deg = -1;
   double rock_range_deg = -1;
   double twist_range_deg = -1;
+  // Peak-to-peak range of the target's depth as a fraction of the image depth, about the
+  // middle of the protocol's depth range, in place of the protocol's when >= 0 (planes: the
+  // line's depth; points: the target's). The live calibration's needs sweep narrows it
+  // (`uscal bench needs`, docs/live-calibration.md).
+  double depth_range_fraction = -1;
+  // The advice the operator of a protocol that follows advice heard, in order (times in
+  // scan seconds): with the seed it makes the scan again exactly. A live source fills it as
+  // the run goes (devices/simulated_ultrasound.h); empty: nothing heard, the scan stays poor.
+  std::vector<HeardAdvice> operator_advice;
 
   // The frame count actually simulated.
   int FrameCount() const { return frames > 0 ? frames : DefaultFrameCount(phantom); }

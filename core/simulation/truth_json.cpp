@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <utility>
 
+#include "core/simulation/advice_following_operator.h"
 #include "core/util/atomic_file.h"
 #include "core/util/errors.h"
 #include "core/util/input_file.h"
@@ -22,6 +23,27 @@ json MatrixJson(const Eigen::Matrix4d& m) {
     for (int c = 0; c < 4; ++c) values.push_back(m(r, c));
   }
   return values;
+}
+
+// What an operator who follows advice heard and how it replied: the heard list makes the
+// scan again (ReadSimulationTruth reads it back); the reactions explain it.
+json OperatorJson(const SimulationOptions& o) {
+  json heard = json::array();
+  for (const HeardAdvice& advice : o.operator_advice) {
+    json motions = json::array();
+    for (const ProbeMotion motion : advice.motions) motions.push_back(ProbeMotionName(motion));
+    heard.push_back({{"time_s", advice.time_s}, {"motions", motions}});
+  }
+  json reactions = json::array();
+  const std::optional<AdviceFollowingOperator> person =
+      OperatorFor(o.protocol, o.seed, o.operator_advice);
+  for (const OperatorReaction& r : person->reactions()) {
+    reactions.push_back({{"motion", ProbeMotionName(r.motion)},
+                         {"advised_s", r.advised_s},
+                         {"start_s", r.start_s},
+                         {"full_s", r.full_s}});
+  }
+  return {{"heard", heard}, {"reactions", reactions}};
 }
 
 json VectorJson(const Eigen::Vector3d& v) { return json::array({v.x(), v.y(), v.z()}); }
@@ -125,6 +147,8 @@ json TruthJson(const SimulationTruth& truth) {
                                    Range{"twist_range_deg", o.twist_range_deg}}) {
     if (range >= 0) root["noise"][key] = range;
   }
+  if (o.depth_range_fraction >= 0) root["noise"]["depth_range_fraction"] = o.depth_range_fraction;
+  if (FollowsAdvice(o.protocol)) root["operator"] = OperatorJson(o);
   json features = json::array();
   for (const FeatureTruth& f : truth.features) {
     json points = json::array();
@@ -157,9 +181,34 @@ std::string Fingerprint(const std::string& text) {
   return hex;
 }
 
+std::vector<HeardAdvice> ReadHeardAdvice(const TruthReader& in, const json& person) {
+  if (!person.is_object()) in.Fail("operator", "expected an object");
+  const json& heard = in.Required(person, "heard");
+  if (!heard.is_array()) in.Fail("operator.heard", "expected a list");
+  std::vector<HeardAdvice> history;
+  for (const json& entry : heard) {
+    HeardAdvice advice;
+    advice.time_s = in.Number(in.Required(entry, "time_s"), "operator.heard.time_s");
+    const json& motions = in.Required(entry, "motions");
+    if (!motions.is_array()) in.Fail("operator.heard.motions", "expected a list");
+    for (const json& name : motions) {
+      const std::optional<ProbeMotion> motion =
+          name.is_string() ? ParseProbeMotion(name.get<std::string>()) : std::nullopt;
+      if (!motion) in.Fail("operator.heard.motions", "expected tilt, rock, twist, depth, lateral");
+      advice.motions.push_back(*motion);
+    }
+    history.push_back(advice);
+  }
+  return history;
+}
+
 }  // namespace
 
 std::string ScanIdOf(const SimulationTruth& truth) { return Fingerprint(TruthJson(truth).dump(1)); }
+
+std::string OperatorLogJson(const SimulationOptions& options) {
+  return FollowsAdvice(options.protocol) ? OperatorJson(options).dump() : "null";
+}
 
 std::string SimulationTruthJson(const SimulationTruth& truth) {
   json root = TruthJson(truth);
@@ -277,6 +326,7 @@ SimulationTruth ReadSimulationTruth(const std::string& path) {
   number("tilt_range_deg", &o.tilt_range_deg);
   number("rock_range_deg", &o.rock_range_deg);
   number("twist_range_deg", &o.twist_range_deg);
+  number("depth_range_fraction", &o.depth_range_fraction);
   if (noise.contains("protocol")) {
     const json& value = noise.at("protocol");
     const auto protocol = value.is_string() ? ParseScanProtocol(value.get<std::string>())
@@ -284,6 +334,7 @@ SimulationTruth ReadSimulationTruth(const std::string& path) {
     if (!protocol) in.Fail("noise.protocol", "expected one of " + AllProtocolNames());
     o.protocol = *protocol;
   }
+  if (root.contains("operator")) o.operator_advice = ReadHeardAdvice(in, root.at("operator"));
   if (noise.contains("probe")) {
     const json& value = noise.at("probe");
     const auto probe = value.is_string() ? ParseProbeGeometry(value.get<std::string>())

@@ -7,7 +7,9 @@
 // scales included), sx, sy, tracker_from_phantom (16 numbers), image_size [W, H], noise (the
 // settings used), features (one entry per frame: frame, points [[u, v], ...], labels).
 // Extensions: tip_in_stylus, pivot_in_tracker, outlier_frames, dropout_frames, and the
-// noise-free poses true_tracker_from_probe / _phantom / _stylus (16 numbers per frame).
+// noise-free poses true_tracker_from_probe / _phantom / _stylus (16 numbers per frame), and
+// for an operator who follows advice, operator: {heard: [{time_s, motions}], reactions:
+// [{motion, advised_s, start_s, full_s}]} (the heard list makes the scan again).
 #include <nlohmann/json_fwd.hpp>
 #include <string>
 
@@ -19,6 +21,8 @@ namespace uscal {
 // Atomic: a failed write leaves no file. Throws InputError if the file cannot be written.
 void WriteSimulationTruth(const SimulationTruth& truth, const std::string& path);
 std::string SimulationTruthJson(const SimulationTruth& truth);  // with its "scan_id"
+// The truth's "operator" object alone (for a live report); "null" for other protocols.
+std::string OperatorLogJson(const SimulationOptions& options);
 
 // The id that ties a simulated sequence to its truth: a hash of the truth's content (not a
 // random draw, so the same options still give the same bytes, and another run another id).

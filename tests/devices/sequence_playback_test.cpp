@@ -98,6 +98,28 @@ TEST(SequencePlaybackTest, TheSimulatedPairDeliversTheSimulatorsScanWithItsLaten
   ExpectDelivered(Simulate(options).sequence, sink);
 }
 
+TEST(SequencePlaybackTest, AdviceFollowingSourceHearsTheLinkAndMakesTheScanOfWhatItHeard) {
+  SimulationOptions options = SmallScan(0);
+  options.frames = 40;  // 2 s at 20 frames/s, played in real time
+  options.protocol = ScanProtocol::kOperatorFollowsAdvice;
+  const auto link = std::make_shared<SimulatedOperatorLink>();
+  const auto device = MakeSimulatedUltrasound(options, PlaybackOptions{}, link);
+  testing::CollectingSink sink;
+  device->Start(&sink);
+  ASSERT_TRUE(sink.WaitFor([&] { return sink.frames.size() >= 10; }, 10));
+  link->Advise({ProbeMotion::kTilt});
+  link->Advise({ProbeMotion::kTilt});  // the same advice again: not heard twice
+  ASSERT_TRUE(sink.WaitForStatus(DeviceStatus::kEnded, 30));
+  const std::vector<HeardAdvice> heard = link->Heard();
+  ASSERT_EQ(heard.size(), 1u);
+  EXPECT_EQ(heard[0].motions, std::vector<ProbeMotion>{ProbeMotion::kTilt});
+  EXPECT_GE(heard[0].time_s, 10 / options.frame_rate_hz) << "heard with a frame not yet made";
+  ASSERT_EQ(link->Reactions().size(), 1u);
+  // Its seed and what it heard make the same scan, pixels and poses.
+  options.operator_advice = heard;
+  ExpectDelivered(Simulate(options).sequence, sink);
+}
+
 TEST(SequencePlaybackTest, BadInputIsAnErrorAtOnceOrAFailureEvent) {
   const std::string dir = testing::TempDir("playback_bad");
   EXPECT_THROW(SequencePlayback(dir + "/missing.igs.mha", PlaybackOptions{}), InputError);

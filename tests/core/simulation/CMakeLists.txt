@@ -1,4 +1,5 @@
 uscal_add_gtest(core_simulation_tests LABELS unit SOURCES
+  advice_following_operator_test.cpp
   operator_protocol_test.cpp
   simulation_options_test.cpp
   simulator_geometry_test.cpp

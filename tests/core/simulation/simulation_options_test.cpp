@@ -17,7 +17,8 @@ TEST(SimulationOptions, NamesRoundTrip) {
   for (ScanProtocol p : {ScanProtocol::kPaper, ScanProtocol::kMinimal,
                          ScanProtocol::kTranslationOnly, ScanProtocol::kNoTilt,
                          ScanProtocol::kOperatorTranslationFirst,
-                         ScanProtocol::kOperatorNoTiltFirst}) {
+                         ScanProtocol::kOperatorNoTiltFirst, ScanProtocol::kOperatorFollowsAdvice,
+                         ScanProtocol::kOperatorNoTiltFollowsAdvice}) {
     EXPECT_EQ(ParseScanProtocol(ProtocolName(p)), p) << ProtocolName(p);
   }
   EXPECT_EQ(ParseProbeGeometry("linear"), ProbeGeometry::kLinear);
@@ -27,7 +28,8 @@ TEST(SimulationOptions, NamesRoundTrip) {
   EXPECT_FALSE(ParseProbeGeometry("sector"));
   EXPECT_EQ(AllPhantomNames(), "cross-wire|three-wire|wire|single-wall|cambridge|pointer|pivot");
   EXPECT_EQ(AllProtocolNames(), "paper|minimal|translation-only|no-tilt|"
-                                "operator-translation-first|operator-no-tilt-first");
+                                "operator-translation-first|operator-no-tilt-first|"
+                                "operator-follows-advice|operator-no-tilt-follows-advice");
 }
 
 TEST(SimulationOptions, DefaultsArePinned) {

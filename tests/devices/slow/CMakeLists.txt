@@ -14,5 +14,6 @@ add_dependencies(devices_slow_tests uscal)
 
 # `uscal record --live-calibrate` end to end, in real time: about a minute.
 uscal_add_gtest(live_calibration_cli_tests LABELS slow SOURCES live_calibration_cli_test.cpp
+  advice_following_cli_test.cpp
   LIBS uscal_core)
 add_dependencies(live_calibration_cli_tests uscal)
