@@ -79,7 +79,7 @@ def main(argv):
             parts.append(f'<polyline points="{path}" fill="none" stroke="{colour}" '
                          'stroke-width="2"/>')
         for k, (frames, motion) in enumerate(reactions):
-            top = TOP + plot_h - 40 - 14 * (i % 2) - 28 * k
+            top = TOP + plot_h - 40 - 16 * (i % 4) - 64 * k
             parts.append(f'<line x1="{x(frames):.1f}" x2="{x(frames):.1f}" y1="{top:.1f}" '
                          f'y2="{TOP + plot_h}" stroke="{colour}" stroke-dasharray="2,3"/>')
             parts.append(f'<text x="{x(frames) + 3:.1f}" y="{top + 10:.1f}" fill="{colour}">'

@@ -5,25 +5,28 @@
 namespace uscal {
 
 CoverageNeeds CoverageNeedsFor(Phantom phantom) {
-  // docs/live-calibration.md, "Thresholds" (`uscal bench coverage`, seeds 1-10, 900 frames
-  // at 30 frames/s): the least of each motion that a simulated scan held at its first good
-  // enough solve, rounded down to 5. No scan of the sweep was good enough with less. The
-  // single wall is never good enough by the condition limit of 100 (Prager 1998's "slightly
-  // ill-conditioned"), so its sweep asked for 1.5 mm and a condition number below 400.
+  // docs/live-calibration.md, "Thresholds" (`uscal bench needs`): one motion narrowed at a
+  // time, the others at the paper protocol's range; the need is the least the motion held
+  // at a first good enough solve on the ranges that still left most seeds good enough,
+  // rounded down to 5. On the Cambridge phantom no single rotation is needed: the other two
+  // determine the calibration (the joint rule, 20 degrees about two of the three axes, is
+  // the engine's motion advice, identifiability.h). The single wall's sweep used its good
+  // enough rule of 1.5 mm and a condition number below 400 (Prager 1998's "slightly
+  // ill-conditioned"): both tilts are needed, the twist is not.
   CoverageNeeds needs;
   if (phantom == Phantom::kSingleWall) {
-    needs.tilt_deg = 20;
-    needs.rock_deg = 15;
-    needs.twist_deg = 125;
-    needs.depth_fraction = 0.40;
+    needs.tilt_deg = 10;
+    needs.rock_deg = 5;
+    needs.twist_deg = 0;
+    needs.depth_fraction = 0.30;
   } else {
-    needs.tilt_deg = 50;
-    needs.rock_deg = 40;
-    needs.twist_deg = 130;
+    needs.tilt_deg = 0;
+    needs.rock_deg = 0;
+    needs.twist_deg = 0;
     needs.depth_fraction = 0.70;
   }
   // A line spans the ROI, the default ROI's 80 % of the width in every frame: 75 % keeps a
-  // rounding of the line's ends from hiding it.
+  // rounding of the line's ends from hiding it (not swept: no motion changes it).
   needs.lateral_fraction = 0.75;
   return needs;
 }

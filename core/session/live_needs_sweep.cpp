@@ -168,7 +168,9 @@ NeedsSweepReport SweepNeeds(const NeedsSweepOptions& options,
       report.rows.push_back(row);
       if (on_row) on_row(row);
       if (!row.passed(options.quorum)) break;
-      need = std::floor(*row.least_held / 5) * 5;
+      // The least any good enough scan of a passing range held (the depth the line's ends
+      // span is not monotonic in the depth range asked: rocking spreads them too).
+      need = std::min(need.value_or(*row.least_held), std::floor(*row.least_held / 5) * 5);
     }
     SetNeed(&report.needs, motion, need.value_or(0));
   }

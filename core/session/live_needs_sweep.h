@@ -4,8 +4,8 @@
 // become good enough. One motion is narrowed at a time (scan_trajectory's tilt, rock and
 // twist ranges, the depth range) while the others keep the protocol's range; each scan is
 // fed to the live calibration frame by frame, as a live run would be. The need of a motion
-// is then what it held, at its first good enough solve, on the narrowest range that still
-// left `quorum` of the seeds good enough: a scan with less of it was not.
+// is then the least it held, at a first good enough solve, on the ranges that still left
+// `quorum` of the seeds good enough (down to the narrowest such range).
 #include <functional>
 #include <optional>
 #include <string>
@@ -55,7 +55,7 @@ struct NeedsSweepRow {
 struct NeedsSweepReport {
   NeedsSweepOptions options;
   std::vector<NeedsSweepRow> rows;  // per motion, widest range first
-  // The needs: per swept motion, least_held of its narrowest passing row rounded down to 5
+  // The needs: per swept motion, the least least_held of its passing rows rounded down to 5
   // (0 when no row passed); the motions not swept (lateral: the ROI's rule,
   // LateralNeedWithin) keep CoverageNeedsFor's.
   CoverageNeeds needs;

@@ -2,6 +2,7 @@
 // configuration, and the reading of advice into the motions it names (live_coverage.h).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/session/live_needs_sweep.h"
@@ -32,7 +33,7 @@ TEST(LiveNeedsSweepTest, NarrowsOneMotionUntilTooFewSeedsAreGoodEnough) {
   // Cambridge's paper protocol tilts by +-69 degrees: the widest row asks for 138.
   EXPECT_NEAR(report.rows[0].range, 138, 1);
   EXPECT_EQ(report.rows[0].good, 2) << "the full protocol is good enough on both seeds";
-  double need = 0;
+  double need = 1e9;
   for (size_t i = 0; i < report.rows.size(); ++i) {
     const NeedsSweepRow& row = report.rows[i];
     EXPECT_EQ(row.seeds, 2);
@@ -41,7 +42,7 @@ TEST(LiveNeedsSweepTest, NarrowsOneMotionUntilTooFewSeedsAreGoodEnough) {
     if (i + 1 < report.rows.size()) {
       EXPECT_TRUE(row.passed(options.quorum));
     }
-    if (row.passed(options.quorum)) need = std::floor(*row.least_held / 5) * 5;
+    if (row.passed(options.quorum)) need = std::min(need, std::floor(*row.least_held / 5) * 5);
   }
   EXPECT_DOUBLE_EQ(report.needs.tilt_deg, need);
   EXPECT_GT(report.needs.tilt_deg, 0);
