@@ -51,6 +51,7 @@ add_executable(uscal
   cli/reproduce_command.cpp
   cli/record_command.cpp
   cli/record_live.cpp
+  cli/confirm_keys.cpp
   cli/roi_flags.cpp
   cli/temporal_calibrate_command.cpp
   cli/diagrams_command.cpp

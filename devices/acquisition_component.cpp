@@ -228,6 +228,7 @@ void AcquisitionComponent::Handle(Item& item) {
           HandleToolPose(item, payload);
         } else if constexpr (std::is_same_v<T, TriggerEvent>) {
           ++working_stats_.triggers;
+          if (observer_.on_trigger) observer_.on_trigger(payload);
           Process(AcquisitionInput::kRequestCapture);
         } else if constexpr (std::is_same_v<T, DeviceStatusEvent>) {
           HandleStatus(payload);

@@ -51,6 +51,9 @@ struct AcquisitionObserver {
   // Every frame written to the recording, with its index in the file (a live calibration
   // keeps the observations of exactly the recorded frames).
   std::function<void(const TrackedFrame& frame, long long index)> on_recorded;
+  // Every trigger press (the foot pedal), in any state: a capture while capturing, and for a
+  // live calibration of the cross-wire the confirmation of its suggestion.
+  std::function<void(const TriggerEvent& event)> on_trigger;
 };
 
 class AcquisitionComponent {

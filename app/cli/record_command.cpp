@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "app/cli/commands.h"
+#include "app/cli/confirm_keys.h"
 #include "app/cli/exit_codes.h"
 #include "app/cli/progress_line.h"
 #include "app/cli/record_live.h"
@@ -169,11 +170,16 @@ int RunRecord(const RecordArguments& args) {
   if (!recording.IsValid(&why)) throw InputError("--out: " + why);
   const AcquisitionOptions acquisition = ForDeviceSet(args.devices, args.acquisition);
   if (!acquisition.IsValid(&why)) throw InputError("uscal record: " + why);
-  if (!args.devices.pedal.empty() && !args.on_trigger) {
-    throw InputError("--pedal: the pedal captures single frames; add --on-trigger");
+  const bool confirms = args.live.phantom == PhantomName(Phantom::kCrossWire);
+  if (!args.devices.pedal.empty() && !args.on_trigger && !confirms) {
+    throw InputError(
+        "--pedal: the pedal captures single frames (add --on-trigger) or confirms the live "
+        "cross-wire's suggestions (--live-calibrate cross-wire)");
   }
+  DeviceSetOptions source = args.devices;
+  UseLiveDefinitionInSimulation(args.live, &source);
 
-  std::vector<std::shared_ptr<Device>> devices = MakeDeviceSet(args.devices);
+  std::vector<std::shared_ptr<Device>> devices = MakeDeviceSet(source);
   std::shared_ptr<ManualTrigger> enter_key;
   if (args.on_trigger) {
     enter_key = std::make_shared<ManualTrigger>("Enter key");
@@ -186,7 +192,7 @@ int RunRecord(const RecordArguments& args) {
   AcquisitionComponent* acquiring = nullptr;
   std::unique_ptr<LiveRecording> live;
   if (!args.live.phantom.empty()) {
-    live = std::make_unique<LiveRecording>(args.live, args.out,
+    live = std::make_unique<LiveRecording>(args.live, args.out, source,
                                            [&acquiring] { acquiring->RequestStop(); });
   }
 
@@ -215,6 +221,12 @@ int RunRecord(const RecordArguments& args) {
     throw InputError("uscal record: the source ended while connecting; nothing recorded");
   }
   std::unique_ptr<EnterKeyTrigger> keyboard;
+  std::unique_ptr<ConfirmKeys> confirm_keys;
+  if (live && live->WantsConfirmations()) {
+    std::fprintf(stderr, "record: press space or Enter%s to confirm the suggested cross, Ctrl-C "
+                 "to stop\n", args.devices.pedal.empty() ? "" : " or the pedal");
+    confirm_keys = std::make_unique<ConfirmKeys>([&live] { live->Confirm(); });
+  }
   if (args.on_trigger) {
     std::fprintf(stderr, "record: press Enter%s to capture a frame, Ctrl-C to stop\n",
                  args.devices.pedal.empty() ? "" : " or the pedal");
@@ -232,6 +244,7 @@ int RunRecord(const RecordArguments& args) {
       });
   progress.Finish();
   keyboard.reset();
+  confirm_keys.reset();
   std::signal(SIGINT, previous_handler);
 
   const AcquisitionStats stats = component.stats();
@@ -256,7 +269,7 @@ int RunRecord(const RecordArguments& args) {
   if (args.frames > 0 && recorded < args.frames && watch.source_ended_) {
     std::printf("note: the source ended after %lld of the %d frames requested\n", recorded, args.frames);
   }
-  if (live) return live->Finish(args.devices);
+  if (live) return live->Finish(source);
   return kExitOk;
 }
 
@@ -321,7 +334,19 @@ void AddRecordCommand(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   LiveRecordArguments& live = args->live;
   cmd->add_option("--live-calibrate", live.phantom,
-                  "calibrate while recording: single-wall or cambridge (docs/live-calibration.md)");
+                  "calibrate while recording: single-wall, cambridge, wire, three-wire or "
+                  "cross-wire (docs/live-calibration.md)");
+  cmd->add_option("--phantom-def", live.phantom_def,
+                  "live wire: the definition with N patterns (JSON or PLUS config; n-wire); "
+                  "also the simulated wire phantom");
+  cmd->add_option("--config", live.config,
+                  "live wire: a PLUS device-set configuration (phantom, segmentation, "
+                  "Phantom->Reference)");
+  cmd->add_option("--spacing", live.spacing,
+                  "live wire: approximate pixel spacing, mm/pixel (default: the config's, or "
+                  "the simulated probe's)");
+  cmd->add_flag("--confirm-all", live.confirm_all,
+                "live cross-wire: confirm every suggestion (tests and demos, no person)");
   cmd->add_option("--target-mm", live.target_mm,
                   "live: good enough below this predicted corner precision, mm")
       ->capture_default_str();

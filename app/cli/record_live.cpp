@@ -1,12 +1,15 @@
 #include "app/cli/record_live.h"
 
+#include <cmath>
 #include <cstdio>
 #include <utility>
 #include <vector>
 
 #include "app/cli/exit_codes.h"
+#include "app/cli/phantom_definition_flag.h"
 #include "app/cli/progress_line.h"
 #include "core/io/igstk_xml.h"
+#include "core/io/phantom_json.h"
 #include "core/simulation/simulator.h"
 #include "core/simulation/truth_json.h"
 #include "core/util/atomic_file.h"
@@ -14,23 +17,74 @@
 
 namespace uscal::cli {
 
+namespace {
+
+// The definition file --phantom-def or --config names; "" when neither is given.
+std::string DefinitionPath(const LiveRecordArguments& args) {
+  if (!args.phantom_def.empty() && !args.config.empty()) {
+    throw InputError("--live-calibrate: give --phantom-def DEF or --config CFG.xml, not both");
+  }
+  return args.config.empty() ? PhantomDefinitionFile(args.phantom_def) : args.config;
+}
+
+// A wire phantom's setup for the live segmentation: the definition's N patterns and PLUS's
+// parameters; the spacing from --spacing, else a PLUS configuration's, else the simulated
+// probe's.
+WirePhantomSetup WireSetup(const LiveRecordArguments& args, const DeviceSetOptions& source) {
+  const std::string path = DefinitionPath(args);
+  if (path.empty()) {
+    throw InputError("--live-calibrate " + args.phantom +
+                     ": give the phantom's definition with N patterns, --phantom-def DEF or "
+                     "--config CFG.xml (as uscal segment-wires takes them)");
+  }
+  WirePhantomSetup setup = LoadWirePhantomSetup(path);
+  if (args.spacing < 0 || !std::isfinite(args.spacing)) {
+    throw InputError("--spacing: must be a positive number");
+  }
+  if (args.spacing > 0) {
+    setup.parameters.approximate_spacing_mm_per_pixel = args.spacing;
+  } else if (!source.simulated.empty() && !setup.from_plus_configuration) {
+    const SimulationOptions simulation = SimulationFor(source);
+    setup.parameters.approximate_spacing_mm_per_pixel = simulation.depth_mm / simulation.height;
+  }
+  return setup;
+}
+
+}  // namespace
+
+void UseLiveDefinitionInSimulation(const LiveRecordArguments& args, DeviceSetOptions* source) {
+  if (source->simulated.empty()) return;
+  const std::string path = DefinitionPath(args);
+  if (path.empty()) return;
+  source->simulation.phantom_definition =
+      args.config.empty() ? ReadPhantomDefinition(path) : LoadWirePhantomSetup(path).phantom;
+}
+
 LiveRecording::LiveRecording(const LiveRecordArguments& args, const std::string& recording_path,
-                             std::function<void()> stop)
+                             const DeviceSetOptions& source, std::function<void()> stop)
     : args_(args), recording_path_(recording_path), stop_(std::move(stop)), runner_(2) {
   const std::optional<Phantom> phantom = ParsePhantom(args.phantom);
-  if (!phantom) {
+  if (!phantom || !LiveFeaturesOf(*phantom)) {
     throw InputError("--live-calibrate: '" + args.phantom +
-                     "' is not one of single-wall, cambridge");
+                     "' is not one of single-wall, cambridge, wire, three-wire, cross-wire");
   }
-  LiveCalibrationOptions options;
-  options.phantom = *phantom;
-  options.needs = CoverageNeedsFor(*phantom);
+  LiveCalibrationOptions options = LiveCalibrationOptions::For(*phantom);
   options.target_mm = args.target_mm;
   options.max_condition = args.max_condition;
   options.solve_every_frames = args.solve_every;
   options.solve_every_s = args.solve_every_s;
   options.detector.roi = ParseRoi(args.roi);
-  options.observations_path = PathBesideSequence(recording_path, ".lines.csv");
+  if (options.features() == LiveFeatures::kWireDots) {
+    options.wire_setup = WireSetup(args, source);
+  } else if (!args.config.empty() || args.spacing != 0) {
+    throw InputError("--config and --spacing go with --live-calibrate wire or three-wire");
+  }
+  if (args.confirm_all && options.features() != LiveFeatures::kSuggestions) {
+    throw InputError("--confirm-all goes with --live-calibrate cross-wire");
+  }
+  const bool lines = options.features() == LiveFeatures::kLines;
+  options.observations_path =
+      PathBesideSequence(recording_path, lines ? ".lines.csv" : ".points.csv");
   options.calibration.source = options.observations_path;
   std::string why;
   if (!options.IsValid(&why)) throw InputError("--live-calibrate: " + why);
@@ -54,6 +108,11 @@ LiveRecording::LiveRecording(const LiveRecordArguments& args, const std::string&
   events.request_rejected = [](const LiveRejection& rejection) {
     PrintLineAboveProgress("live: " + rejection.message);
   };
+  events.frame_segmented = [this](const LiveSegmentedFrame& frame) {
+    if (frame.suggestions.empty()) return;
+    ++suggested_frames_;
+    if (args_.confirm_all) component_->RequestConfirmSuggestion(frame.index);
+  };
   component_ = std::make_unique<LiveCalibrationComponent>(&runner_, std::move(events));
   if (!component_->RequestSetOptions(options) || !component_->RequestStart()) {
     throw InputError(start_error_.empty() ? "--live-calibrate: the live calibration could not start"
@@ -66,6 +125,21 @@ void LiveRecording::Attach(AcquisitionObserver* observer) {
   observer->on_recorded = [this](const TrackedFrame& frame, long long) {
     runner_.PostToOwner([this, frame] { component_->RequestAddFrame(frame); });
   };
+  if (WantsConfirmations()) observer->on_trigger = [this](const TriggerEvent&) { Confirm(); };
+}
+
+bool LiveRecording::WantsConfirmations() const {
+  return component_->options().features() == LiveFeatures::kSuggestions && !args_.confirm_all;
+}
+
+void LiveRecording::Confirm() {
+  runner_.PostToOwner([this] {
+    if (component_->RequestConfirmSuggestion()) {
+      PrintLineAboveProgress("live: confirmed (" +
+                             std::to_string(component_->status().frames_with_features) +
+                             " points)");
+    }
+  });
 }
 
 void LiveRecording::Pump() { runner_.RunPosted(0); }
@@ -78,8 +152,17 @@ int LiveRecording::Finish(const DeviceSetOptions& source) {
   while (component_->state() != LiveState::kStopped) runner_.RunPosted(0.1);
   const LiveCalibrationStatus& status = component_->status();
   std::printf("%s", status.FullReport().c_str());
-  std::printf("observations: %s (%lld frames)\n",
-              component_->options().observations_path.c_str(), status.frames_segmented);
+  if (component_->options().features() == LiveFeatures::kLines) {
+    std::printf("observations: %s (%lld frames)\n",
+                component_->options().observations_path.c_str(), status.frames_segmented);
+  } else {
+    const bool suggestions = component_->options().features() == LiveFeatures::kSuggestions;
+    std::printf("observations: %s (%zu points; frames with %s %lld%s)\n",
+                component_->options().observations_path.c_str(), component_->points().size(),
+                status.features_word.c_str(), status.frames_with_features,
+                suggestions ? (", with a suggestion " + std::to_string(suggested_frames_)).c_str()
+                            : "");
+  }
 
   std::vector<std::pair<std::string, std::string>> outputs;
   if (!args_.report.empty()) outputs.emplace_back(args_.report, status.ToJson());

@@ -17,7 +17,7 @@ target_sources(uscal_core PRIVATE
   tool_poses.cpp
   points_csv.cpp
   lines_csv.cpp
-  lines_csv_appender.cpp
+  csv_appender.cpp
   phantom_json.cpp
   xml_text.cpp
   igstk_xml.cpp

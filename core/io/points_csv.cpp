@@ -108,46 +108,49 @@ void ForEachPointInCsv(const std::string& path, const std::function<void(const T
 
 TrackedPoints ReadPointsCsv(const std::string& path) { return ParsePointsCsv(ReadTextFile(path, InputKind::kCsv), path); }
 
-std::string PointsCsvText(const TrackedPoints& points, const std::string& path) {
-  bool any_phantom = false;
-  bool any_tip = false;
-  for (const TrackedPoint& point : points) {
-    any_phantom = any_phantom || point.tracker_from_phantom.has_value();
-    any_tip = any_tip || point.tip_in_tracker.has_value();
-  }
+std::string PointsCsvHeader(const PointsCsvLayout& layout) {
   std::vector<std::string> header = {"frame", "label", "u", "v"};
   for (const std::string& name : PoseColumnNames("ProbeToTracker")) header.push_back(name);
-  if (any_phantom) {
+  if (layout.phantom) {
     for (const std::string& name : PoseColumnNames("PhantomToTracker")) header.push_back(name);
   }
-  if (any_tip) header.insert(header.end(), kTipColumns.begin(), kTipColumns.end());
-  std::string text = Row(header);
-  for (size_t i = 0; i < points.size(); ++i) {
-    const TrackedPoint& point = points[i];
-    if (!IsSingleLine(point.label)) {
-      ThrowInputError(path, 0, "point " + std::to_string(i) + ": label holds a line break");
+  if (layout.tip) header.insert(header.end(), kTipColumns.begin(), kTipColumns.end());
+  return Row(header);
+}
+
+std::string PointsCsvRow(const TrackedPoint& point, const PointsCsvLayout& layout,
+                         const std::string& path, size_t index) {
+  const std::string what = "point " + std::to_string(index);
+  if (!IsSingleLine(point.label)) ThrowInputError(path, 0, what + ": label holds a line break");
+  std::vector<std::string> cells = {point.frame >= 0 ? std::to_string(point.frame) : "",
+                                    CsvCell(point.label), FormatFinite(point.u, path, what + " u"),
+                                    FormatFinite(point.v, path, what + " v")};
+  AddPose(point.tracker_from_probe, what + " tracker_from_probe", path, &cells);
+  if (layout.phantom) {
+    if (point.tracker_from_phantom) {
+      AddPose(*point.tracker_from_phantom, what + " tracker_from_phantom", path, &cells);
+    } else {
+      cells.insert(cells.end(), 12, "");
     }
-    const std::string what = "point " + std::to_string(i);
-    std::vector<std::string> cells = {point.frame >= 0 ? std::to_string(point.frame) : "",
-                                      CsvCell(point.label), FormatFinite(point.u, path, what + " u"),
-                                      FormatFinite(point.v, path, what + " v")};
-    AddPose(point.tracker_from_probe, what + " tracker_from_probe", path, &cells);
-    if (any_phantom) {
-      if (point.tracker_from_phantom) {
-        AddPose(*point.tracker_from_phantom, what + " tracker_from_phantom", path, &cells);
-      } else {
-        cells.insert(cells.end(), 12, "");
-      }
-    }
-    if (any_tip) {
-      for (int k = 0; k < 3; ++k) {
-        cells.push_back(point.tip_in_tracker
-                            ? FormatFinite((*point.tip_in_tracker)[k], path, what + " tip_in_tracker")
-                            : "");
-      }
-    }
-    text += Row(cells);
   }
+  if (layout.tip) {
+    for (int k = 0; k < 3; ++k) {
+      cells.push_back(point.tip_in_tracker
+                          ? FormatFinite((*point.tip_in_tracker)[k], path, what + " tip_in_tracker")
+                          : "");
+    }
+  }
+  return Row(cells);
+}
+
+std::string PointsCsvText(const TrackedPoints& points, const std::string& path) {
+  PointsCsvLayout layout;
+  for (const TrackedPoint& point : points) {
+    layout.phantom = layout.phantom || point.tracker_from_phantom.has_value();
+    layout.tip = layout.tip || point.tip_in_tracker.has_value();
+  }
+  std::string text = PointsCsvHeader(layout);
+  for (size_t i = 0; i < points.size(); ++i) text += PointsCsvRow(points[i], layout, path, i);
   return text;
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The tracked points CSV (docs/formats.md 2.1): one row per image point with the poses it was seen
 // with. Columns by name, order free, unknown columns ignored.
+#include <cstddef>
 #include <functional>
 #include <string>
 #include <string_view>
@@ -21,5 +22,17 @@ void ForEachPointInCsv(const std::string& path, const std::function<void(const T
 // TipInTracker_x,y,z when any point has them (cells empty for points without). Atomic.
 void WritePointsCsv(const TrackedPoints& points, const std::string& path);
 std::string PointsCsvText(const TrackedPoints& points, const std::string& path);
+
+// The same row by row, for a file written as points arrive (the live calibration's
+// observations, csv_appender.h): the optional column groups are chosen up front.
+struct PointsCsvLayout {
+  bool phantom = false;  // PhantomToTracker_00.._23 (empty cells for a point without)
+  bool tip = false;      // TipInTracker_x,y,z
+};
+std::string PointsCsvHeader(const PointsCsvLayout& layout);
+// One line; `index` names the point in messages. Throws InputError for a label with a line
+// break or a value that is not finite.
+std::string PointsCsvRow(const TrackedPoint& point, const PointsCsvLayout& layout,
+                         const std::string& path, size_t index);
 
 }  // namespace uscal

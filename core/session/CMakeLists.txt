@@ -19,6 +19,7 @@ target_sources(uscal_core PRIVATE
   live_calibration_options.cpp
   live_calibration_status.cpp
   live_coverage.cpp
+  live_frame_segmenter.cpp
   machine_diagrams.cpp
   n_wire_session.cpp
   point_target_segmentation.cpp

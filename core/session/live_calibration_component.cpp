@@ -8,9 +8,10 @@
 #include <vector>
 
 #include "core/calibration/calibration_data.h"
-#include "core/io/lines_csv_appender.h"
-#include "core/segmentation/line_detector.h"
-#include "core/session/roi_shape.h"
+#include "core/calibration/n_wire_calibration.h"
+#include "core/io/csv_appender.h"
+#include "core/io/lines_csv.h"
+#include "core/io/points_csv.h"
 #include "core/util/errors.h"
 
 namespace uscal {
@@ -39,18 +40,79 @@ TrackedFrame WithoutPixels(const TrackedFrame& frame) {
 struct SolveOutcome {
   std::optional<CalibrationReport> report;  // the engine's, determined or not
   std::string failure;                      // too few frames, bad data: why no report
+  // The coverage shown: the engine's, with the depth and lateral ranges of all the points
+  // together for point observations (an N-wire frame's dots cover the phantom's span at once,
+  // which the engine's per-wire ranges do not show).
+  MotionCoverage coverage;
+  // Wire dots with the phantom's pose known: the N-wire engine's eight unknowns are
+  // determined by one frame's dots, so no rotation is needed.
+  bool rotation_needed = true;
 };
 
-SolveOutcome Solve(const TrackedSequence& poses, const LineRecords& lines, Phantom phantom,
-                   const CalibrationOptions& options) {
+// The data of one solve: the frames' poses with their lines (plane phantoms), or the dots
+// and confirmed points.
+struct SolveData {
+  LiveFeatures features = LiveFeatures::kLines;
+  Phantom phantom = Phantom::kCambridge;
+  TrackedSequence poses;
+  LineRecords lines;
+  TrackedPoints points;
+  std::optional<PhantomDefinition> wires;
+};
+
+bool EveryPointHasPhantomPose(const TrackedPoints& points) {
+  return std::all_of(points.begin(), points.end(),
+                     [](const TrackedPoint& p) { return p.tracker_from_phantom.has_value(); });
+}
+
+CalibrationReport SolveWith(const SolveData& data, const CalibrationOptions& options) {
+  if (data.features == LiveFeatures::kWireDots && !data.points.empty() &&
+      EveryPointHasPhantomPose(data.points)) {
+    // The phantom's pose is known (a PLUS config's Phantom->Reference, or the phantom's own
+    // sensor): the N-wire engine of `uscal calibrate --plus-config`, point-to-wire.
+    NWireCalibrationOptions n_wire;
+    n_wire.calibration = options;
+    return CalibrateNWirePhantom(data.points, *data.wires, n_wire).report;
+  }
+  // Otherwise the engine of `uscal calibrate --phantom P`: lines, or points (a wire phantom
+  // without its pose then estimates it, Prager's 14 unknowns).
+  CalibrationFeatures features;
+  features.phantom = data.phantom;
+  if (data.features == LiveFeatures::kLines) {
+    features.sequence = &data.poses;
+    features.lines = &data.lines;
+  } else {
+    features.points = &data.points;
+  }
+  features.definition = data.wires;
+  features.source = options.source;
+  return Calibrate(AssembleCalibrationData(features), options);
+}
+
+// The range of the points' u and v as fractions of the image (MotionCoverage's measure).
+void MeasurePointSpread(const TrackedPoints& points, int width, int height,
+                        MotionCoverage* coverage) {
+  if (points.empty() || width < 2 || height < 2) return;
+  double u_low = points[0].u, u_high = u_low, v_low = points[0].v, v_high = v_low;
+  for (const TrackedPoint& p : points) {
+    u_low = std::min(u_low, p.u), u_high = std::max(u_high, p.u);
+    v_low = std::min(v_low, p.v), v_high = std::max(v_high, p.v);
+  }
+  coverage->lateral_fraction = (u_high - u_low) / (width - 1);
+  coverage->depth_fraction = (v_high - v_low) / (height - 1);
+}
+
+SolveOutcome Solve(const SolveData& data, const CalibrationOptions& options) {
   SolveOutcome outcome;
   try {
-    CalibrationFeatures features;
-    features.phantom = phantom;
-    features.sequence = &poses;
-    features.lines = &lines;
-    features.source = options.source;
-    outcome.report = Calibrate(AssembleCalibrationData(features), options);
+    outcome.report = SolveWith(data, options);
+    outcome.coverage = outcome.report->coverage;
+    if (data.features != LiveFeatures::kLines) {
+      MeasurePointSpread(data.points, options.image_width, options.image_height,
+                         &outcome.coverage);
+    }
+    outcome.rotation_needed =
+        !(data.features == LiveFeatures::kWireDots && EveryPointHasPhantomPose(data.points));
   } catch (const UnidentifiableError& e) {
     outcome.failure = e.what();
   } catch (const InputError& e) {
@@ -70,11 +132,20 @@ std::string ConditionWarning(const CalibrationReport& report) {
 
 }  // namespace
 
-// One run's data. Owner-thread members are touched only by the owner; `detector` and `log`
-// only by the one segmentation batch under way.
+// One run's data. Owner-thread members are touched only by the owner; `segmenter` only by
+// the one segmentation batch under way, `log` by it and, for the cross-wire's
+// confirmations (which have no batch), by the owner.
 struct LiveCalibrationComponent::Run {
   TrackedSequence poses;          // every segmented frame, without pixels
-  LineRecords lines;              // one per segmented frame
+  LineRecords lines;              // plane phantoms: one per segmented frame
+  TrackedPoints points;           // the wire dots, or the confirmed cross-wire points
+  // Cross-wire: the newest segmented frames (pose-only) with their suggestions, newest last.
+  struct Offer {
+    LiveSegmentedFrame frame;
+    TrackedFrame poses;
+    bool confirmed = false;
+  };
+  std::deque<Offer> offers;
   std::vector<double> arrival_s;  // per frame added, NowSeconds() at RequestAddFrame
   std::deque<TrackedFrame> unsegmented;
   bool segmenting = false;
@@ -84,9 +155,9 @@ struct LiveCalibrationComponent::Run {
   long long features_at_solve = 0;
   double solve_started_time = 0;  // the newest frame's timestamp when the last solve began
   std::optional<double> first_timestamp;
-  std::shared_ptr<LineDetector> detector;
-  bool detector_failed = false;  // the ROI does not fit the frames: nothing is segmented
-  std::shared_ptr<LinesCsvAppender> log;
+  std::shared_ptr<LiveFrameSegmenter> segmenter;
+  bool segmenter_failed = false;  // the options do not fit the frames: nothing is segmented
+  std::shared_ptr<CsvAppender> log;
   std::optional<CalibrationState> warm_start;
   SolveOutcome outcome;  // of the solve that just finished
 };
@@ -102,6 +173,10 @@ LiveCalibrationComponent::LiveCalibrationComponent(JobRunner* runner, LiveCalibr
                 {S::kStopped, I::kRequestStart, S::kCollecting, [this] { NewRun(); }},
                 {S::kCollecting, I::kRequestAddFrame, S::kCollecting, [this] { TakeFrame(); }},
                 {S::kSolving, I::kRequestAddFrame, S::kSolving, [this] { TakeFrame(); }},
+                {S::kCollecting, I::kRequestConfirmSuggestion, S::kCollecting, nullptr},
+                {S::kSolving, I::kRequestConfirmSuggestion, S::kSolving, nullptr},
+                // Frames taken before the stop are still segmented: theirs count too.
+                {S::kStopping, I::kRequestConfirmSuggestion, S::kStopping, nullptr},
                 {S::kCollecting, I::kSolveDue, S::kSolving, [this] { StartSolve(); }},
                 {S::kSolving, I::kSolveFinished, S::kCollecting, [this] { FinishSolve(); }},
                 {S::kCollecting, I::kRequestStop, S::kStopping, [this] { FinishStopping(); }},
@@ -114,7 +189,7 @@ LiveCalibrationComponent::LiveCalibrationComponent(JobRunner* runner, LiveCalibr
                 {S::kStopping, I::kAllSolved, S::kStopped, nullptr},
                 {S::kStopped, I::kRequestReset, S::kIdle, [this] { NewRun(); }}}),
       alive_(std::make_shared<LiveCalibrationComponent*>(this)) {
-  options_.needs = CoverageNeedsFor(options_.phantom);
+  options_.needs = LiveCoverageNeedsFor(options_.phantom);
   status_.target_mm = options_.target_mm;
   status_.max_condition = options_.max_condition;
   machine_.SetTransitionObserver([this](S from, I input, S to) {
@@ -132,6 +207,7 @@ LiveCalibrationComponent::~LiveCalibrationComponent() = default;
 
 const TrackedSequence& LiveCalibrationComponent::poses() const { return run_->poses; }
 const LineRecords& LiveCalibrationComponent::lines() const { return run_->lines; }
+const TrackedPoints& LiveCalibrationComponent::points() const { return run_->points; }
 
 bool LiveCalibrationComponent::RequestSetOptions(const LiveCalibrationOptions& options) {
   if (!machine_.Accepts(I::kRequestSetOptions)) return machine_.Process(I::kRequestSetOptions);
@@ -149,7 +225,10 @@ bool LiveCalibrationComponent::RequestStart() {
   if (!options_.observations_path.empty()) {
     // Opened here, on the caller's thread, so a bad path is refused before any frame.
     try {
-      auto log = std::make_shared<LinesCsvAppender>(options_.observations_path);
+      const std::string header = options_.features() == LiveFeatures::kLines
+                                     ? LinesCsvHeader()
+                                     : PointsCsvHeader({/*phantom=*/true, /*tip=*/false});
+      auto log = std::make_shared<CsvAppender>(options_.observations_path, header);
       machine_.Process(I::kRequestStart);
       run_->log = std::move(log);
       return true;
@@ -172,6 +251,52 @@ bool LiveCalibrationComponent::RequestStop() { return machine_.Process(I::kReque
 
 bool LiveCalibrationComponent::RequestReset() { return machine_.Process(I::kRequestReset); }
 
+bool LiveCalibrationComponent::RequestConfirmSuggestion(std::optional<long long> frame) {
+  if (!machine_.Accepts(I::kRequestConfirmSuggestion)) {
+    return machine_.Process(I::kRequestConfirmSuggestion);
+  }
+  auto refuse = [this](const std::string& why) {
+    if (events_.error) events_.error("live calibration: cannot confirm: " + why);
+    return false;
+  };
+  Run& run = *run_;
+  if (options_.features() != LiveFeatures::kSuggestions) {
+    return refuse(std::string("the ") + PhantomName(options_.phantom) +
+                  " phantom is segmented without suggestions");
+  }
+  if (run.offers.empty()) return refuse("no frame has been segmented yet");
+  const long long index = frame.value_or(run.offers.back().frame.index);
+  auto offer = std::find_if(run.offers.begin(), run.offers.end(),
+                            [index](const Run::Offer& o) { return o.frame.index == index; });
+  const std::string name = "frame " + std::to_string(index);
+  if (offer == run.offers.end()) {
+    return refuse(name + " is not among the last " + std::to_string(kConfirmableFrames) +
+                  " segmented frames");
+  }
+  if (offer->frame.suggestions.empty()) return refuse(name + " has no suggestion");
+  if (!offer->frame.has_pose) return refuse(name + " has no valid probe pose");
+  if (offer->confirmed) return refuse(name + " is confirmed already");
+  const TrackedPoint point =
+      ConfirmedPoint(offer->frame.suggestions.front(), offer->poses, offer->frame.index);
+  if (run.log) {
+    try {
+      run.log->Append(PointsCsvRow(point, {true, false}, run.log->path(), run.points.size()));
+    } catch (const InputError& e) {
+      if (events_.error) events_.error(e.what());
+    }
+  }
+  offer->confirmed = true;
+  run.points.push_back(point);
+  ++status_.frames_with_features;
+  machine_.Process(I::kRequestConfirmSuggestion);
+  if (state() == S::kStopping) {
+    FinishStopping();
+  } else {
+    SolveIfDue();
+  }
+  return true;
+}
+
 void LiveCalibrationComponent::NewRun() {
   // A new run: results of the old one's work still under way are dropped (they hold the
   // old Run).
@@ -179,6 +304,7 @@ void LiveCalibrationComponent::NewRun() {
   alive_ = std::make_shared<LiveCalibrationComponent*>(this);
   status_ = LiveCalibrationStatus{};
   status_.state = machine_.state();
+  status_.features_word = LiveFeaturesWord(options_.features());
   status_.target_mm = options_.target_mm;
   status_.max_condition = options_.max_condition;
 }
@@ -192,34 +318,29 @@ void LiveCalibrationComponent::TakeFrame() {
   if (!run.segmenting) Segment();
 }
 
+bool LiveCalibrationComponent::StartSegmenter(const TrackedFrame& first) {
+  Run& run = *run_;
+  try {
+    run.segmenter =
+        std::make_shared<LiveFrameSegmenter>(options_, first.image.width(), first.image.height());
+  } catch (const InputError& e) {
+    if (events_.error) events_.error(std::string("live calibration: ") + e.what());
+    run.segmenter_failed = true;
+    return false;
+  }
+  if (options_.features() == LiveFeatures::kLines) {
+    options_.needs.lateral_fraction =
+        LateralNeedWithin(run.segmenter->roi_width_fraction(), options_.needs.lateral_fraction);
+  }
+  return true;
+}
+
 void LiveCalibrationComponent::Segment() {
   std::shared_ptr<Run> run = run_;
   if (run->unsegmented.empty()) return;
-  if (run->detector_failed) return run->unsegmented.clear();  // said once, when it failed
-  if (!run->detector) {
-    const GrayImage& image = run->unsegmented.front().image;
-    LineDetectorOptions detector = options_.detector;
-    if (detector.roi.boundary().empty()) {
-      // The session's default: the middle 80 % (docs/line-detection.md).
-      detector.roi = RoiShape::DefaultFor(image.width(), image.height()).ToRegion();
-    }
-    std::string why;
-    if (!detector.roi.FitsInImage(image.width(), image.height())) {
-      why = "the ROI " + detector.roi.description() + " extends beyond the " +
-            std::to_string(image.width()) + " x " + std::to_string(image.height()) + " image";
-    }
-    if (!why.empty() || !detector.IsValid(&why)) {
-      if (events_.error) events_.error("live calibration: line detector: " + why);
-      run->detector_failed = true;
-      run->unsegmented.clear();
-      return;
-    }
-    run->detector = std::make_shared<LineDetector>(detector, image.width(), image.height());
-    if (image.width() > 1) {
-      const double span = (detector.roi.max_corner().x() - detector.roi.min_corner().x()) /
-                          (image.width() - 1);
-      options_.needs.lateral_fraction = LateralNeedWithin(span, options_.needs.lateral_fraction);
-    }
+  if (run->segmenter_failed) return run->unsegmented.clear();  // said once, when it failed
+  if (!run->segmenter && !StartSegmenter(run->unsegmented.front())) {
+    return run->unsegmented.clear();
   }
   run->segmenting = true;
   std::vector<TrackedFrame> batch(std::make_move_iterator(run->unsegmented.begin()),
@@ -228,49 +349,72 @@ void LiveCalibrationComponent::Segment() {
   const long long first_index = static_cast<long long>(run->poses.frames.size());
   std::weak_ptr<LiveCalibrationComponent*> weak = alive_;
   JobRunner* runner = runner_;
-  std::shared_ptr<LineDetector> detector = run->detector;
-  std::shared_ptr<LinesCsvAppender> log = run->log;
-  runner_->RunInBackground([weak, runner, run, detector, log, first_index,
+  std::shared_ptr<LiveFrameSegmenter> segmenter = run->segmenter;
+  std::shared_ptr<CsvAppender> log = run->log;
+  runner_->RunInBackground([weak, runner, run, segmenter, log, first_index,
                             batch = std::move(batch)]() mutable {
     auto segmented = std::make_shared<std::vector<LiveSegmentedFrame>>();
+    auto dots = std::make_shared<std::vector<TrackedPoints>>();
     std::string failure;
     for (size_t i = 0; i < batch.size(); ++i) {
-      LiveSegmentedFrame result;
-      result.index = first_index + static_cast<long long>(i);
-      result.timestamp = batch[i].timestamp;
-      result.detection = batch[i].image_ok ? detector->Detect(batch[i].image)
-                                           : detector->Detect(GrayImage());
+      LiveSegmentedFrame result =
+          segmenter->Segment(batch[i], first_index + static_cast<long long>(i));
+      TrackedPoints frame_dots = segmenter->WireDots(result, batch[i]);
       if (log && failure.empty()) {
+        // The rows of this frame in one write: a kill keeps a frame's dots whole or not at all.
+        std::string rows;
         try {
-          log->Append(result.detection.ToLineRecord(static_cast<int>(result.index)));
+          if (result.features == LiveFeatures::kLines) {
+            rows = LinesCsvRow(result.detection.ToLineRecord(static_cast<int>(result.index)),
+                               log->path());
+          }
+          for (const TrackedPoint& dot : frame_dots) {
+            rows += PointsCsvRow(dot, {true, false}, log->path(), 0);
+          }
+          if (!rows.empty()) log->Append(rows);
         } catch (const InputError& e) {
           failure = e.what();
         }
       }
       segmented->push_back(std::move(result));
+      dots->push_back(std::move(frame_dots));
       batch[i] = WithoutPixels(batch[i]);
     }
     auto kept = std::make_shared<std::vector<TrackedFrame>>(std::move(batch));
-    runner->PostToOwner([weak, run, segmented, kept, failure] {
+    runner->PostToOwner([weak, run, segmented, kept, dots, failure] {
       const auto self = weak.lock();
       if (!self || (*self)->run_ != run) return;
       LiveCalibrationComponent& me = **self;
       for (size_t i = 0; i < segmented->size(); ++i) {
-        const LiveSegmentedFrame& frame = (*segmented)[i];
-        run->poses.frames.push_back(std::move((*kept)[i]));
-        run->lines.push_back(frame.detection.ToLineRecord(static_cast<int>(frame.index)));
-        ++me.status_.frames_segmented;
-        if (frame.detection.accepted) ++me.status_.frames_with_features;
-        if (!run->first_timestamp) {
-          run->first_timestamp = frame.timestamp;
-          run->solve_started_time = frame.timestamp;
-        }
-        if (me.events_.frame_segmented) me.events_.frame_segmented(frame);
+        me.KeepSegmented(run, std::move((*segmented)[i]), std::move((*kept)[i]),
+                         std::move((*dots)[i]));
       }
       if (!failure.empty() && me.events_.error) me.events_.error(failure);
       me.FinishSegmentation(run);
     });
   });
+}
+
+void LiveCalibrationComponent::KeepSegmented(const std::shared_ptr<Run>& run,
+                                             LiveSegmentedFrame frame, TrackedFrame kept,
+                                             TrackedPoints dots) {
+  if (frame.features == LiveFeatures::kLines) {
+    run->lines.push_back(frame.detection.ToLineRecord(static_cast<int>(frame.index)));
+  }
+  run->points.insert(run->points.end(), dots.begin(), dots.end());
+  ++status_.frames_segmented;
+  if (frame.has_features()) ++status_.frames_with_features;
+  if (!run->first_timestamp) {
+    run->first_timestamp = frame.timestamp;
+    run->solve_started_time = frame.timestamp;
+  }
+  if (frame.features == LiveFeatures::kSuggestions) {
+    run->offers.push_back({frame, kept, false});
+    if (run->offers.size() > static_cast<size_t>(kConfirmableFrames)) run->offers.pop_front();
+  }
+  run->poses.frames.push_back(std::move(kept));
+  // The observer may confirm this frame's suggestion at once (--confirm-all).
+  if (events_.frame_segmented) events_.frame_segmented(frame);
 }
 
 void LiveCalibrationComponent::FinishSegmentation(std::shared_ptr<Run> run) {
@@ -298,21 +442,30 @@ void LiveCalibrationComponent::StartSolve() {
   run->features_at_solve = status_.frames_with_features;
   run->solve_started_time = run->poses.frames.empty() ? 0 : run->poses.frames.back().timestamp;
   CalibrationOptions options = options_.calibration;
-  options.method = CalibrationMethod::kPlane;
+  options.method = MethodOf(options_.phantom);
   options.phantom_name = PhantomName(options_.phantom);
   options.report_unidentifiable = true;
   options.warm_start = run->warm_start;
-  if (options.image_width == 0 && run->detector) options.image_width = run->detector->width();
-  if (options.image_height == 0 && run->detector) options.image_height = run->detector->height();
+  if (options.image_width == 0 && run->segmenter) options.image_width = run->segmenter->width();
+  if (options.image_height == 0 && run->segmenter) {
+    options.image_height = run->segmenter->height();
+  }
   if (options.source == CalibrationOptions().source) options.source = "live frames";
   std::weak_ptr<LiveCalibrationComponent*> weak = alive_;
   JobRunner* runner = runner_;
-  const Phantom phantom = options_.phantom;
   // The data of this moment: frames that arrive during the solve wait for the next one.
-  auto poses = std::make_shared<TrackedSequence>(run->poses);
-  auto lines = std::make_shared<LineRecords>(run->lines);
-  runner_->RunInBackground([weak, runner, run, poses, lines, phantom, options] {
-    auto outcome = std::make_shared<SolveOutcome>(Solve(*poses, *lines, phantom, options));
+  auto data = std::make_shared<SolveData>();
+  data->features = options_.features();
+  data->phantom = options_.phantom;
+  if (data->features == LiveFeatures::kLines) {
+    data->poses = run->poses;
+    data->lines = run->lines;
+  } else {
+    data->points = run->points;
+  }
+  if (options_.wire_setup) data->wires = options_.wire_setup->phantom;
+  runner_->RunInBackground([weak, runner, run, data, options] {
+    auto outcome = std::make_shared<SolveOutcome>(Solve(*data, options));
     runner->PostToOwner([weak, run, outcome] {
       const auto self = weak.lock();
       if (!self || (*self)->run_ != run) return;
@@ -341,7 +494,9 @@ void LiveCalibrationComponent::FinishSolve() {
     s.scaled_condition = 0;
   } else {
     const CalibrationReport& report = *outcome.report;
-    s.coverage = CompareCoverage(report.coverage, options_.needs);
+    CoverageNeeds needs = options_.needs;
+    if (!outcome.rotation_needed) needs.tilt_deg = needs.rock_deg = needs.twist_deg = 0;
+    s.coverage = CompareCoverage(outcome.coverage, needs);
     s.scaled_condition = report.condition_numbers.scaled;
     const std::vector<std::string> engine_advice = MotionAdvice(report.coverage);
     sample.condition = s.scaled_condition;
@@ -352,6 +507,7 @@ void LiveCalibrationComponent::FinishSolve() {
     } else {
       sample.determined = true;
       sample.precision_mm = report.corner_precision_mm;
+      s.engine = report.method;
       s.precision_mm = report.corner_precision_mm;
       s.calibration = report;
       run.warm_start = CalibrationState{report.probe_from_image, report.phantom_from_reference};
@@ -367,7 +523,7 @@ void LiveCalibrationComponent::FinishSolve() {
       } else if (s.good_enough) {
         s.advice = "good enough: the corner's predicted precision is below the target; stop";
       } else if (lacking != nullptr) {
-        s.advice = MotionAdviceFor(lacking->motion, report.coverage, lacking->needed);
+        s.advice = MotionAdviceFor(lacking->motion, outcome.coverage, lacking->needed);
       } else {
         s.advice = "keep scanning with every motion: the precision improves with more frames";
       }
@@ -389,8 +545,9 @@ void LiveCalibrationComponent::FinishStopping() {
   Run& run = *run_;
   if (run.segmenting || run.solving) return;
   if (!run.unsegmented.empty()) return Segment();
-  if (run.solved_frames == static_cast<long long>(run.poses.frames.size()) ||
-      run.poses.frames.empty()) {
+  const bool all_used = run.solved_frames == static_cast<long long>(run.poses.frames.size()) &&
+                        run.features_at_solve == status_.frames_with_features;
+  if (all_used || run.poses.frames.empty()) {
     machine_.Process(I::kAllSolved);
     return;
   }

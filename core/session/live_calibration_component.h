@@ -1,10 +1,12 @@
 #pragma once
 // Calibrate while scanning (issue 20): a component (Qt-free, its own machine,
 // live_calibration_machine.h) that takes the paired frames of an acquisition, segments each
-// with its phantom's method (Prager's line detector for the plane phantoms), keeps the
-// observations (appended to a lines CSV as they come: crash-safe), and re-solves the
-// calibration every k frames or t seconds with the engine of `uscal calibrate`
-// (core/calibration/calibrate.h), warm-started from the previous solution. After each
+// with its phantom's method (live_frame_segmenter.h: Prager's line detector for the plane
+// phantoms, the labelled wire dots for wire phantoms with N patterns, suggestions the user
+// confirms for the cross-wire), keeps the observations (appended to a lines or points CSV as
+// they come: crash-safe), and re-solves the calibration every k frames or t seconds with the
+// engine of `uscal calibrate` (core/calibration/calibrate.h; the N-wire engine when the
+// phantom's pose is known), warm-started from the previous solution. After each
 // solve it publishes a LiveCalibrationStatus: coverage per motion, condition number,
 // predicted precision and its history, the advice, "good enough".
 //
@@ -19,20 +21,14 @@
 #include <string>
 
 #include "core/data/tracked_frame.h"
-#include "core/segmentation/line_detection.h"
+#include "core/data/tracked_point.h"
 #include "core/session/job_runner.h"
+#include "core/session/live_frame_segmenter.h"
 #include "core/session/live_calibration_machine.h"
 #include "core/session/live_calibration_options.h"
 #include "core/session/live_calibration_status.h"
 
 namespace uscal {
-
-// A frame's segmentation, for the live image's overlay.
-struct LiveSegmentedFrame {
-  long long index = 0;     // 0-based, in the order frames were added
-  double timestamp = 0;
-  LineDetection detection; // the line detector's verdict and line (plane phantoms)
-};
 
 // All run on the owner's thread; any may be empty.
 struct LiveCalibrationEvents {
@@ -43,7 +39,8 @@ struct LiveCalibrationEvents {
   std::function<void(const std::string& message)> error;
   // After every solve, the status() to show.
   std::function<void(const LiveCalibrationStatus& status)> status_changed;
-  // Each frame once segmented, in order.
+  // Each frame once segmented, in order (a cross-wire frame with its suggestions: it is the
+  // one RequestConfirmSuggestion confirms until the next one is segmented).
   std::function<void(const LiveSegmentedFrame& frame)> frame_segmented;
 };
 
@@ -70,6 +67,12 @@ class LiveCalibrationComponent {
   bool RequestStop();
   // Stopped -> Idle: forgets the run.
   bool RequestReset();
+  // Cross-wire: the user confirms the suggestion of frame `frame` (its index; nullopt: the
+  // newest segmented frame, the one on screen) as an observation. Refused (events.error)
+  // when that frame has no suggestion, no probe pose, was confirmed already or is no longer
+  // among the last kConfirmableFrames segmented.
+  bool RequestConfirmSuggestion(std::optional<long long> frame = std::nullopt);
+  static constexpr int kConfirmableFrames = 60;
 
   // --- What the UI shows. ---
   LiveState state() const { return machine_.state(); }
@@ -80,12 +83,18 @@ class LiveCalibrationComponent {
   // `uscal calibrate --sequence --lines` would read.
   const TrackedSequence& poses() const;
   const LineRecords& lines() const;
+  // Wire phantoms: the labelled dots; cross-wire: the confirmed points. What `uscal
+  // calibrate --points` would read.
+  const TrackedPoints& points() const;
 
  private:
   struct Run;
   void NewRun();
   void TakeFrame();
   void Segment();
+  bool StartSegmenter(const TrackedFrame& first);
+  void KeepSegmented(const std::shared_ptr<Run>& run, LiveSegmentedFrame frame, TrackedFrame kept,
+                     TrackedPoints dots);
   void FinishSegmentation(std::shared_ptr<Run> run);
   void SolveIfDue();
   void StartSolve();

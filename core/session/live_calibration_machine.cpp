@@ -16,6 +16,7 @@ std::vector<std::pair<LiveInput, std::string>> LiveInputNames() {
           {LiveInput::kRequestAddFrame, "RequestAddFrame"},
           {LiveInput::kRequestStop, "RequestStop"},
           {LiveInput::kRequestReset, "RequestReset"},
+          {LiveInput::kRequestConfirmSuggestion, "RequestConfirmSuggestion"},
           {LiveInput::kSolveDue, "SolveDue"},
           {LiveInput::kSolveFinished, "SolveFinished"},
           {LiveInput::kAllSolved, "AllSolved"}};
@@ -42,7 +43,8 @@ bool IsLiveRequest(LiveInput input) {
     case LiveInput::kRequestStart:
     case LiveInput::kRequestAddFrame:
     case LiveInput::kRequestStop:
-    case LiveInput::kRequestReset: return true;
+    case LiveInput::kRequestReset:
+    case LiveInput::kRequestConfirmSuggestion: return true;
     case LiveInput::kSolveDue:
     case LiveInput::kSolveFinished:
     case LiveInput::kAllSolved: return false;
@@ -59,6 +61,7 @@ std::string LiveRejectionMessage(LiveState state, LiveInput input) {
     case LiveInput::kRequestAddFrame: what = "Adding a frame"; break;
     case LiveInput::kRequestStop: what = "Stopping"; break;
     case LiveInput::kRequestReset: what = "Resetting"; break;
+    case LiveInput::kRequestConfirmSuggestion: what = "Confirming a suggestion"; break;
     default: what = LiveInputName(input); break;
   }
   std::string instead;

@@ -6,7 +6,9 @@
 //   Stopped --RequestStart--> Collecting (a new run); Stopped --RequestReset--> Idle
 //
 // Frames are taken while Collecting and Solving (a frame that arrives during a solve waits
-// for the next one, it is never dropped); options change only in Idle and Stopped.
+// for the next one, it is never dropped), and so are confirmations of the cross-wire's
+// suggestions (the pedal, the space bar; also while Stopping, for the frames taken before
+// the stop); options change only in Idle and Stopped.
 #include <string>
 #include <utility>
 #include <vector>
@@ -23,6 +25,7 @@ enum class LiveInput {
   kRequestAddFrame,
   kRequestStop,
   kRequestReset,
+  kRequestConfirmSuggestion,
   // Outcomes: enough new frames or time for a solve; a solve ended (with a calibration or
   // without); the last solve after a stop ended.
   kSolveDue,

@@ -31,7 +31,7 @@ std::string LiveCalibrationStatus::BriefReport() const {
   const std::string at =
       history.empty() ? "" : " at " + Format("%.1f", history.back().time_s) + " s";
   std::string text = "frames " + std::to_string(frames_received) + " (" +
-                     std::to_string(frames_with_features) + " with lines, " +
+                     std::to_string(frames_with_features) + " with " + features_word + ", " +
                      std::to_string(frames_queued) + " queued), solve " +
                      std::to_string(solves_done) + at + ": ";
   if (precision_mm) {
@@ -48,7 +48,7 @@ std::string LiveCalibrationStatus::BriefReport() const {
 std::string LiveCalibrationStatus::FullReport() const {
   std::string text = "live calibration: " + LiveStateName(state) + "\n";
   text += "frames received " + std::to_string(frames_received) + ", segmented " +
-          std::to_string(frames_segmented) + ", with lines " +
+          std::to_string(frames_segmented) + ", with " + features_word + " " +
           std::to_string(frames_with_features) + ", queued " + std::to_string(frames_queued) +
           "\n";
   text += "solves " + std::to_string(solves_done) + " (" + std::to_string(solves_failed) +
@@ -59,6 +59,7 @@ std::string LiveCalibrationStatus::FullReport() const {
             Format("%.1f", item.needed) + " " + item.unit + (item.met() ? "" : "  (more needed)") +
             "\n";
   }
+  if (!engine.empty()) text += "engine: " + engine + "\n";
   text += "scaled condition number " + Format("%.1f", scaled_condition) + " (limit " +
           Format("%.0f", max_condition) + ")\n";
   text += "predicted corner precision " +
@@ -77,7 +78,8 @@ std::string LiveCalibrationStatus::ToJson() const {
   live["state"] = LiveStateName(state);
   live["frames_received"] = frames_received;
   live["frames_segmented"] = frames_segmented;
-  live["frames_with_lines"] = frames_with_features;
+  live["frames_with_" + features_word] = frames_with_features;
+  live["engine"] = engine;
   live["frames_queued"] = frames_queued;
   live["solves"] = solves_done;
   live["solves_not_determined"] = solves_failed;

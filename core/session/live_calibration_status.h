@@ -32,6 +32,11 @@ struct LiveCalibrationStatus {
   long long frames_segmented = 0;
   long long frames_with_features = 0;
   long long frames_queued = 0;
+  // What frames with features have: "lines" (plane phantoms), "dots" (every wire's dot
+  // labelled) or "confirmed" (a cross-wire suggestion the user confirmed).
+  std::string features_word = "lines";
+  // The engine of the newest determined solve (CalibrationReport::method), "" before it.
+  std::string engine;
   int solves_done = 0;    // solves finished, determined or not
   int solves_failed = 0;  // of them, the data could not determine the calibration
   // From the newest solve (empty before the first).
@@ -51,7 +56,7 @@ struct LiveCalibrationStatus {
   double latency_s = 0;
   double max_latency_s = 0;
 
-  // One line per solve: "frames 240 (180 with lines), solve 8: precision 0.71 mm, condition
+  // One line per solve: "frames 240 (180 with lines, 0 queued), solve 8: precision 0.71 mm, condition
   // 42; tilt 18/20 deg, ... ; advice: ...".
   std::string BriefReport() const;
   // Every figure, then the calibration's full report when there is one.

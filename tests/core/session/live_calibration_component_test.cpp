@@ -23,40 +23,65 @@ using testing::SteppedJobRunner;
 using S = LiveState;
 using I = LiveInput;
 
-const TrackedSequence& SmallCambridgeScan() {
-  static const TrackedSequence sequence = [] {
+const TrackedSequence& SmallScanOf(Phantom phantom) {
+  static const TrackedSequence cambridge = [] {
     SimulationOptions options = testing::SmallScan(Phantom::kCambridge, 3);
     options.frames = 40;
     return Simulate(options).sequence;
   }();
-  return sequence;
+  static const TrackedSequence cross_wire = [] {
+    SimulationOptions options = testing::SmallScan(Phantom::kCrossWire, 3);
+    options.frames = 40;
+    return Simulate(options).sequence;
+  }();
+  return phantom == Phantom::kCrossWire ? cross_wire : cambridge;
 }
 
-LiveCalibrationOptions SmallOptions(const std::string& observations = "") {
-  LiveCalibrationOptions options;
-  options.phantom = Phantom::kCambridge;
+const TrackedSequence& SmallCambridgeScan() { return SmallScanOf(Phantom::kCambridge); }
+
+LiveCalibrationOptions SmallOptions(const std::string& observations = "",
+                                    Phantom phantom = Phantom::kCambridge) {
+  LiveCalibrationOptions options = LiveCalibrationOptions::For(phantom);
   options.solve_every_frames = 1;
   options.observations_path = observations;
   return options;
 }
 
 // A component driven to `state` through its requests; the runner holds the work under way.
+// For the cross-wire, Collecting and later states hold two segmented frames with a suggestion
+// that are not confirmed; Solving was reached by confirming the older one.
 struct Driven {
+  Phantom phantom;
   SteppedJobRunner runner;
   std::vector<LiveRejection> rejections;
   std::vector<std::string> errors;
+  std::vector<long long> suggested;  // frames segmented with a suggestion
   std::unique_ptr<LiveCalibrationComponent> live;
   size_t next_frame = 0;
 
-  explicit Driven(S state) {
+  explicit Driven(S state, Phantom phantom_ = Phantom::kCambridge) : phantom(phantom_) {
     LiveCalibrationEvents events;
     events.request_rejected = [this](const LiveRejection& r) { rejections.push_back(r); };
     events.error = [this](const std::string& message) { errors.push_back(message); };
+    events.frame_segmented = [this](const LiveSegmentedFrame& frame) {
+      if (!frame.suggestions.empty()) suggested.push_back(frame.index);
+    };
     live = std::make_unique<LiveCalibrationComponent>(&runner, events);
-    EXPECT_TRUE(live->RequestSetOptions(SmallOptions()));
+    EXPECT_TRUE(live->RequestSetOptions(SmallOptions("", phantom)));
     if (state == S::kIdle) return;
     EXPECT_TRUE(live->RequestStart());
+    if (phantom == Phantom::kCrossWire) {
+      while (suggested.size() < 2 && next_frame < 40) {
+        EXPECT_TRUE(AddFrame());
+        runner.Finish();
+      }
+      EXPECT_EQ(suggested.size(), 2u);
+    }
     if (state == S::kCollecting) return;
+    if (phantom == Phantom::kCrossWire) {
+      // The confirmation makes a solve due; the runner holds it.
+      EXPECT_TRUE(live->RequestConfirmSuggestion(suggested.front()));
+    }
     // A solve is due after the first frame with a line: segmented, then the solve waits.
     while (live->state() == S::kCollecting) {
       EXPECT_TRUE(AddFrame());
@@ -72,7 +97,7 @@ struct Driven {
   }
 
   bool AddFrame() {
-    const TrackedSequence& scan = SmallCambridgeScan();
+    const TrackedSequence& scan = SmallScanOf(phantom);
     return live->RequestAddFrame(scan.frames[next_frame++ % scan.frames.size()]);
   }
 };
@@ -80,27 +105,47 @@ struct Driven {
 // Every request a caller can send, with valid arguments.
 const std::map<I, std::function<bool(Driven&)>>& Requests() {
   static const std::map<I, std::function<bool(Driven&)>> requests = {
-      {I::kRequestSetOptions, [](Driven& d) { return d.live->RequestSetOptions(SmallOptions()); }},
+      {I::kRequestSetOptions,
+       [](Driven& d) { return d.live->RequestSetOptions(SmallOptions("", d.phantom)); }},
       {I::kRequestStart, [](Driven& d) { return d.live->RequestStart(); }},
       {I::kRequestAddFrame, [](Driven& d) { return d.AddFrame(); }},
       {I::kRequestStop, [](Driven& d) { return d.live->RequestStop(); }},
       {I::kRequestReset, [](Driven& d) { return d.live->RequestReset(); }},
+      {I::kRequestConfirmSuggestion,
+       [](Driven& d) { return d.live->RequestConfirmSuggestion(d.suggested.back()); }},
   };
   return requests;
 }
 
-TEST(LiveCalibrationComponentTest, EveryRequestInEveryStateIsAcceptedExactlyWhenTheTableSays) {
+class EveryRequestTest : public ::testing::TestWithParam<Phantom> {};
+
+TEST_P(EveryRequestTest, EveryRequestInEveryStateIsAcceptedExactlyWhenTheTableSays) {
+  const Phantom phantom = GetParam();
   int refused = 0;
   for (const auto& [state, state_name] : LiveStateNames()) {
     for (const auto& [input, input_name] : LiveInputNames()) {
       if (!IsLiveRequest(input)) continue;
       SCOPED_TRACE(state_name + " / " + input_name);
       ASSERT_EQ(Requests().count(input), 1u) << "a request without a test: " << input_name;
-      Driven driven(state);
+      Driven driven(state, phantom);
       ASSERT_EQ(driven.live->state(), state);
       const bool table_accepts = driven.live->machine().Accepts(input);
       driven.rejections.clear();
+      if (input == I::kRequestConfirmSuggestion && driven.suggested.empty()) {
+        driven.suggested.push_back(0);  // a plane phantom's frame: it has no suggestion
+      }
       const bool accepted = Requests().at(input)(driven);
+      const bool plane_confirm = input == I::kRequestConfirmSuggestion &&
+                                 phantom != Phantom::kCrossWire && table_accepts;
+      if (plane_confirm) {
+        // Accepted by the table, refused by the component: a plane phantom has no
+        // suggestions. One error, no state change.
+        EXPECT_FALSE(accepted);
+        ASSERT_EQ(driven.errors.size(), 1u);
+        EXPECT_NE(driven.errors[0].find("without suggestions"), std::string::npos);
+        EXPECT_EQ(driven.live->state(), state);
+        continue;
+      }
       EXPECT_EQ(accepted, table_accepts);
       EXPECT_TRUE(driven.errors.empty()) << driven.errors.front();
       if (table_accepts) {
@@ -116,10 +161,18 @@ TEST(LiveCalibrationComponentTest, EveryRequestInEveryStateIsAcceptedExactlyWhen
           << driven.rejections[0].message;
     }
   }
-  // Idle refuses add, stop, reset; Collecting and Solving refuse options, start, reset;
-  // Stopping refuses all five; Stopped refuses add and stop.
-  EXPECT_EQ(refused, 3 + 3 + 3 + 5 + 2);
+  // Idle refuses add, stop, reset, confirm; Collecting and Solving refuse options, start,
+  // reset; Stopping refuses all but confirm (frames taken before the stop are still
+  // segmented); Stopped refuses add, stop and confirm.
+  EXPECT_EQ(refused, 4 + 3 + 3 + 5 + 3);
 }
+
+INSTANTIATE_TEST_SUITE_P(Phantoms, EveryRequestTest,
+                         ::testing::Values(Phantom::kCambridge, Phantom::kCrossWire),
+                         [](const ::testing::TestParamInfo<Phantom>& param_info) {
+                           return param_info.param == Phantom::kCrossWire ? std::string("CrossWire")
+                                                                    : std::string("Cambridge");
+                         });
 
 TEST(LiveCalibrationComponentTest, OutcomesAreNotRequests) {
   for (const I input : {I::kSolveDue, I::kSolveFinished, I::kAllSolved}) {
@@ -135,9 +188,13 @@ TEST(LiveCalibrationComponentTest, InvalidOptionsAreRefusedWithTheReason) {
   ASSERT_EQ(driven.errors.size(), 1u);
   EXPECT_NE(driven.errors[0].find("target"), std::string::npos) << driven.errors[0];
   options = SmallOptions();
-  options.phantom = Phantom::kCrossWire;
+  options.phantom = Phantom::kPointer;
   EXPECT_FALSE(driven.live->RequestSetOptions(options));
   EXPECT_NE(driven.errors.back().find("plane phantoms"), std::string::npos) << driven.errors.back();
+  // A wire phantom without N patterns cannot be segmented live.
+  options.phantom = Phantom::kThreeWire;
+  EXPECT_FALSE(driven.live->RequestSetOptions(options));
+  EXPECT_NE(driven.errors.back().find("N patterns"), std::string::npos) << driven.errors.back();
   EXPECT_EQ(driven.live->options().phantom, Phantom::kCambridge);  // unchanged
 }
 
