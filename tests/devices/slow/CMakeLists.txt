@@ -16,3 +16,8 @@ add_dependencies(devices_slow_tests uscal)
 uscal_add_gtest(live_calibration_cli_tests LABELS slow SOURCES live_calibration_cli_test.cpp
   LIBS uscal_core)
 add_dependencies(live_calibration_cli_tests uscal)
+
+# `uscal record --live-calibrate cross-wire|wire` end to end, in real time: about 40 s.
+uscal_add_gtest(live_wire_calibration_cli_tests LABELS slow SOURCES
+  live_wire_calibration_cli_test.cpp LIBS uscal_core)
+add_dependencies(live_wire_calibration_cli_tests uscal)
