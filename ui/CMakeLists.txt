@@ -26,6 +26,7 @@ add_library(uscal_ui STATIC
   live_calibration_controller.cpp
   live_calibration_panel.cpp
   live_controller.cpp
+  live_point_overlay.cpp
   live_run_marker.cpp
   live_source_form.cpp
   live_view_widget.cpp

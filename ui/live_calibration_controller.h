@@ -28,6 +28,8 @@ class LiveCalibrationController : public QObject {
   // One recorded frame, in time order.
   void AddFrame(const TrackedFrame& frame);
   bool RequestStop();
+  // The cross-wire: the suggestion on screen (the newest segmented frame's) is confirmed.
+  bool RequestConfirmSuggestion() { return component_->RequestConfirmSuggestion(); }
   // After a run stopped: its calibration and status beside `recording` (NAME.calibration.xml,
   // IGSTK XML as `uscal record --calibration-out` writes it, and NAME.live.json, the status
   // as `--report` writes it), both or neither. Returns the paths written; none when the

@@ -4,6 +4,7 @@
 #include <QHBoxLayout>
 #include <QVBoxLayout>
 
+#include "core/util/errors.h"
 #include "ui/coverage_bars_widget.h"
 #include "ui/elided_label.h"
 #include "ui/precision_chart_widget.h"
@@ -13,7 +14,8 @@ namespace uscal::ui {
 namespace {
 
 // The phantoms the live calibration segments (its options refuse the others).
-constexpr Phantom kLivePhantoms[] = {Phantom::kCambridge, Phantom::kSingleWall};
+constexpr Phantom kLivePhantoms[] = {Phantom::kCambridge, Phantom::kSingleWall, Phantom::kWire,
+                                     Phantom::kCrossWire};
 
 const char* kSignalIdle =
     "QLabel { background: #e6e6e6; color: #333; padding: 6px; border-radius: 4px; }";
@@ -60,8 +62,9 @@ QString LiveSignalText(const LiveCalibrationStatus& status) {
         .arg(precision, target, condition);
   }
   if (!status.precision_mm) {
-    return QString("Keep scanning: not determined yet (%1 frames with lines).")
-        .arg(status.frames_with_features);
+    return QString("Keep scanning: not determined yet (%1 frames with %2).")
+        .arg(status.frames_with_features)
+        .arg(QString::fromStdString(status.features_word));
   }
   QString missing = QString("%1 predicted, target %2").arg(precision, target);
   if (status.scaled_condition >= status.max_condition) {
@@ -77,7 +80,8 @@ LiveCalibrationPanel::LiveCalibrationPanel(LiveCalibrationController* controller
   phantom_ = new QComboBox(this);
   phantom_->setObjectName("liveCalibratePhantom");
   for (Phantom p : kLivePhantoms) phantom_->addItem(PhantomName(p), static_cast<int>(p));
-  phantom_->setToolTip("The plane phantoms are segmented live by the line detector");
+  phantom_->setToolTip("Plane phantoms: a line per frame; wire: the labelled dots of its N "
+                       "patterns; cross-wire: a suggestion you confirm (space bar, pedal)");
   target_ = new QDoubleSpinBox(this);
   target_->setObjectName("liveCalibrateTarget");
   target_->setRange(0.05, 10);
@@ -96,6 +100,9 @@ LiveCalibrationPanel::LiveCalibrationPanel(LiveCalibrationController* controller
   roi_->setToolTip(
       "The rectangle the line detector searches, in pixels (PLUS users type their "
       "clip rectangle, e.g. 225, 40, 350, 510)");
+  definition_ = new QLineEdit(this);
+  definition_->setObjectName("liveCalibrateDefinition");
+  definition_->setPlaceholderText("wire: definition with N patterns or PLUS config");
   start_ = new QPushButton("Live calibrate", this);
   start_->setObjectName("liveCalibrateButton");
   start_->setToolTip("Record (to the file above) and calibrate while you scan; Stop ends both");
@@ -124,6 +131,7 @@ LiveCalibrationPanel::LiveCalibrationPanel(LiveCalibrationController* controller
   auto* detector = new QHBoxLayout;
   detector->addWidget(new QLabel("ROI", this));
   detector->addWidget(roi_, 1);
+  detector->addWidget(definition_, 1);
   detector->addWidget(stop_when_good_);
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
@@ -163,10 +171,16 @@ std::optional<RoiShape> LiveCalibrationPanel::roi() const {
 }
 
 bool LiveCalibrationPanel::Options(LiveCalibrationOptions* options, QString* why) const {
-  *options = LiveCalibrationOptions{};
-  options->phantom = phantom();
-  options->needs = CoverageNeedsFor(options->phantom);
+  *options = LiveCalibrationOptions::For(phantom());
   options->target_mm = target_->value();
+  if (options->features() == LiveFeatures::kWireDots) {
+    try {
+      options->wire_setup = LoadWirePhantomSetup(definition_->text().trimmed().toStdString());
+    } catch (const InputError& e) {
+      *why = QString("Phantom definition: %1").arg(e.what());
+      return false;
+    }
+  }
   if (roi_->text().trimmed().isEmpty()) return true;
   const std::optional<RoiShape> shape = roi();
   if (!shape) {
@@ -209,7 +223,7 @@ void LiveCalibrationPanel::ShowStatus() {
   ShowSignal(status);
   if (status.coverage.empty()) {
     // Before the first solve: what this phantom's scan needs.
-    bars_->SetCoverage(CompareCoverage(MotionCoverage{}, CoverageNeedsFor(phantom())), false);
+    bars_->SetCoverage(CompareCoverage(MotionCoverage{}, LiveCoverageNeedsFor(phantom())), false);
   } else {
     bars_->SetCoverage(status.coverage, true);
   }

@@ -57,6 +57,7 @@ class LiveCalibrationPanel : public QWidget {
   QDoubleSpinBox* target_;
   QCheckBox* stop_when_good_;
   QLineEdit* roi_;
+  QLineEdit* definition_;  // wire phantoms: the definition with N patterns or a PLUS config
   QPushButton* start_;
   QLabel* signal_;
   CoverageBarsWidget* bars_;

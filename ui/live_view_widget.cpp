@@ -18,6 +18,7 @@
 #include "core/simulation/truth_json.h"
 #include "ui/image_view.h"
 #include "ui/live_calibration_panel.h"
+#include "ui/live_point_overlay.h"
 #include "ui/live_source_form.h"
 
 namespace uscal::ui {
@@ -102,6 +103,7 @@ LiveViewWidget::LiveViewWidget(LiveController* controller,
   choose_path_ = Button("...", "liveChooseRecordingPath");
   SetRecordingPath(DefaultRecordingFolder() + "/uscal-recording.igs.mha");
   view_ = new ImageView(this);
+  points_overlay_ = new LivePointOverlay(view_);
   view_->setObjectName("liveImageView");
   view_->setMinimumSize(320, 180);
   view_->SetEmptyText("No video yet: choose a source and connect.");
@@ -247,7 +249,11 @@ LiveViewWidget::LiveViewWidget(LiveController* controller,
   // fields keep their spaces.
   auto* space = new QShortcut(QKeySequence(Qt::Key_Space), this);
   space->setContext(Qt::WidgetWithChildrenShortcut);
-  connect(space, &QShortcut::activated, controller_, &LiveController::RequestCapture);
+  // During a live cross-wire calibration it (and the pedal) confirms the suggestion instead.
+  connect(space, &QShortcut::activated, this, [this] {
+    if (!ConfirmsSuggestions()) return controller_->RequestCapture();
+    if (calibration_->RequestConfirmSuggestion()) ShowSegmentedFrame();  // the new count
+  });
   setFocusPolicy(Qt::StrongFocus);
 
   connect(controller_, &LiveController::stateChanged, this, [this](AcquisitionState state) {
@@ -260,6 +266,11 @@ LiveViewWidget::LiveViewWidget(LiveController* controller,
     ShowStats();
   });
   connect(controller_, &LiveController::requestRejected, this, [this](const QString& text) {
+    // A pedal press while recording confirms, it does not capture: not an error.
+    if (ConfirmsSuggestions() && text == AcquisitionRejectionText(controller_->state(),
+                                                                  AcquisitionInput::kRequestCapture)) {
+      return;
+    }
     ShowMessage(text, true);
     // A run whose recording was refused has nothing to calibrate.
     if (live_run_ && controller_->state() != AcquisitionState::kRecording) EndLiveRun();
@@ -267,6 +278,9 @@ LiveViewWidget::LiveViewWidget(LiveController* controller,
   connect(controller_, &LiveController::errorOccurred, this,
           [this](const QString& text) { ShowMessage(text, true); });
   connect(controller_, &LiveController::triggered, this, &LiveViewWidget::FlashTrigger);
+  connect(controller_, &LiveController::triggered, this, [this] {
+    if (ConfirmsSuggestions()) calibration_->RequestConfirmSuggestion();  // the pedal
+  });
   connect(controller_, &LiveController::recordingFinished, this, &LiveViewWidget::OfferRecording);
   connect(controller_, &LiveController::recordingFrame, this, [this](const TrackedFrame& frame) {
     if (live_run_) calibration_->AddFrame(frame);
@@ -363,7 +377,12 @@ void LiveViewWidget::ShowFrame() {
   const auto& frame = controller_->latest_frame();
   if (frame && !frame->image.empty()) view_->SetImage(frame->image);  // poses only: no image
   if (!LiveRunning() && view_->detection()) view_->SetDetection(std::nullopt, 0);
+  if (!LiveRunning() && points_overlay_->frame()) points_overlay_->SetFrame(std::nullopt);
   ShowStats();
+}
+
+bool LiveViewWidget::ConfirmsSuggestions() const {
+  return LiveRunning() && calibration_->options().features() == LiveFeatures::kSuggestions;
 }
 
 bool LiveViewWidget::LiveRunning() const {
@@ -386,7 +405,8 @@ void LiveViewWidget::StartLiveCalibration() {
     return;
   }
   // Beside the recording, where `uscal record --live-calibrate` keeps them.
-  options.observations_path = PathBesideSequence(path.toStdString(), ".lines.csv");
+  options.observations_path = PathBesideSequence(
+      path.toStdString(), options.features() == LiveFeatures::kLines ? ".lines.csv" : ".points.csv");
   options.calibration.source = options.observations_path;
   if (!calibration_->RequestStart(options)) return;  // refused in words (the signals)
   run_ = LiveRunMarker{path, QString::fromStdString(options.observations_path), options.phantom,
@@ -448,6 +468,9 @@ void LiveViewWidget::ShowSegmentedFrame() {
   // rate instead of waiting for each batch (issue 20: at least 25 of 30 frames/s shown).
   const auto& segmented = calibration_->segmented();
   if (!LiveRunning() || !segmented) return;
+  if (segmented->features != LiveFeatures::kLines) {
+    return points_overlay_->SetFrame(segmented, calibration_->status().frames_with_features);
+  }
   view_->SetDetection(segmented->detection, calibration_->options().detector.fraction);
 }
 

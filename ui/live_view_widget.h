@@ -26,6 +26,7 @@ namespace uscal::ui {
 
 class ImageView;
 class LiveCalibrationPanel;
+class LivePointOverlay;
 class LiveSourceForm;
 
 class LiveViewWidget : public QWidget {
@@ -71,6 +72,8 @@ class LiveViewWidget : public QWidget {
   void ShowSegmentedFrame();
   void OfferReview(const QString& text);
   bool LiveRunning() const;
+  // A live cross-wire calibration runs: the space bar and the pedal confirm its suggestion.
+  bool ConfirmsSuggestions() const;
   QPushButton* Button(const QString& text, const char* name);
 
   LiveController* controller_;
@@ -86,6 +89,7 @@ class LiveViewWidget : public QWidget {
   QLineEdit* recording_path_;
   QPushButton* choose_path_;
   ImageView* view_;
+  LivePointOverlay* points_overlay_;  // wire dots, cross-wire suggestion
   QLabel* state_;
   QLabel* video_rate_;
   QLabel* tracker_rate_;

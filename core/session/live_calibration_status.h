@@ -56,8 +56,8 @@ struct LiveCalibrationStatus {
   double latency_s = 0;
   double max_latency_s = 0;
 
-  // One line per solve: "frames 240 (180 with lines, 0 queued), solve 8: precision 0.71 mm, condition
-  // 42; tilt 18/20 deg, ... ; advice: ...".
+  // One line per solve: "frames 240 (180 with lines, 0 queued), solve 8: precision 0.71 mm,
+  // condition 42; tilt 18/20 deg, ... ; advice: ...".
   std::string BriefReport() const;
   // Every figure, then the calibration's full report when there is one.
   std::string FullReport() const;

@@ -8,6 +8,7 @@ uscal_add_gtest(ui_tests LABELS gui RESOURCE_LOCK x_display SOURCES
   detector_overlay_test.cpp
   invalid_request_test.cpp
   live_calibration_test.cpp
+  live_point_calibration_test.cpp
   live_view_test.cpp
   phantom_definition_test.cpp
   plus_n_wire_test.cpp

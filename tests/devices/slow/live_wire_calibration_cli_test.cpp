@@ -114,7 +114,9 @@ TEST(LiveWireCalibrationCliTest, KillNineKeepsTheDotsAndCalibrateCalibratesThem)
   EXPECT_LT(recorded.frames.size(), 190u) << "killed before the end";
   // Whole frames only (one write per frame), of recorded frames.
   EXPECT_EQ(kept.size() % 9, 0u);
-  for (const TrackedPoint& dot : kept) EXPECT_LT(dot.frame, static_cast<int>(recorded.frames.size()));
+  for (const TrackedPoint& dot : kept) {
+    EXPECT_LT(dot.frame, static_cast<int>(recorded.frames.size()));
+  }
   const testing::CliRun calibrate =
       UscalIn(dir, "calibrate --plus-config " + config + " --points S.points.csv --out C.xml");
   EXPECT_EQ(calibrate.exit_code, 0) << calibrate.err;
