@@ -267,10 +267,9 @@ LiveViewWidget::LiveViewWidget(LiveController* controller,
   });
   connect(controller_, &LiveController::requestRejected, this, [this](const QString& text) {
     // A pedal press while recording confirms, it does not capture: not an error.
-    if (ConfirmsSuggestions() && text == AcquisitionRejectionText(controller_->state(),
-                                                                  AcquisitionInput::kRequestCapture)) {
-      return;
-    }
+    const QString capture =
+        AcquisitionRejectionText(controller_->state(), AcquisitionInput::kRequestCapture);
+    if (ConfirmsSuggestions() && text == capture) return;
     ShowMessage(text, true);
     // A run whose recording was refused has nothing to calibrate.
     if (live_run_ && controller_->state() != AcquisitionState::kRecording) EndLiveRun();
@@ -405,8 +404,9 @@ void LiveViewWidget::StartLiveCalibration() {
     return;
   }
   // Beside the recording, where `uscal record --live-calibrate` keeps them.
-  options.observations_path = PathBesideSequence(
-      path.toStdString(), options.features() == LiveFeatures::kLines ? ".lines.csv" : ".points.csv");
+  const bool lines = options.features() == LiveFeatures::kLines;
+  options.observations_path =
+      PathBesideSequence(path.toStdString(), lines ? ".lines.csv" : ".points.csv");
   options.calibration.source = options.observations_path;
   if (!calibration_->RequestStart(options)) return;  // refused in words (the signals)
   run_ = LiveRunMarker{path, QString::fromStdString(options.observations_path), options.phantom,

@@ -21,6 +21,10 @@ namespace {
 using S = LiveState;
 using I = LiveInput;
 
+// The points CSV of the wire dots and the confirmed points: PhantomToTracker columns always
+// (empty where the phantom's pose is unknown), so the header is known before the first row.
+const PointsCsvLayout kObservationColumns{/*phantom=*/true, /*tip=*/false};
+
 double NowSeconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
       .count();
@@ -227,7 +231,7 @@ bool LiveCalibrationComponent::RequestStart() {
     try {
       const std::string header = options_.features() == LiveFeatures::kLines
                                      ? LinesCsvHeader()
-                                     : PointsCsvHeader({/*phantom=*/true, /*tip=*/false});
+                                     : PointsCsvHeader(kObservationColumns);
       auto log = std::make_shared<CsvAppender>(options_.observations_path, header);
       machine_.Process(I::kRequestStart);
       run_->log = std::move(log);
@@ -280,7 +284,7 @@ bool LiveCalibrationComponent::RequestConfirmSuggestion(std::optional<long long>
       ConfirmedPoint(offer->frame.suggestions.front(), offer->poses, offer->frame.index);
   if (run.log) {
     try {
-      run.log->Append(PointsCsvRow(point, {true, false}, run.log->path(), run.points.size()));
+      run.log->Append(PointsCsvRow(point, kObservationColumns, run.log->path(), run.points.size()));
     } catch (const InputError& e) {
       if (events_.error) events_.error(e.what());
     }
@@ -369,7 +373,7 @@ void LiveCalibrationComponent::Segment() {
                                log->path());
           }
           for (const TrackedPoint& dot : frame_dots) {
-            rows += PointsCsvRow(dot, {true, false}, log->path(), 0);
+            rows += PointsCsvRow(dot, kObservationColumns, log->path(), 0);
           }
           if (!rows.empty()) log->Append(rows);
         } catch (const InputError& e) {
