@@ -53,7 +53,8 @@ WirePhantomSetup WireSetup(const LiveRecordArguments& args, const DeviceSetOptio
 }  // namespace
 
 void UseLiveDefinitionInSimulation(const LiveRecordArguments& args, DeviceSetOptions* source) {
-  if (source->simulated.empty()) return;
+  const std::optional<Phantom> simulated = ParsePhantom(source->simulated);
+  if (!simulated || MethodOf(*simulated) != CalibrationMethod::kWirePhantom) return;
   const std::string path = DefinitionPath(args);
   if (path.empty()) return;
   source->simulation.phantom_definition =

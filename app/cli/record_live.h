@@ -37,7 +37,8 @@ struct LiveRecordArguments {
   bool confirm_all = false;
 };
 
-// A simulated wire phantom is the definition given with --phantom-def (or the config's).
+// A simulated wire phantom (--simulated wire, three-wire) is the definition given with
+// --phantom-def (or the config's).
 void UseLiveDefinitionInSimulation(const LiveRecordArguments& args, DeviceSetOptions* source);
 
 class LiveRecording {

@@ -8,9 +8,12 @@
 #include <nlohmann/json.hpp>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/io/points_csv.h"
 #include "core/io/sequence_metafile.h"
@@ -120,6 +123,26 @@ TEST(LiveWireCalibrationCliTest, KillNineKeepsTheDotsAndCalibrateCalibratesThem)
   const testing::CliRun calibrate =
       UscalIn(dir, "calibrate --plus-config " + config + " --points S.points.csv --out C.xml");
   EXPECT_EQ(calibrate.exit_code, 0) << calibrate.err;
+}
+
+TEST(LiveWireCalibrationCliTest, BadWireArgumentsGiveOneLineAndExitCode2) {
+  const std::string dir = testing::TempDir("live_wire_bad");
+  const std::string record = "record --simulated cross-wire --sim-frames 10 --out S.igs.mha ";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {record + "--live-calibrate wire", "give the phantom's definition with N patterns"},
+      {record + "--live-calibrate wire --phantom-def n-wire", "has no N patterns"},
+      {record + "--live-calibrate cambridge --confirm-all", "--confirm-all goes with"},
+      {record + "--live-calibrate cross-wire --config C.xml", "go with --live-calibrate wire"},
+      {record + "--live-calibrate pointer", "'pointer' is not one of"},
+      {record + "--live-calibrate wire --phantom-def n-wire --config C.xml", "not both"},
+  };
+  for (const auto& [args, message] : cases) {
+    const testing::CliRun run = UscalIn(dir, args);
+    EXPECT_EQ(run.exit_code, 2) << args << "\n" << run.err;
+    EXPECT_NE(run.err.find(message), std::string::npos) << args << "\n" << run.err;
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << "one line: " << run.err;
+  }
+  EXPECT_FALSE(std::ifstream(dir + "/S.igs.mha").good()) << "nothing recorded";
 }
 
 }  // namespace
