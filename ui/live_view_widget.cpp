@@ -380,6 +380,10 @@ void LiveViewWidget::ShowFrame() {
   ShowStats();
 }
 
+bool LiveViewWidget::ReviewableRun() const {
+  return LiveFeaturesOf(run_.phantom) == LiveFeatures::kLines;
+}
+
 bool LiveViewWidget::ConfirmsSuggestions() const {
   return LiveRunning() && calibration_->options().features() == LiveFeatures::kSuggestions;
 }
@@ -448,7 +452,9 @@ void LiveViewWidget::OnLiveStateChanged(LiveState state) {
                          QFileInfo(kept[1]).fileName()),
                 false);
   }
-  if (status.frames_received > 0 && QFileInfo::exists(run_.recording)) {
+  // The session's review re-detects lines: the point phantoms' calibration stays in the files
+  // kept beside the recording (`uscal calibrate --points` reads their observations).
+  if (status.frames_received > 0 && QFileInfo::exists(run_.recording) && ReviewableRun()) {
     OfferReview(QString("Review this calibration in the session: %1 (%2 frames)")
                     .arg(QFileInfo(run_.recording).fileName())
                     .arg(status.frames_received));
@@ -483,7 +489,9 @@ bool LiveViewWidget::SetRunMarkerPath(const QString& path) {
   ShowMessage(QString("A live calibration did not end (the studio was closed or killed while "
                       "scanning): its recording %1 and its observations were kept.")
                   .arg(run_.recording), false);
-  OfferReview(QString("Calibrate what was kept: %1").arg(QFileInfo(run_.recording).fileName()));
+  if (ReviewableRun()) {
+    OfferReview(QString("Calibrate what was kept: %1").arg(QFileInfo(run_.recording).fileName()));
+  }
   return true;
 }
 

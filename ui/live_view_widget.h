@@ -74,6 +74,8 @@ class LiveViewWidget : public QWidget {
   bool LiveRunning() const;
   // A live cross-wire calibration runs: the space bar and the pedal confirm its suggestion.
   bool ConfirmsSuggestions() const;
+  // The run's recording can be calibrated in the session (a plane phantom's).
+  bool ReviewableRun() const;
   QPushButton* Button(const QString& text, const char* name);
 
   LiveController* controller_;

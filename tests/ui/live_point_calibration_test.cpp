@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <QComboBox>
+#include <QFile>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
 #include <QPushButton>
@@ -113,6 +114,9 @@ TEST(LivePointCalibrationGuiTest, TheFCalRecordingShowsLabelledDotsAndCalibrates
   StopLive(window);
   EXPECT_EQ(static_cast<long long>(ReadPointsCsv(dir + "/live.points.csv").size()),
             9 * live->status().frames_with_features);
+  // The calibration and its report are kept beside the recording, as for the planes.
+  EXPECT_TRUE(QFile::exists(QString::fromStdString(dir + "/live.calibration.xml")));
+  EXPECT_TRUE(QFile::exists(QString::fromStdString(dir + "/live.live.json")));
 }
 
 }  // namespace
