@@ -6,7 +6,8 @@
 # --phantom-def n-wire` (a name: the built-in file) and installed for the GUI.
 set(USCAL_PHANTOM_DEFINITIONS
   ${CMAKE_CURRENT_SOURCE_DIR}/phantoms/three-wire.json
-  ${CMAKE_CURRENT_SOURCE_DIR}/phantoms/n-wire.json)
+  ${CMAKE_CURRENT_SOURCE_DIR}/phantoms/n-wire.json
+  ${CMAKE_CURRENT_SOURCE_DIR}/phantoms/n-wire-narrow.json)
 install(FILES ${USCAL_PHANTOM_DEFINITIONS} DESTINATION share/uscal/phantoms)
 
 # The icon (drawn in icons/uscal.svg, icons/uscal.png rendered from it): the studio's window

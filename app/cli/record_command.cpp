@@ -310,6 +310,8 @@ void AddRecordCommand(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   cmd->add_option("--width", sim.width, "simulated image width")->capture_default_str();
   cmd->add_option("--height", sim.height, "simulated image height")->capture_default_str();
+  cmd->add_flag("--moving-phantom", sim.moving_phantom,
+                "the simulated phantom carries a sensor: PhantomToTracker in every frame");
   cmd->add_option("--playback", source.playback, "replay a recorded .igs.mha at its timing");
   cmd->add_option("--poses-only", source.poses_only,
                   "a frame for every sample of this tool, no images (a pivot: StylusToTracker)");

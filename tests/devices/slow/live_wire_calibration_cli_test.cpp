@@ -75,6 +75,34 @@ TEST(LiveWireCalibrationCliTest, ConfirmedCrossWireSuggestionsReachGoodEnoughNea
   EXPECT_EQ(calibrate.exit_code, 0) << calibrate.err;
 }
 
+// The shipped narrow N-wire definition on the simulator, the phantom carrying its own sensor
+// (PhantomToTracker in every frame): the N-wire engine, with the phantom's pose known.
+TEST(LiveWireCalibrationCliTest, SimulatedNWireDotsReachGoodEnoughNearTheTruth) {
+  const std::string dir = testing::TempDir("live_n_wire_simulated");
+  const testing::CliRun run = UscalIn(
+      dir, "record --simulated wire --phantom-def n-wire-narrow --moving-phantom --seed 1 "
+           "--sim-frames 1800 --frame-rate 30 --speed 2 --width 820 --height 616 "
+           "--live-calibrate wire --stop-when-good --out S.igs.mha "
+           "--report R.json --calibration-out C.xml");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const nlohmann::json report = ReadJson(dir + "/R.json");
+  const nlohmann::json& live = report.at("live");
+  ASSERT_TRUE(live.at("good_enough").get<bool>()) << live.at("advice");
+  EXPECT_EQ(live.at("engine").get<std::string>(), "N-wire, point-to-wire");
+  const double predicted = report.at("corner_precision_mm").get<double>();
+  const SimulationTruth truth = ReadSimulationTruth(dir + "/S.truth.json");
+  const Eigen::Vector3d true_corner = truth.probe_from_image.PointInProbe(
+      report.at("corner")[0].get<double>(), report.at("corner")[1].get<double>());
+  const double error_mm = (CornerInProbe(report) - true_corner).norm();
+  std::printf("simulated N-wire: good enough after %lld frames (%lld with dots): corner error "
+              "%.3f mm, predicted %.3f mm\n",
+              live.at("frames_received").get<long long>(),
+              live.at("frames_with_dots").get<long long>(), error_mm, predicted);
+  EXPECT_LT(error_mm, 3 * predicted);
+  EXPECT_EQ(static_cast<long long>(ReadPointsCsv(dir + "/S.points.csv").size()),
+            6 * live.at("frames_with_dots").get<long long>());
+}
+
 TEST(LiveWireCalibrationCliTest, TheFCalRecordingPlayedLiveGivesTheCalibrationOfCalibrate) {
   USCAL_REQUIRE_SHARED_DATA(recording, "fCal_Test_Calibration_3NWires_fCal2.0.igs.mha");
   USCAL_REQUIRE_SHARED_DATA(config, "PlusDeviceSet_fCal_Sim_SpatialCalibration_2.0.xml");
