@@ -15,7 +15,8 @@ namespace uscal::ui {
 namespace {
 
 // The phantoms the live calibration segments (its options refuse the others).
-constexpr Phantom kLivePhantoms[] = {Phantom::kCambridge, Phantom::kSingleWall};
+constexpr Phantom kLivePhantoms[] = {Phantom::kCambridge, Phantom::kSingleWall, Phantom::kWire,
+                                     Phantom::kCrossWire};
 
 const char* kSignalIdle =
     "QLabel { background: #e6e6e6; color: #333; padding: 6px; border-radius: 4px; }";
@@ -62,8 +63,9 @@ QString LiveSignalText(const LiveCalibrationStatus& status) {
         .arg(precision, target, condition);
   }
   if (!status.precision_mm) {
-    return QString("Keep scanning: not determined yet (%1 frames with lines).")
-        .arg(status.frames_with_features);
+    return QString("Keep scanning: not determined yet (%1 frames with %2).")
+        .arg(status.frames_with_features)
+        .arg(QString::fromStdString(status.features_word));
   }
   QString missing = QString("%1 predicted, target %2").arg(precision, target);
   if (status.scaled_condition >= status.max_condition) {
@@ -79,7 +81,8 @@ LiveCalibrationPanel::LiveCalibrationPanel(LiveCalibrationController* controller
   phantom_ = new QComboBox(this);
   phantom_->setObjectName("liveCalibratePhantom");
   for (Phantom p : kLivePhantoms) phantom_->addItem(PhantomName(p), static_cast<int>(p));
-  phantom_->setToolTip("The plane phantoms are segmented live by the line detector");
+  phantom_->setToolTip("Plane phantoms: a line per frame; wire: the labelled dots of its N "
+                       "patterns; cross-wire: a suggestion you confirm (space bar, pedal)");
   target_ = new QDoubleSpinBox(this);
   target_->setObjectName("liveCalibrateTarget");
   target_->setRange(0.05, 10);
@@ -99,6 +102,9 @@ LiveCalibrationPanel::LiveCalibrationPanel(LiveCalibrationController* controller
       "Where the line detector searches, in pixels, as uscal's --roi flags take it: a "
       "rectangle x, y, w, h (PLUS users type their clip rectangle, e.g. 225, 40, 350, 510), "
       "a polygon x,y; x,y; ... or a sector apex x, apex y, inner r, outer r, from, to (deg)");
+  definition_ = new QLineEdit(this);
+  definition_->setObjectName("liveCalibrateDefinition");
+  definition_->setPlaceholderText("wire: definition with N patterns or PLUS config");
   start_ = new QPushButton("Live calibrate", this);
   start_->setObjectName("liveCalibrateButton");
   start_->setToolTip("Record (to the file above) and calibrate while you scan; Stop ends both");
@@ -125,6 +131,7 @@ LiveCalibrationPanel::LiveCalibrationPanel(LiveCalibrationController* controller
   auto* detector = new QHBoxLayout;
   detector->addWidget(new QLabel("ROI", this));
   detector->addWidget(roi_, 1);
+  detector->addWidget(definition_, 1);
   auto* start = new QHBoxLayout;
   start->addWidget(stop_when_good_);
   start->addStretch(1);
@@ -181,10 +188,16 @@ std::optional<RoiShape> LiveCalibrationPanel::ParsedRoi(QString* why) const {
 }
 
 bool LiveCalibrationPanel::Options(LiveCalibrationOptions* options, QString* why) const {
-  *options = LiveCalibrationOptions{};
-  options->phantom = phantom();
-  options->needs = CoverageNeedsFor(options->phantom);
+  *options = LiveCalibrationOptions::For(phantom());
   options->target_mm = target_->value();
+  if (options->features() == LiveFeatures::kWireDots) {
+    try {
+      options->wire_setup = LoadWirePhantomSetup(definition_->text().trimmed().toStdString());
+    } catch (const InputError& e) {
+      *why = QString("Phantom definition: %1").arg(e.what());
+      return false;
+    }
+  }
   QString problem;
   const std::optional<RoiShape> shape = ParsedRoi(&problem);
   if (!problem.isEmpty()) {
@@ -226,7 +239,7 @@ void LiveCalibrationPanel::ShowStatus() {
   ShowSignal(status);
   if (status.coverage.empty()) {
     // Before the first solve: what this phantom's scan needs.
-    bars_->SetCoverage(CompareCoverage(MotionCoverage{}, CoverageNeedsFor(phantom())), false);
+    bars_->SetCoverage(CompareCoverage(MotionCoverage{}, LiveCoverageNeedsFor(phantom())), false);
   } else {
     bars_->SetCoverage(status.coverage, true);
   }

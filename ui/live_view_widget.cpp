@@ -19,6 +19,7 @@
 #include "core/simulation/truth_json.h"
 #include "ui/image_view.h"
 #include "ui/live_calibration_panel.h"
+#include "ui/live_point_overlay.h"
 #include "ui/live_source_form.h"
 
 namespace uscal::ui {
@@ -104,6 +105,7 @@ LiveViewWidget::LiveViewWidget(LiveController* controller,
   choose_path_ = Button("...", "liveChooseRecordingPath");
   SetRecordingPath(DefaultRecordingFolder() + "/uscal-recording.igs.mha");
   view_ = new ImageView(this);
+  points_overlay_ = new LivePointOverlay(view_);
   view_->setObjectName("liveImageView");
   view_->setMinimumSize(320, 180);
   view_->SetEmptyText("No video yet: choose a source and connect.");
@@ -246,7 +248,11 @@ LiveViewWidget::LiveViewWidget(LiveController* controller,
   // fields keep their spaces.
   auto* space = new QShortcut(QKeySequence(Qt::Key_Space), this);
   space->setContext(Qt::WidgetWithChildrenShortcut);
-  connect(space, &QShortcut::activated, controller_, &LiveController::RequestCapture);
+  // During a live cross-wire calibration it (and the pedal) confirms the suggestion instead.
+  connect(space, &QShortcut::activated, this, [this] {
+    if (!ConfirmsSuggestions()) return controller_->RequestCapture();
+    if (calibration_->RequestConfirmSuggestion()) ShowSegmentedFrame();  // the new count
+  });
   setFocusPolicy(Qt::StrongFocus);
 
   connect(controller_, &LiveController::stateChanged, this, [this](AcquisitionState state) {
@@ -259,6 +265,10 @@ LiveViewWidget::LiveViewWidget(LiveController* controller,
     ShowStats();
   });
   connect(controller_, &LiveController::requestRejected, this, [this](const QString& text) {
+    // A pedal press while recording confirms, it does not capture: not an error.
+    const QString capture =
+        AcquisitionRejectionText(controller_->state(), AcquisitionInput::kRequestCapture);
+    if (ConfirmsSuggestions() && text == capture) return;
     ShowMessage(text, true);
     // A run whose recording was refused has nothing to calibrate.
     if (live_run_ && controller_->state() != AcquisitionState::kRecording) EndLiveRun();
@@ -266,6 +276,9 @@ LiveViewWidget::LiveViewWidget(LiveController* controller,
   connect(controller_, &LiveController::errorOccurred, this,
           [this](const QString& text) { ShowMessage(text, true); });
   connect(controller_, &LiveController::triggered, this, &LiveViewWidget::FlashTrigger);
+  connect(controller_, &LiveController::triggered, this, [this] {
+    if (ConfirmsSuggestions()) calibration_->RequestConfirmSuggestion();  // the pedal
+  });
   connect(controller_, &LiveController::recordingFinished, this, &LiveViewWidget::OfferRecording);
   connect(controller_, &LiveController::recordingFrame, this, [this](const TrackedFrame& frame) {
     if (live_run_) calibration_->AddFrame(frame);
@@ -362,9 +375,18 @@ void LiveViewWidget::ShowFrame() {
   const auto& frame = controller_->latest_frame();
   if (frame && !frame->image.empty()) view_->SetImage(frame->image);  // poses only: no image
   if (!LiveRunning() && view_->detection()) view_->SetDetection(std::nullopt, 0);
+  if (!LiveRunning() && points_overlay_->frame()) points_overlay_->SetFrame(std::nullopt);
   // The rates and counters at most every kStatsMs, not with every frame: each new text
   // lays its labels out again, which at 30 frames/s cost the GUI thread more than the image.
   if (!stats_timer_->isActive()) stats_timer_->start();
+}
+
+bool LiveViewWidget::ReviewableRun() const {
+  return LiveFeaturesOf(run_.phantom) == LiveFeatures::kLines;
+}
+
+bool LiveViewWidget::ConfirmsSuggestions() const {
+  return LiveRunning() && calibration_->options().features() == LiveFeatures::kSuggestions;
 }
 
 bool LiveViewWidget::LiveRunning() const {
@@ -387,7 +409,9 @@ void LiveViewWidget::StartLiveCalibration() {
     return;
   }
   // Beside the recording, where `uscal record --live-calibrate` keeps them.
-  options.observations_path = PathBesideSequence(path.toStdString(), ".lines.csv");
+  const bool lines = options.features() == LiveFeatures::kLines;
+  options.observations_path =
+      PathBesideSequence(path.toStdString(), lines ? ".lines.csv" : ".points.csv");
   options.calibration.source = options.observations_path;
   if (!calibration_->RequestStart(options)) return;  // refused in words (the signals)
   run_ = LiveRunMarker{path.toStdString(), options.observations_path, options.phantom,
@@ -434,7 +458,9 @@ void LiveViewWidget::OnLiveStateChanged(LiveState state) {
                          QFileInfo(kept[1]).fileName()),
                 false);
   }
-  if (status.frames_received > 0 && QFileInfo::exists(recording)) {
+  // The session's review re-detects lines: the point phantoms' calibration stays in the files
+  // kept beside the recording (`uscal calibrate --points` reads their observations).
+  if (status.frames_received > 0 && QFileInfo::exists(recording) && ReviewableRun()) {
     OfferReview(QString("Review this calibration in the session: %1 (%2 frames)")
                     .arg(QFileInfo(recording).fileName())
                     .arg(status.frames_received));
@@ -454,6 +480,9 @@ void LiveViewWidget::ShowSegmentedFrame() {
   // rate instead of waiting for each batch (issue 20: at least 25 of 30 frames/s shown).
   const auto& segmented = calibration_->segmented();
   if (!LiveRunning() || !segmented) return;
+  if (segmented->features != LiveFeatures::kLines) {
+    return points_overlay_->SetFrame(segmented, calibration_->status().frames_with_features);
+  }
   view_->SetDetection(segmented->detection, calibration_->options().detector.fraction);
 }
 
@@ -475,7 +504,9 @@ bool LiveViewWidget::SetRunMarkerPath(const QString& path) {
   ShowMessage(QString("A live calibration did not end (the studio was closed or killed while "
                       "scanning): its recording %1 and its observations were kept.")
                   .arg(recording), false);
-  OfferReview(QString("Calibrate what was kept: %1").arg(QFileInfo(recording).fileName()));
+  if (ReviewableRun()) {
+    OfferReview(QString("Calibrate what was kept: %1").arg(QFileInfo(recording).fileName()));
+  }
   return true;
 }
 

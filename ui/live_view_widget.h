@@ -27,6 +27,7 @@ namespace uscal::ui {
 
 class ImageView;
 class LiveCalibrationPanel;
+class LivePointOverlay;
 class LiveSourceForm;
 
 class LiveViewWidget : public QWidget {
@@ -75,6 +76,10 @@ class LiveViewWidget : public QWidget {
   void ShowSegmentedFrame();
   void OfferReview(const QString& text);
   bool LiveRunning() const;
+  // A live cross-wire calibration runs: the space bar and the pedal confirm its suggestion.
+  bool ConfirmsSuggestions() const;
+  // The run's recording can be calibrated in the session (a plane phantom's).
+  bool ReviewableRun() const;
   QPushButton* Button(const QString& text, const char* name);
 
   LiveController* controller_;
@@ -91,6 +96,7 @@ class LiveViewWidget : public QWidget {
   QPushButton* choose_path_;
   ImageView* view_;
   QWidget* image_pane_;
+  LivePointOverlay* points_overlay_;  // wire dots, cross-wire suggestion
   QLabel* state_;
   QLabel* video_rate_;
   QLabel* tracker_rate_;

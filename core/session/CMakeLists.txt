@@ -21,6 +21,7 @@ target_sources(uscal_core PRIVATE
   live_needs_sweep.cpp
   live_coverage.cpp
   live_run_marker.cpp
+  live_frame_segmenter.cpp
   machine_diagrams.cpp
   n_wire_session.cpp
   point_target_segmentation.cpp
