@@ -46,6 +46,9 @@ struct CalibrateArguments {
   std::string phantom_def;
   std::string solver = "lm";
   bool ransac = false;
+  bool near_edge_echo = false;
+  std::optional<double> near_edge_half_width_mm;
+  std::string covariance = "frame-clustered";
   double threshold = 0;  // 0: DefaultRansacThreshold(method)
   uint64_t seed = 0;
   int width = 0;
@@ -161,6 +164,13 @@ CalibrationOptions CommonOptions(const CalibrateArguments& args, CalibrationMeth
   options.phantom_name = args.phantom;
   options.solver = *solver;
   options.use_ransac = args.ransac;
+  options.near_edge_echo = args.near_edge_echo;
+  options.near_edge_half_width_mm = args.near_edge_half_width_mm;
+  if (args.covariance != "frame-clustered" && args.covariance != "independent") {
+    throw InputError("--covariance: '" + args.covariance +
+                     "' is not one of frame-clustered, independent");
+  }
+  options.frame_clustered_covariance = args.covariance == "frame-clustered";
   options.ransac.max_error = args.threshold > 0 ? args.threshold : DefaultRansacThreshold(method);
   options.ransac.seed = args.seed;
   options.image_width = args.width;
@@ -272,6 +282,17 @@ void AddCalibrateCommand(CLI::App& app, int* exit_code) {
                   "phantom definition JSON (formats.md 2.3), or a built-in one's name (n-wire)");
   cmd->add_option("--solver", args->solver, "lm|closed-form|detmer")->capture_default_str();
   cmd->add_flag("--ransac", args->ransac, "reject gross outliers with RANSAC first");
+  cmd->add_flag("--near-edge-echo", args->near_edge_echo,
+                "plane phantoms: estimate the wall's echo offset toward the probe, the beam's "
+                "elevational half-width times |n . e_elev| (Prager et al. 1998, Fig. 5); for a "
+                "single wall");
+  cmd->add_option("--near-edge-half-width", args->near_edge_half_width_mm,
+                  "plane phantoms: the wall's echo offset with a known effective elevational "
+                  "half-width h, mm, instead of estimating it (implies --near-edge-echo)");
+  cmd->add_option("--covariance", args->covariance,
+                  "frame-clustered (a frame's rows share its tracker error) | independent (the "
+                  "textbook s^2 (J^T J)^-1)")
+      ->capture_default_str();
   cmd->add_option("--threshold", args->threshold, "RANSAC inlier threshold, mm (default: 4 point target, pointer; 3 wire; 2 plane)");
   cmd->add_option("--seed", args->seed, "RANSAC seed")->capture_default_str();
   cmd->add_option("--width", args->width, "image width in pixels, for the corner precision (--points input)");

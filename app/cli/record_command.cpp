@@ -295,6 +295,16 @@ void AddRecordCommand(CLI::App& app, int* exit_code) {
       ->capture_default_str();
   cmd->add_option("--noise-rot", sim.noise_rotation_deg, "simulated tracker noise, degrees RMS")
       ->capture_default_str();
+  cmd->add_option("--max-inclination", sim.max_inclination_deg,
+                  "simulated: largest inclination of the beam to the vertical, degrees")
+      ->capture_default_str();
+  cmd->add_option("--specular-width", sim.echo.specular_width_deg,
+                  "simulated: a wall's specular width, degrees; larger: a roughened floor")
+      ->capture_default_str();
+  cmd->add_option("--tilt-range", sim.tilt_range_deg, "simulated: peak-to-peak tilt, degrees")
+      ->capture_default_str();
+  cmd->add_option("--rock-range", sim.rock_range_deg, "simulated: peak-to-peak rocking, degrees")
+      ->capture_default_str();
   cmd->add_option("--width", sim.width, "simulated image width")->capture_default_str();
   cmd->add_option("--height", sim.height, "simulated image height")->capture_default_str();
   cmd->add_option("--playback", source.playback, "replay a recorded .igs.mha at its timing");
@@ -329,6 +339,12 @@ void AddRecordCommand(CLI::App& app, int* exit_code) {
                   "live: ... and below this scaled condition number")
       ->capture_default_str();
   cmd->add_flag("--stop-when-good", live.stop_when_good, "live: stop the recording when good enough");
+  cmd->add_flag("--near-edge-echo", live.near_edge_echo,
+                "live: estimate the wall's echo offset toward the probe with the calibration "
+                "(calibrate --near-edge-echo)");
+  cmd->add_option("--near-edge-half-width", live.near_edge_half_width_mm,
+                  "live: ... with this known effective elevational half-width, mm "
+                  "(calibrate --near-edge-half-width)");
   cmd->add_option("--solve-every", live.solve_every, "live: solve after this many new frames with lines")
       ->capture_default_str();
   cmd->add_option("--solve-every-s", live.solve_every_s, "live: ... or after this many seconds")

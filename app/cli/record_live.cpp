@@ -32,6 +32,8 @@ LiveRecording::LiveRecording(const LiveRecordArguments& args, const std::string&
   options.detector.roi = ParseRoi(args.roi);
   options.observations_path = PathBesideSequence(recording_path, ".lines.csv");
   options.calibration.source = options.observations_path;
+  options.calibration.near_edge_echo = args.near_edge_echo;
+  options.calibration.near_edge_half_width_mm = args.near_edge_half_width_mm;
   std::string why;
   if (!options.IsValid(&why)) throw InputError("--live-calibrate: " + why);
   LiveCalibrationEvents events;

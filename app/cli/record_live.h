@@ -5,6 +5,7 @@
 // and its report.
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "app/cli/roi_flags.h"
@@ -17,6 +18,8 @@ namespace uscal::cli {
 
 struct LiveRecordArguments {
   std::string phantom;  // empty: no live calibration
+  bool near_edge_echo = false;  // CalibrationOptions::near_edge_echo
+  std::optional<double> near_edge_half_width_mm;  // ... ::near_edge_half_width_mm
   double target_mm = 0.5;
   double max_condition = LiveCalibrationOptions().max_condition;
   bool stop_when_good = false;

@@ -196,6 +196,14 @@ void AddSimulateCommand(CLI::App& app, int* exit_code) {
                   "peak-to-peak rocking within the scan plane, degrees (default: the protocol's)");
   cmd->add_option("--twist-range", o.twist_range_deg,
                   "peak-to-peak twist about the beam, degrees (default: the protocol's)");
+  cmd->add_option("--max-inclination", o.max_inclination_deg,
+                  "largest inclination of the beam to the vertical, degrees (default: the "
+                  "protocol's; the single wall's is 19)");
+  cmd->add_option("--beam-thickness", o.echo.beam_thickness_mm,
+                  "elevational FWHM of the beam, mm")->capture_default_str();
+  cmd->add_option("--specular-width", o.echo.specular_width_deg,
+                  "a wall's echo falls as exp(-(incidence/width)^2), degrees; larger: a roughened "
+                  "floor (Prager et al. 1998)")->capture_default_str();
   cmd->add_flag("--moving-phantom", o.moving_phantom, "the phantom carries a sensor");
   cmd->add_option("--out", args->out,
                   "sequence to write, S.igs.mha, .igs.mhd or .igs.nrrd (and S.truth.json)");

@@ -236,10 +236,17 @@ std::vector<CalibrationEquation> ConsensusEquations(const Problem& problem) {
 }
 
 // Each observation's residual at `state`: the largest distance (mm) of its equations.
+// With the near-edge echo, its half-width is the one estimated on the consensus
+// (`consensus`), not on every observation (a gross outlier would move it).
 std::vector<double> ObservationResiduals(const Problem& problem, const ParameterMask& identifiable,
-                                         const CalibrationState& state) {
+                                         const CalibrationState& state, const CalibrationModel& consensus) {
   CalibrationModel everything(problem.equations, problem.has_phantom_pose, identifiable);
-  const std::vector<double> distances = everything.EquationDistances(everything.Rebase(state));
+  CalibrationModel at_state = consensus;
+  const ParameterVector phi = everything.Rebase(state);
+  const std::vector<double> distances =
+      consensus.near_edge_echo()
+          ? everything.EquationDistances(phi, at_state.NearEdgeEchoAt(at_state.Rebase(state)).half_width_mm)
+          : everything.EquationDistances(phi);
   std::vector<double> residuals(problem.frames.size(), 0.0);
   for (size_t k = 0; k < problem.equations.size(); ++k) {
     double& r = residuals[problem.equations[k].datum];
@@ -267,7 +274,10 @@ double ConsensusRms(const CalibrationModel& model, const ParameterVector& phi) {
 
 CalibrationReport SolveProblem(Problem problem, const CalibrationOptions& options, const JobControl* control) {
   const ParameterMask identifiable = IdentifiableParameters(problem.method, problem.has_phantom_pose);
-  CalibrationModel model(ConsensusEquations(problem), problem.has_phantom_pose, identifiable);
+  const bool near_edge_echo = (options.near_edge_echo || options.near_edge_half_width_mm) &&
+                              problem.method == CalibrationMethod::kPlane;
+  CalibrationModel model(ConsensusEquations(problem), problem.has_phantom_pose, identifiable, near_edge_echo,
+                         options.near_edge_half_width_mm);
 
   CalibrationReport report;
   report.method = options.phantom_name.empty() ? MethodName(problem.method) : options.phantom_name;
@@ -290,10 +300,11 @@ CalibrationReport SolveProblem(Problem problem, const CalibrationOptions& option
     for (int round = 0; options.use_ransac && refined.converged && round < kMaxReclassifications; ++round) {
       const double threshold = std::min(options.ransac.max_error, kAgreementSigmas * ConsensusRms(model, refined.phi));
       std::vector<char> next;
-      for (double r : ObservationResiduals(problem, identifiable, state)) next.push_back(r <= threshold);
+      for (double r : ObservationResiduals(problem, identifiable, state, model)) next.push_back(r <= threshold);
       if (next == problem.inliers || std::count(next.begin(), next.end(), 1) == 0) break;
       problem.inliers = next;
-      model = CalibrationModel(ConsensusEquations(problem), problem.has_phantom_pose, identifiable);
+      model = CalibrationModel(ConsensusEquations(problem), problem.has_phantom_pose, identifiable, near_edge_echo,
+                         options.near_edge_half_width_mm);
       refined = RefineCalibration(model, model.Rebase(state), options.max_iterations, control);
       state = model.StateAt(refined.phi);
       ++report.reclassification_rounds;
@@ -322,6 +333,9 @@ CalibrationReport SolveProblem(Problem problem, const CalibrationOptions& option
   Eigen::VectorXd residuals;
   JacobianMatrix jacobian;
   model.Evaluate(phi, &residuals, &jacobian);
+  std::vector<int> frame_of_row;
+  for (const CalibrationEquation& e : model.equations()) frame_of_row.insert(frame_of_row.end(), e.rows, problem.frames[e.datum]);
+  const ScoreMatrix frame_scores = FrameClusteredScores(residuals, jacobian, frame_of_row, model.num_free_parameters());
   jacobian = TriangularFactor(jacobian);  // the same J^T J; the SVDs below are then 14 x 14
   report.condition_numbers = ComputeConditionNumbers(model, jacobian);
   // The image axes are known only when the calibration's rotation is among what the data
@@ -348,7 +362,8 @@ CalibrationReport SolveProblem(Problem problem, const CalibrationOptions& option
     report.warnings.push_back(text);
   }
   report.corner = Corner(model.equations(), options, &report.warnings);
-  const CalibrationUncertainty uncertainty = ComputeUncertainty(model, phi, residuals, jacobian, report.corner);
+  const CalibrationUncertainty uncertainty = ComputeUncertainty(model, phi, residuals, jacobian, report.corner,
+                                                                options.frame_clustered_covariance ? &frame_scores : nullptr);
 
   report.probe_from_image = state.probe_from_image;
   report.canonical = state.probe_from_image.Parameters();
@@ -369,7 +384,13 @@ CalibrationReport SolveProblem(Problem problem, const CalibrationOptions& option
   report.rms_mm = model.num_residuals() > 0 ? std::sqrt(residuals.squaredNorm() / model.num_residuals()) : 0;
 
   // Every observation's distance, outliers included (for plots and the GUI).
-  const std::vector<double> residual_mm = ObservationResiduals(problem, identifiable, state);
+  if (near_edge_echo) {
+    const CalibrationModel::EchoOffset echo = model.NearEdgeEchoAt(phi);
+    report.near_edge_echo = true;
+    report.echo_half_width_mm = echo.half_width_mm;
+    report.echo_half_width_std_mm = echo.standard_deviation_mm;
+  }
+  const std::vector<double> residual_mm = ObservationResiduals(problem, identifiable, state, model);
   report.inlier_mask = problem.inliers;
   report.residuals.resize(problem.frames.size());
   for (size_t i = 0; i < problem.frames.size(); ++i) {

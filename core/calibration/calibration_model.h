@@ -19,6 +19,7 @@
 // the calibration matrix"), and Table 1's unidentifiable parameters stay exactly those.
 #include <Eigen/Core>
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -62,8 +63,18 @@ struct CalibrationState {
 
 class CalibrationModel {
  public:
+  // `near_edge_echo`: the plane equations also carry the offset of a wall's echo toward the
+  // probe (Prager 1998, Fig. 5: an oblique wall first echoes from the edge of the beam's
+  // thickness nearest it, so the detected line lies toward the probe by the beam's effective
+  // elevational half-width h times |n . e_elev|, n the wall's normal and e_elev the image
+  // plane's normal). The residual becomes z(p) - h |n . e_elev|, h estimated with the
+  // calibration by variable projection (Golub and Pereyra 1973; Kaufman 1975's Jacobian):
+  // for given parameters h is the linear least-squares value, so the 14 parameters and every
+  // figure computed from the Jacobian (condition numbers, covariance) account for it.
+  // `known_half_width_mm`: h given (the probe's, measured), not estimated.
   CalibrationModel(std::vector<CalibrationEquation> equations, bool has_phantom_pose,
-                   const ParameterMask& identifiable);
+                   const ParameterMask& identifiable, bool near_edge_echo = false,
+                   std::optional<double> known_half_width_mm = std::nullopt);
 
   const std::vector<CalibrationEquation>& equations() const { return equations_; }
   bool has_phantom_pose() const { return has_phantom_pose_; }
@@ -90,13 +101,35 @@ class CalibrationModel {
   // Distance of each equation's point from where it belongs, |P (q - c)| in mm.
   std::vector<double> EquationDistances(const ParameterVector& phi) const;
 
+  // The same with the echo offset of a given half-width h (mm) taken off each plane row, for
+  // observations outside the set h was estimated on (RANSAC's outliers).
+  std::vector<double> EquationDistances(const ParameterVector& phi, double half_width_mm) const;
+
+  bool near_edge_echo() const { return near_edge_echo_; }
+  // With near_edge_echo: the offset of the echo toward the probe per unit |n . e_elev| (mm),
+  // the estimated effective elevational half-width h, and its standard deviation from the
+  // residuals at phi (0 without the term).
+  struct EchoOffset {
+    double half_width_mm = 0;
+    double standard_deviation_mm = 0;
+  };
+  EchoOffset NearEdgeEchoAt(const ParameterVector& phi) const;
+
   const Eigen::Matrix3d& probe_rotation_base() const { return probe_rotation_base_; }
   const Eigen::Matrix4d& phantom_base() const { return phantom_base_; }
 
  private:
+  // The residuals and Jacobian of the equations as written (z(p), no echo offset), with
+  // |n . e_elev| and its derivative per row when `edge` is not null.
+  void EvaluateWithoutOffset(const ParameterVector& phi, double* residuals, double* jacobian,
+                             double* edge, double* edge_jacobian) const;
+  std::vector<double> DistancesOf(const Eigen::VectorXd& residuals) const;
+
   std::vector<CalibrationEquation> equations_;
   bool has_phantom_pose_;
   ParameterMask identifiable_;
+  bool near_edge_echo_ = false;
+  std::optional<double> known_half_width_mm_;
   int num_residuals_ = 0;
   Eigen::Matrix3d probe_rotation_base_ = Eigen::Matrix3d::Identity();
   Eigen::Matrix4d phantom_base_ = Eigen::Matrix4d::Identity();

@@ -62,6 +62,19 @@ struct CalibrationOptions {
   // says why, instead of UnidentifiableError (a live calibration shows its coverage and
   // advice while the scan goes on). Too few observations still throw.
   bool report_unidentifiable = false;
+  // Plane phantoms: the detected line of an oblique wall lies toward the probe by the beam's
+  // effective elevational half-width h times |n . e_elev| (Prager 1998, Fig. 5: the beam's
+  // edge nearest the wall echoes first); true estimates h with the calibration
+  // (calibration_model.h). Off by default: a thin target such as the Cambridge phantom's
+  // bar echoes from the beam's centre only, and there h would only cost precision.
+  bool near_edge_echo = false;
+  // Given: h is known (the probe's effective elevational half-width, mm) and not estimated;
+  // implies the near-edge echo.
+  std::optional<double> near_edge_half_width_mm;
+  // The covariance (identifiability.h, ComputeUncertainty): true, clustered by frame (a
+  // frame's tracker error moves all of its points together); false, the textbook one that
+  // treats every row as independent (kept to compare against).
+  bool frame_clustered_covariance = true;
 
   bool IsValid(std::string* why) const;
 };

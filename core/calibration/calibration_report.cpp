@@ -94,6 +94,11 @@ std::string CalibrationReport::FullReport() const {
   text += Format("  gamma = %12.4f +- %.4f degrees\n", Degrees(canonical.angles.gamma), Degrees(parameter_std.angles.gamma));
   text += probe_from_image.MatrixText();
   text += PhantomText(*this);
+  if (near_edge_echo) {
+    text += Format("Wall echo from the beam's near edge (Prager et al. 1998, Fig. 5): effective "
+                   "elevational half-width %.3f +- %.3f mm\n",
+                   echo_half_width_mm, echo_half_width_std_mm);
+  }
   text += Format("RMS residual: %.4f mm (%d equations)\n", rms_mm, num_equations);
   text += Format("Iterations: %d%s\n", iterations, converged ? "" : " (not converged)");
   if (reclassification_rounds > 0) {
@@ -137,6 +142,10 @@ std::string CalibrationReport::ToJson() const {
                         {"alpha", Degrees(parameter_std.angles.alpha)},
                         {"beta", Degrees(parameter_std.angles.beta)},
                         {"gamma", Degrees(parameter_std.angles.gamma)}};
+  if (near_edge_echo) {
+    j["near_edge_echo"] = {{"half_width_mm", echo_half_width_mm},
+                           {"half_width_std_mm", echo_half_width_std_mm}};
+  }
   j["rms_mm"] = rms_mm;
   j["iterations"] = iterations;
   j["reclassification_rounds"] = reclassification_rounds;

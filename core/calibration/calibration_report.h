@@ -55,6 +55,11 @@ struct CalibrationReport {
   std::string unidentifiable;
   int frames_used = 0;
   int frames_rejected = 0;
+  // With CalibrationOptions::near_edge_echo (plane): the wall's echo offset toward the probe
+  // per unit |n . e_elev|, the beam's effective elevational half-width (Prager 1998, Fig. 5).
+  bool near_edge_echo = false;
+  double echo_half_width_mm = 0;
+  double echo_half_width_std_mm = 0;
   Eigen::Vector2d corner = Eigen::Vector2d::Zero();  // (u_max, v_max)
   double corner_precision_mm = 0;  // predicted RMS error of the corner in the Probe frame
   std::vector<std::string> warnings;

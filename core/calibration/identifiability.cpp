@@ -263,11 +263,27 @@ std::string IdentifiabilityProblem(const CalibrationModel& model, const Jacobian
   return text;
 }
 
+ScoreMatrix FrameClusteredScores(const Eigen::VectorXd& residuals, const JacobianMatrix& jacobian,
+                                 const std::vector<int>& frame_of_row, int free_parameters) {
+  std::map<int, ParameterVector> scores;
+  for (int row = 0; row < residuals.size(); ++row) {
+    auto [it, inserted] = scores.try_emplace(frame_of_row[row], ParameterVector::Zero());
+    it->second += jacobian.row(row).transpose() * residuals[row];
+  }
+  ScoreMatrix sum = ScoreMatrix::Zero();
+  for (const auto& [frame, g] : scores) sum += g * g.transpose();
+  const double frames = static_cast<double>(scores.size());
+  const double rows = static_cast<double>(residuals.size());
+  if (frames < 2 || rows <= free_parameters) return ScoreMatrix::Zero();
+  return sum * (frames / (frames - 1)) * ((rows - 1) / (rows - free_parameters));
+}
+
 CalibrationUncertainty ComputeUncertainty(const CalibrationModel& model,
                                           const ParameterVector& phi,
                                           const Eigen::VectorXd& residuals,
                                           const JacobianMatrix& jacobian,
-                                          const Eigen::Vector2d& corner) {
+                                          const Eigen::Vector2d& corner,
+                                          const ScoreMatrix* frame_scores) {
   CalibrationUncertainty u;
   u.free_parameters = FreeParameters(model);
   const int p = static_cast<int>(u.free_parameters.size());
@@ -284,9 +300,20 @@ CalibrationUncertainty ComputeUncertainty(const CalibrationModel& model,
   const Eigen::VectorXd s = svd.singularValues();
   Eigen::VectorXd inverse_squares(p);
   for (int k = 0; k < p; ++k) inverse_squares[k] = s[k] > s[0] * 1e-12 ? 1 / (s[k] * s[k]) : 0;
-  u.covariance = variance * scale.asDiagonal() *
-                 (svd.matrixV() * inverse_squares.asDiagonal() * svd.matrixV().transpose()) *
-                 scale.asDiagonal();
+  // (J^T J)^-1 in the scaled space.
+  const Eigen::MatrixXd bread =
+      svd.matrixV() * inverse_squares.asDiagonal() * svd.matrixV().transpose();
+  Eigen::MatrixXd scaled_covariance = variance * bread;
+  if (frame_scores != nullptr) {
+    Eigen::MatrixXd meat(p, p);
+    for (int a = 0; a < p; ++a) {
+      for (int b = 0; b < p; ++b) {
+        meat(a, b) = (*frame_scores)(u.free_parameters[a], u.free_parameters[b]) * scale[a] * scale[b];
+      }
+    }
+    scaled_covariance = bread * meat * bread;
+  }
+  u.covariance = scale.asDiagonal() * scaled_covariance * scale.asDiagonal();
   for (int c = 0; c < p; ++c) u.standard_deviation[u.free_parameters[c]] = std::sqrt(u.covariance(c, c));
 
   // d corner_in_probe / d phi for the probe parameters (the same chain as the equations).

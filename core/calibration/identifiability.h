@@ -76,9 +76,20 @@ std::string IdentifiabilityProblem(const CalibrationModel& model, const Jacobian
                                    const ConditionNumbers& condition, double max_condition,
                                    double warn_condition, const MotionCoverage& coverage);
 
-// Covariance = residual variance * (J^T J)^-1 over the identifiable parameters, and from it
-// standard deviations and the predicted precision of an image point in the Probe frame (the
-// quantity of Prager 1998, Table 4, for the bottom-right corner).
+// The sum over frames of g_f g_f^T, g_f = J_f^T r_f the score of frame f's rows
+// (`frame_of_row`), with the small-sample factor G/(G-1) (m-1)/(m-p) for G frames, m rows and
+// p parameters: the middle of the frame-clustered (sandwich) covariance below.
+using ScoreMatrix = Eigen::Matrix<double, kNumCalibrationParameters, kNumCalibrationParameters>;
+ScoreMatrix FrameClusteredScores(const Eigen::VectorXd& residuals, const JacobianMatrix& jacobian,
+                                 const std::vector<int>& frame_of_row, int free_parameters);
+
+// Covariance over the identifiable parameters, and from it standard deviations and the
+// predicted precision of an image point in the Probe frame (the quantity of Prager 1998,
+// Table 4, for the bottom-right corner). With `frame_scores` (FrameClusteredScores), the
+// frame-clustered sandwich (J^T J)^-1 (sum_f J_f^T r_f r_f^T J_f) (J^T J)^-1 (Liang and
+// Zeger 1986; White 1980): a frame's tracker error moves all of its points together, and
+// the rows of one frame are not independent observations. Without, the textbook residual
+// variance * (J^T J)^-1, which treats every row as independent.
 struct CalibrationUncertainty {
   Eigen::MatrixXd covariance;             // free parameters, in the order of the mask
   std::vector<int> free_parameters;
@@ -91,6 +102,7 @@ CalibrationUncertainty ComputeUncertainty(const CalibrationModel& model,
                                           const ParameterVector& phi,
                                           const Eigen::VectorXd& residuals,
                                           const JacobianMatrix& jacobian,
-                                          const Eigen::Vector2d& corner);
+                                          const Eigen::Vector2d& corner,
+                                          const ScoreMatrix* frame_scores);
 
 }  // namespace uscal

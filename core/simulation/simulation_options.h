@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/data/phantom.h"
+#include "core/simulation/echo_model_options.h"
 
 namespace uscal {
 
@@ -77,6 +78,12 @@ struct SimulationOptions {
   double tilt_range_deg = -1;
   double rock_range_deg = -1;
   double twist_range_deg = -1;
+  // The largest inclination of the beam to the vertical in degrees (the cone that bounds the
+  // two tilts together), in place of the protocol's when >= 0: the single wall's protocol
+  // keeps within 19 degrees, where a smooth floor still echoes (Prager 1998, Table 2).
+  double max_inclination_deg = -1;
+  // The echo model (beam thickness, the wall's specular width).
+  EchoModelOptions echo;
 
   // The frame count actually simulated.
   int FrameCount() const { return frames > 0 ? frames : DefaultFrameCount(phantom); }

@@ -165,7 +165,7 @@ SimulatedScan Simulate(const SimulationOptions& options, const JobControl* contr
     }
   }
   if (images) {
-    const BScanRenderer renderer(probe, phantom, options.seed);
+    const BScanRenderer renderer(probe, phantom, options.seed, options.echo);
     if (!RenderFrames(renderer, scenes, &sequence, control)) return SimulatedScan();
   }
   return scan;

@@ -10,6 +10,7 @@ uscal_add_gtest(core_calibration_tests LABELS unit SOURCES
   register_phantom_cli_test.cpp
   motion_advice_test.cpp
   n_wire_estimate_pose_test.cpp
+  precision_honesty_test.cpp
 
   report_json_infinity_test.cpp)
 # calibrate_cli_test.cpp runs the built CLI.
