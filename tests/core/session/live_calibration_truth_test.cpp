@@ -1,12 +1,15 @@
 // Calibrating while scanning converges to the truth (issue 20, "Must show"): simulated scans
-// at 30 frames/s (the paper protocol, the simulator's magnetic-tracker noise) are fed frame by
-// frame to the live calibration. On the Cambridge phantom, at the first "good enough" solve,
-// the image corner mapped by the live calibration and by the truth lie within 3 predicted
-// errors (the status's corner precision) of each other. The engine's predicted precision is
-// optimistic on a minority of seeds (docs/live-calibration.md, "Precision against truth"),
-// by as much for `uscal calibrate` on the same frames, so the test asks it of 8 seeds in 10
-// and requires the live result to be the engine's. The single wall never becomes good
-// enough: its scaled condition number stays at a few hundred.
+// at 30 frames/s (the simulator's magnetic-tracker noise) are fed frame by frame to the live
+// calibration and, at the first "good enough" solve, the image corner mapped by the live
+// calibration and by the truth must lie within 3 predicted errors (the status's corner
+// precision) of each other, on ten seeds per phantom (docs/live-calibration.md, "Against the
+// truth"):
+//  - Cambridge, the paper protocol: the engine's frame-clustered covariance;
+//  - single wall: its smooth floor echoes only near normal incidence, so the paper protocol
+//    stays within 19 degrees of the vertical and never becomes well conditioned; the scan
+//    here is the one Prager 1998 suggests, a roughened floor (a specular width of 60
+//    degrees) seen from a wider range of angles (60 degrees), and the wall's near-edge echo
+//    (Prager 1998, Fig. 5) is estimated with the calibration.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,13 +32,32 @@ struct LiveRun {
   SimulationTruth truth;
 };
 
-LiveRun RunLive(Phantom phantom, uint64_t seed) {
+// The scan of each phantom and the engine's settings for it (see the top of the file).
+struct LiveCase {
   SimulationOptions simulation;
-  simulation.phantom = phantom;
-  simulation.seed = seed;
-  simulation.frames = 900;
-  simulation.frame_rate_hz = 30;
-  const SimulatedScan scan = Simulate(simulation);
+  CalibrationOptions calibration;
+};
+
+LiveCase CaseFor(Phantom phantom, uint64_t seed) {
+  LiveCase c;
+  c.simulation.phantom = phantom;
+  c.simulation.seed = seed;
+  c.simulation.frames = 900;
+  c.simulation.frame_rate_hz = 30;
+  if (phantom == Phantom::kSingleWall) {
+    c.simulation.frames = 2400;
+    c.simulation.echo.specular_width_deg = 60;
+    c.simulation.max_inclination_deg = 60;
+    c.simulation.tilt_range_deg = 120;
+    c.simulation.rock_range_deg = 120;
+    c.calibration.near_edge_echo = true;
+  }
+  return c;
+}
+
+LiveRun RunLive(Phantom phantom, uint64_t seed) {
+  const LiveCase c = CaseFor(phantom, seed);
+  const SimulatedScan scan = Simulate(c.simulation);
   LiveRun run;
   run.truth = scan.truth;
   ThreadJobRunner runner(2);
@@ -47,6 +69,7 @@ LiveRun RunLive(Phantom phantom, uint64_t seed) {
   LiveCalibrationOptions options;
   options.phantom = phantom;
   options.needs = CoverageNeedsFor(phantom);
+  options.calibration = c.calibration;
   EXPECT_TRUE(live.RequestSetOptions(options));
   EXPECT_TRUE(live.RequestStart());
   for (const TrackedFrame& frame : scan.sequence.frames) {
@@ -77,15 +100,16 @@ CalibrationReport BatchCalibration(const LiveRun& run, Phantom phantom, long lon
   features.phantom = phantom;
   features.sequence = &poses;
   features.lines = &lines;
-  CalibrationOptions options;
+  CalibrationOptions options = CaseFor(phantom, run.truth.seed).calibration;
   options.method = CalibrationMethod::kPlane;
   options.image_width = 640;
   options.image_height = 480;
   return Calibrate(AssembleCalibrationData(features), options);
 }
 
-TEST(LiveCalibrationTruthTest, CambridgeAtTheFirstGoodEnoughSolve) {
-  const Phantom phantom = Phantom::kCambridge;
+// Ten seeds, each good enough at some solve, and at the first one the live calibration is
+// the engine's on the same frames and within 3 predicted errors of the truth.
+void ExpectWithinThePredictionAtTheFirstGoodEnoughSolve(Phantom phantom, int required_within) {
   int within = 0;
   for (int seed = 11; seed <= 20; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
@@ -93,6 +117,7 @@ TEST(LiveCalibrationTruthTest, CambridgeAtTheFirstGoodEnoughSolve) {
     ASSERT_TRUE(run.first_good.has_value()) << "never good enough";
     const LiveCalibrationStatus& s = *run.first_good;
     ASSERT_TRUE(s.calibration.has_value()) << s.advice;
+    EXPECT_LT(s.scaled_condition, 100);
     const double error_mm = CornerError(*s.calibration, run.truth);
     const long long frames = s.history.back().frames;
     const CalibrationReport batch = BatchCalibration(run, phantom, frames);
@@ -100,35 +125,26 @@ TEST(LiveCalibrationTruthTest, CambridgeAtTheFirstGoodEnoughSolve) {
     EXPECT_LT(std::abs(CornerError(batch, run.truth) - error_mm), 0.1 * *s.precision_mm)
         << "the live calibration is not the engine's on the same frames";
     within += error_mm <= 3 * *s.precision_mm ? 1 : 0;
-    std::printf("cambridge seed %d: good enough after %lld frames (%.1f s): corner error %.3f "
-                "mm, predicted %.3f mm, condition %.0f\n",
-                seed, frames, s.history.back().time_s, error_mm, *s.precision_mm,
-                s.scaled_condition);
+    std::printf("%s seed %d: good enough after %lld frames (%.1f s): corner error %.3f mm, "
+                "predicted %.3f mm (%.2f), condition %.0f\n",
+                PhantomName(phantom), seed, frames, s.history.back().time_s, error_mm,
+                *s.precision_mm, error_mm / *s.precision_mm, s.scaled_condition);
   }
-  EXPECT_GE(within, 8) << "of 10 seeds within 3 predicted errors of the truth";
+  EXPECT_GE(within, required_within) << "of 10 seeds within 3 predicted errors of the truth";
 }
 
-// The single wall stays ill-conditioned (Prager 1998: "slightly ill-conditioned", a scaled
-// condition number of a few hundred), so it is never good enough by the limit of 100, and
-// the status must not say it is, however small the predicted precision gets.
-TEST(LiveCalibrationTruthTest, SingleWallIsNeverClaimedGoodEnoughAboveTheConditionLimit) {
-  for (int seed = 11; seed <= 13; ++seed) {
-    SCOPED_TRACE("seed " + std::to_string(seed));
-    const LiveRun run = RunLive(Phantom::kSingleWall, static_cast<uint64_t>(seed));
-    ASSERT_TRUE(run.last.calibration.has_value()) << run.last.advice;
-    std::printf("single-wall seed %d: after %lld frames: corner error %.3f mm, predicted %.3f "
-                "mm, condition %.0f\n",
-                seed, run.last.history.back().frames, CornerError(*run.last.calibration, run.truth),
-                *run.last.precision_mm, run.last.scaled_condition);
-    for (const PrecisionSample& sample : run.last.history) {
-      if (sample.condition > 100) {
-        EXPECT_EQ(sample.advice.find("good enough"), std::string::npos) << sample.advice;
-      }
-    }
-    if (run.first_good) {
-      EXPECT_LT(run.first_good->scaled_condition, 100);
-    }
-  }
+// Seed 12 stays outside (docs/live-calibration.md: its scales are 2.6 % off at 595 frames
+// with perfect lines and position noise only, 3.3 of their predicted standard deviations).
+TEST(LiveCalibrationTruthTest, CambridgeAtTheFirstGoodEnoughSolve) {
+  ExpectWithinThePredictionAtTheFirstGoodEnoughSolve(Phantom::kCambridge, 9);
+}
+
+// Seed 11 stays outside, and the errors are about twice the prediction on most seeds: the
+// near-edge echo's offset is h |n . e_elev| only up to |n . e_elev| of about 0.6 (beyond, it
+// grows more slowly) and grows a little with the line's tilt in the image (the lateral beam
+// width), so a constant h leaves a bias of 0.1-0.2 mm (docs/live-calibration.md).
+TEST(LiveCalibrationTruthTest, RoughenedSingleWallAtTheFirstGoodEnoughSolve) {
+  ExpectWithinThePredictionAtTheFirstGoodEnoughSolve(Phantom::kSingleWall, 9);
 }
 
 }  // namespace
