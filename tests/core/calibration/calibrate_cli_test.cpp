@@ -3,6 +3,7 @@
 // CSV, run the built binary, read back what it wrote, compare with the truth.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -117,6 +118,29 @@ TEST(CalibrateCliTest, TranslationOnlyExitsWithThreeAndSaysWhatToDo) {
   EXPECT_EQ(run.err.find('\n'), run.err.size() - 1) << "not one line: " << run.err;
   EXPECT_NE(run.err.find("tilt the probe"), std::string::npos) << run.err;
   EXPECT_FALSE(std::ifstream(dir + "/cal.xml").good()) << "no calibration written";
+}
+
+// The wall's near-edge echo (docs/calibration.md): its half-width is estimated and reported;
+// a covariance that is not one of the two is refused.
+TEST(CalibrateCliTest, NearEdgeEchoIsEstimatedAndReported) {
+  const std::string dir = testing::TempDir("CalibrateCliNearEdgeEcho");
+  const SimulatedScan scan = Scan(Phantom::kSingleWall);
+  WritePointsCsv(testing::PointsFromScan(scan, testing::kClickNoisePixels, 7), dir + "/points.csv");
+  const std::string command = "calibrate --phantom single-wall --points " + dir +
+                              "/points.csv --width 640 --height 480 --out " + dir + "/cal.xml";
+  testing::CliRun run =
+      testing::RunUscal(dir, command + " --near-edge-echo --report " + dir + "/report.json");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  EXPECT_NE(run.out.find("effective elevational half-width"), std::string::npos) << run.out;
+  const nlohmann::json report = nlohmann::json::parse(ReadWholeFile(dir + "/report.json"));
+  // True features: no offset, so h is near 0 within a few of its standard deviations.
+  const double h = report["near_edge_echo"]["half_width_mm"];
+  const double sd = report["near_edge_echo"]["half_width_std_mm"];
+  EXPECT_GT(sd, 0);
+  EXPECT_LT(std::abs(h), 4 * sd);
+  run = testing::RunUscal(dir, command + " --covariance banana");
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_NE(run.err.find("--covariance"), std::string::npos) << run.err;
 }
 
 TEST(CalibrateCliTest, BadInputExitsWithTwo) {

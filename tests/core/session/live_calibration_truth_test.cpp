@@ -140,9 +140,9 @@ TEST(LiveCalibrationTruthTest, CambridgeAtTheFirstGoodEnoughSolve) {
 }
 
 // Seed 11 stays outside, and the errors are about twice the prediction on most seeds: the
-// near-edge echo's offset is h |n . e_elev| only up to |n . e_elev| of about 0.6 (beyond, it
-// grows more slowly) and grows a little with the line's tilt in the image (the lateral beam
-// width), so a constant h leaves a bias of 0.1-0.2 mm (docs/live-calibration.md).
+// near-edge offset h |n . e_elev| leaves 0.13 mm per line that varies with the pose (it grows
+// on lines tilted in the image, where the lateral beam width acts), a bias the covariance
+// cannot show (docs/live-calibration.md, "Against the truth").
 TEST(LiveCalibrationTruthTest, RoughenedSingleWallAtTheFirstGoodEnoughSolve) {
   ExpectWithinThePredictionAtTheFirstGoodEnoughSolve(Phantom::kSingleWall, 9);
 }
