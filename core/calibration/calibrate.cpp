@@ -235,24 +235,28 @@ std::vector<CalibrationEquation> ConsensusEquations(const Problem& problem) {
   return consensus;
 }
 
-// Each observation's residual at `state`: the largest distance (mm) of its equations.
-// With the near-edge echo, its half-width is the one estimated on the consensus
-// (`consensus`), not on every observation (a gross outlier would move it).
-std::vector<double> ObservationResiduals(const Problem& problem, const ParameterMask& identifiable,
-                                         const CalibrationState& state, const CalibrationModel& consensus) {
-  CalibrationModel everything(problem.equations, problem.has_phantom_pose, identifiable);
-  CalibrationModel at_state = consensus;
-  const ParameterVector phi = everything.Rebase(state);
-  const std::vector<double> distances =
-      consensus.near_edge_echo()
-          ? everything.EquationDistances(phi, at_state.NearEdgeEchoAt(at_state.Rebase(state)).half_width_mm)
-          : everything.EquationDistances(phi);
+// Each observation's largest distance of its equations.
+std::vector<double> Worst(const Problem& problem, const std::vector<double>& distances) {
   std::vector<double> residuals(problem.frames.size(), 0.0);
   for (size_t k = 0; k < problem.equations.size(); ++k) {
     double& r = residuals[problem.equations[k].datum];
     r = std::max(r, distances[k]);
   }
   return residuals;
+}
+
+// Each observation's residual at `state`: the largest distance (mm) of its equations.
+// With the near-edge echo, its half-width is the one estimated on the consensus
+// (`consensus`), not on every observation (a gross outlier would move it).
+std::vector<double> ObservationResiduals(const Problem& problem, const ParameterMask& identifiable,
+                                         const CalibrationState& state,
+                                         const CalibrationModel& consensus) {
+  CalibrationModel everything(problem.equations, problem.has_phantom_pose, identifiable);
+  const ParameterVector phi = everything.Rebase(state);
+  if (!consensus.near_edge_echo()) return Worst(problem, everything.EquationDistances(phi));
+  CalibrationModel at_state = consensus;
+  const double h = at_state.NearEdgeEchoAt(at_state.Rebase(state)).half_width_mm;
+  return Worst(problem, everything.EquationDistances(phi, h));
 }
 
 // With RANSAC, the consensus set was chosen by the closed form's residuals, and a closed
@@ -276,8 +280,11 @@ CalibrationReport SolveProblem(Problem problem, const CalibrationOptions& option
   const ParameterMask identifiable = IdentifiableParameters(problem.method, problem.has_phantom_pose);
   const bool near_edge_echo = (options.near_edge_echo || options.near_edge_half_width_mm) &&
                               problem.method == CalibrationMethod::kPlane;
-  CalibrationModel model(ConsensusEquations(problem), problem.has_phantom_pose, identifiable, near_edge_echo,
-                         options.near_edge_half_width_mm);
+  const auto consensus_model = [&] {
+    return CalibrationModel(ConsensusEquations(problem), problem.has_phantom_pose, identifiable,
+                            near_edge_echo, options.near_edge_half_width_mm);
+  };
+  CalibrationModel model = consensus_model();
 
   CalibrationReport report;
   report.method = options.phantom_name.empty() ? MethodName(problem.method) : options.phantom_name;
@@ -300,11 +307,12 @@ CalibrationReport SolveProblem(Problem problem, const CalibrationOptions& option
     for (int round = 0; options.use_ransac && refined.converged && round < kMaxReclassifications; ++round) {
       const double threshold = std::min(options.ransac.max_error, kAgreementSigmas * ConsensusRms(model, refined.phi));
       std::vector<char> next;
-      for (double r : ObservationResiduals(problem, identifiable, state, model)) next.push_back(r <= threshold);
+      for (double r : ObservationResiduals(problem, identifiable, state, model)) {
+        next.push_back(r <= threshold);
+      }
       if (next == problem.inliers || std::count(next.begin(), next.end(), 1) == 0) break;
       problem.inliers = next;
-      model = CalibrationModel(ConsensusEquations(problem), problem.has_phantom_pose, identifiable, near_edge_echo,
-                         options.near_edge_half_width_mm);
+      model = consensus_model();
       refined = RefineCalibration(model, model.Rebase(state), options.max_iterations, control);
       state = model.StateAt(refined.phi);
       ++report.reclassification_rounds;
@@ -334,8 +342,11 @@ CalibrationReport SolveProblem(Problem problem, const CalibrationOptions& option
   JacobianMatrix jacobian;
   model.Evaluate(phi, &residuals, &jacobian);
   std::vector<int> frame_of_row;
-  for (const CalibrationEquation& e : model.equations()) frame_of_row.insert(frame_of_row.end(), e.rows, problem.frames[e.datum]);
-  const ScoreMatrix frame_scores = FrameClusteredScores(residuals, jacobian, frame_of_row, model.num_free_parameters());
+  for (const CalibrationEquation& e : model.equations()) {
+    frame_of_row.insert(frame_of_row.end(), e.rows, problem.frames[e.datum]);
+  }
+  const ScoreMatrix frame_scores =
+      FrameClusteredScores(residuals, jacobian, frame_of_row, model.num_free_parameters());
   jacobian = TriangularFactor(jacobian);  // the same J^T J; the SVDs below are then 14 x 14
   report.condition_numbers = ComputeConditionNumbers(model, jacobian);
   // The image axes are known only when the calibration's rotation is among what the data
@@ -362,8 +373,9 @@ CalibrationReport SolveProblem(Problem problem, const CalibrationOptions& option
     report.warnings.push_back(text);
   }
   report.corner = Corner(model.equations(), options, &report.warnings);
-  const CalibrationUncertainty uncertainty = ComputeUncertainty(model, phi, residuals, jacobian, report.corner,
-                                                                options.frame_clustered_covariance ? &frame_scores : nullptr);
+  const CalibrationUncertainty uncertainty =
+      ComputeUncertainty(model, phi, residuals, jacobian, report.corner,
+                         options.frame_clustered_covariance ? &frame_scores : nullptr);
 
   report.probe_from_image = state.probe_from_image;
   report.canonical = state.probe_from_image.Parameters();

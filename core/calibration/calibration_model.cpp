@@ -121,8 +121,9 @@ void CalibrationModel::EvaluateWithoutOffset(const ParameterVector& phi, double*
     const Eigen::Vector3d difference = q - e.offset;
     for (int r = 0; r < e.rows; ++r) residuals[row + r] = e.projection.row(r).dot(difference);
     // d q / d in_probe, seen through each projection row: the chain rule's common factor.
-    const Eigen::Matrix3d to_q = has_phantom_pose_ ? Eigen::Matrix3d(phantom_rotation * e.reference_rotation)
-                                                   : e.reference_rotation;
+    const Eigen::Matrix3d to_q = has_phantom_pose_
+                                     ? Eigen::Matrix3d(phantom_rotation * e.reference_rotation)
+                                     : e.reference_rotation;
     if (edge != nullptr) {
       // |n . e_elev| of a plane row, signed so that a positive h moves the point toward the
       // probe: against the direction in which z changes with depth v.
@@ -204,7 +205,8 @@ CalibrationModel::EchoOffset CalibrationModel::NearEdgeEchoAt(const ParameterVec
   }
   const int m = num_residuals_;
   Eigen::VectorXd residuals(m), edge(m);
-  JacobianMatrix jacobian(m, kNumCalibrationParameters), edge_jacobian(m, kNumCalibrationParameters);
+  JacobianMatrix jacobian(m, kNumCalibrationParameters);
+  JacobianMatrix edge_jacobian(m, kNumCalibrationParameters);
   EvaluateWithoutOffset(phi, residuals.data(), jacobian.data(), edge.data(), edge_jacobian.data());
   const double edge_squared = edge.squaredNorm();
   if (edge_squared <= 0) return offset;

@@ -308,7 +308,8 @@ CalibrationUncertainty ComputeUncertainty(const CalibrationModel& model,
     Eigen::MatrixXd meat(p, p);
     for (int a = 0; a < p; ++a) {
       for (int b = 0; b < p; ++b) {
-        meat(a, b) = (*frame_scores)(u.free_parameters[a], u.free_parameters[b]) * scale[a] * scale[b];
+        meat(a, b) = (*frame_scores)(u.free_parameters[a], u.free_parameters[b]) * scale[a] *
+                     scale[b];
       }
     }
     scaled_covariance = bread * meat * bread;

@@ -141,7 +141,9 @@ MotionRanges WithRequestedRanges(MotionRanges ranges, const SimulationOptions& o
   if (options.tilt_range_deg >= 0) ranges.max_out_of_plane = Radians(options.tilt_range_deg / 2);
   if (options.rock_range_deg >= 0) ranges.max_in_plane = Radians(options.rock_range_deg / 2);
   if (options.twist_range_deg >= 0) ranges.max_twist = Radians(options.twist_range_deg / 2);
-  if (options.max_inclination_deg >= 0) ranges.max_inclination = Radians(options.max_inclination_deg);
+  if (options.max_inclination_deg >= 0) {
+    ranges.max_inclination = Radians(options.max_inclination_deg);
+  }
   return ranges;
 }
 

@@ -114,8 +114,12 @@ bool SimulationOptions::IsValid(std::string* why) const {
   if (max_inclination_deg != -1 && !InRange(max_inclination_deg, 0, 89)) {
     return Fail(why, "max-inclination must be 0 to 89 degrees (or -1: the protocol's)");
   }
-  if (!InRange(echo.beam_thickness_mm, 0.01, 20)) return Fail(why, "beam-thickness must be 0.01 to 20 mm");
-  if (!InRange(echo.specular_width_deg, 1, 90)) return Fail(why, "specular-width must be 1 to 90 degrees");
+  if (!InRange(echo.beam_thickness_mm, 0.01, 20)) {
+    return Fail(why, "beam-thickness must be 0.01 to 20 mm");
+  }
+  if (!InRange(echo.specular_width_deg, 1, 90)) {
+    return Fail(why, "specular-width must be 1 to 90 degrees");
+  }
   if (render_images && phantom != Phantom::kPivot &&
       static_cast<double>(width) * height * FrameCount() > kMaxImageBytes) {
     return Fail(why, "width x height x frames exceeds 4 GB of images; use fewer frames");

@@ -121,9 +121,9 @@ WallRun CalibrateBiasedWalls(double true_half_width_mm, bool model, std::optiona
     options.ransac.seed = seed;
     CalibrationReport report;
     try {
-      report = CalibratePlane(
-        WithNearEdgeEcho(PlaneObservationsFromPoints(points, "simulation"), scan, true_half_width_mm),
-        options);
+      report = CalibratePlane(WithNearEdgeEcho(PlaneObservationsFromPoints(points, "simulation"),
+                                               scan, true_half_width_mm),
+                              options);
     } catch (const UnidentifiableError& e) {
       // Refused (exit code 3), not a precision claimed: counted as not within.
       std::printf("seed %d, outliers %.1f: refused: %s\n", static_cast<int>(seed),
