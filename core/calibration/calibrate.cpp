@@ -345,7 +345,7 @@ CalibrationReport SolveProblem(Problem problem, const CalibrationOptions& option
   for (const CalibrationEquation& e : model.equations()) {
     frame_of_row.insert(frame_of_row.end(), e.rows, problem.frames[e.datum]);
   }
-  const ScoreMatrix frame_scores =
+  const std::optional<ScoreMatrix> frame_scores =
       FrameClusteredScores(residuals, jacobian, frame_of_row, model.num_free_parameters());
   jacobian = TriangularFactor(jacobian);  // the same J^T J; the SVDs below are then 14 x 14
   report.condition_numbers = ComputeConditionNumbers(model, jacobian);
@@ -375,7 +375,8 @@ CalibrationReport SolveProblem(Problem problem, const CalibrationOptions& option
   report.corner = Corner(model.equations(), options, &report.warnings);
   const CalibrationUncertainty uncertainty =
       ComputeUncertainty(model, phi, residuals, jacobian, report.corner,
-                         options.frame_clustered_covariance ? &frame_scores : nullptr);
+                         options.frame_clustered_covariance && frame_scores ? &*frame_scores
+                                                                            : nullptr);
 
   report.probe_from_image = state.probe_from_image;
   report.canonical = state.probe_from_image.Parameters();

@@ -263,8 +263,10 @@ std::string IdentifiabilityProblem(const CalibrationModel& model, const Jacobian
   return text;
 }
 
-ScoreMatrix FrameClusteredScores(const Eigen::VectorXd& residuals, const JacobianMatrix& jacobian,
-                                 const std::vector<int>& frame_of_row, int free_parameters) {
+std::optional<ScoreMatrix> FrameClusteredScores(const Eigen::VectorXd& residuals,
+                                                const JacobianMatrix& jacobian,
+                                                const std::vector<int>& frame_of_row,
+                                                int free_parameters) {
   std::map<int, ParameterVector> scores;
   for (int row = 0; row < residuals.size(); ++row) {
     auto [it, inserted] = scores.try_emplace(frame_of_row[row], ParameterVector::Zero());
@@ -274,7 +276,7 @@ ScoreMatrix FrameClusteredScores(const Eigen::VectorXd& residuals, const Jacobia
   for (const auto& [frame, g] : scores) sum += g * g.transpose();
   const double frames = static_cast<double>(scores.size());
   const double rows = static_cast<double>(residuals.size());
-  if (frames < 2 || rows <= free_parameters) return ScoreMatrix::Zero();
+  if (frames < 2 || rows <= free_parameters) return std::nullopt;
   return sum * (frames / (frames - 1)) * ((rows - 1) / (rows - free_parameters));
 }
 

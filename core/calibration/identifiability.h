@@ -3,6 +3,7 @@
 // issues", eq. 13 and Table 7), and the advice given when the probe motion did not exercise
 // every degree of freedom (Prager 1998, Fig. 4 and 6).
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -78,10 +79,13 @@ std::string IdentifiabilityProblem(const CalibrationModel& model, const Jacobian
 
 // The sum over frames of g_f g_f^T, g_f = J_f^T r_f the score of frame f's rows
 // (`frame_of_row`), with the small-sample factor G/(G-1) (m-1)/(m-p) for G frames, m rows and
-// p parameters: the middle of the frame-clustered (sandwich) covariance below.
+// p parameters: the middle of the frame-clustered (sandwich) covariance below. None with
+// fewer than two frames or no more rows than parameters.
 using ScoreMatrix = Eigen::Matrix<double, kNumCalibrationParameters, kNumCalibrationParameters>;
-ScoreMatrix FrameClusteredScores(const Eigen::VectorXd& residuals, const JacobianMatrix& jacobian,
-                                 const std::vector<int>& frame_of_row, int free_parameters);
+std::optional<ScoreMatrix> FrameClusteredScores(const Eigen::VectorXd& residuals,
+                                                const JacobianMatrix& jacobian,
+                                                const std::vector<int>& frame_of_row,
+                                                int free_parameters);
 
 // Covariance over the identifiable parameters, and from it standard deviations and the
 // predicted precision of an image point in the Probe frame (the quantity of Prager 1998,
