@@ -16,7 +16,7 @@ uscal_add_gtest(core_session_tests LABELS unit LIBS uscal_demo_files SOURCES
 # Every request in every state for every phantom: about 20 s per phantom.
 uscal_add_gtest(core_session_acceptance_tests LABELS slow SOURCES request_acceptance_test.cpp)
 
-# Live calibration against the simulator's truth, ten seeds per plane phantom: a few
-# minutes.
+# Live calibration against the simulator's truth, ten seeds per plane phantom: about a
+# minute and a half.
 uscal_add_gtest(core_live_calibration_slow_tests LABELS slow SOURCES
   live_calibration_truth_test.cpp)

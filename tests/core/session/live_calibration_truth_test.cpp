@@ -18,8 +18,8 @@
 
 #include "core/calibration/calibration_data.h"
 #include "core/session/live_calibration_component.h"
-#include "core/session/thread_job_runner.h"
 #include "core/simulation/simulator.h"
+#include "tests/core/session/stepped_job_runner.h"
 
 namespace uscal {
 namespace {
@@ -60,7 +60,9 @@ LiveRun RunLive(Phantom phantom, uint64_t seed) {
   const SimulatedScan scan = Simulate(c.simulation);
   LiveRun run;
   run.truth = scan.truth;
-  ThreadJobRunner runner(2);
+  // Every job run to its end after each frame: a solve every 15 frames, as on a machine
+  // that keeps up with the video, and the same moments on every run.
+  testing::SteppedJobRunner runner;
   LiveCalibrationEvents events;
   events.status_changed = [&](const LiveCalibrationStatus& status) {
     if (status.good_enough && !run.first_good) run.first_good = status;
@@ -74,10 +76,10 @@ LiveRun RunLive(Phantom phantom, uint64_t seed) {
   EXPECT_TRUE(live.RequestStart());
   for (const TrackedFrame& frame : scan.sequence.frames) {
     live.RequestAddFrame(frame);
-    runner.RunPosted(0);
+    while (!runner.idle()) runner.Finish();
   }
   live.RequestStop();
-  while (live.state() != LiveState::kStopped) runner.RunPosted(0.1);
+  while (live.state() != LiveState::kStopped) runner.Finish();
   run.last = live.status();
   run.poses = live.poses();
   run.lines = live.lines();
@@ -134,17 +136,18 @@ void ExpectWithinThePredictionAtTheFirstGoodEnoughSolve(Phantom phantom, int req
 }
 
 // Seed 12 stays outside (docs/live-calibration.md: its scales are 2.6 % off at 595 frames
-// with perfect lines and position noise only, 3.3 of their predicted standard deviations).
+// with the truth's lines and position noise only, 3.3 of their predicted standard
+// deviations).
 TEST(LiveCalibrationTruthTest, CambridgeAtTheFirstGoodEnoughSolve) {
   ExpectWithinThePredictionAtTheFirstGoodEnoughSolve(Phantom::kCambridge, 9);
 }
 
-// Seed 11 stays outside, and the errors are about twice the prediction on most seeds: the
-// near-edge offset h |n . e_elev| leaves 0.13 mm per line that varies with the pose (it grows
-// on lines tilted in the image, where the lateral beam width acts), a bias the covariance
-// cannot show (docs/live-calibration.md, "Against the truth").
+// All ten within, but the errors are about twice the prediction on several seeds (up to 2.8):
+// the near-edge offset h |n . e_elev| leaves 0.13 mm per line that varies with the pose (it
+// grows on lines tilted in the image, where the lateral beam width acts), a bias the
+// covariance cannot show (docs/live-calibration.md, "Against the truth").
 TEST(LiveCalibrationTruthTest, RoughenedSingleWallAtTheFirstGoodEnoughSolve) {
-  ExpectWithinThePredictionAtTheFirstGoodEnoughSolve(Phantom::kSingleWall, 9);
+  ExpectWithinThePredictionAtTheFirstGoodEnoughSolve(Phantom::kSingleWall, 10);
 }
 
 }  // namespace
