@@ -43,7 +43,9 @@ FrameSimulator::FrameSimulator(const SimulationOptions& options,
       plane_from_probe_(RigidInverse(probe_.ProbeFromPlane())),
       noise_(MakeStream(options_.seed, RandomStream::kTrackerNoise)),
       outliers_(MakeStream(options_.seed, RandomStream::kOutliers, 1)) {
-  if (images_) renderer_ = std::make_unique<BScanRenderer>(probe_, phantom_, options_.seed);
+  if (images_) {
+    renderer_ = std::make_unique<BScanRenderer>(probe_, phantom_, options_.seed, options_.echo);
+  }
   const int n = trajectory_->frame_count();
   const bool pivot = options_.phantom == Phantom::kPivot;
   SimulationTruth& truth = truth_;

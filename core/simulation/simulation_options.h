@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/data/phantom.h"
+#include "core/simulation/echo_model_options.h"
 #include "core/simulation/heard_advice.h"
 
 namespace uscal {
@@ -87,6 +88,12 @@ struct SimulationOptions {
   double tilt_range_deg = -1;
   double rock_range_deg = -1;
   double twist_range_deg = -1;
+  // The largest inclination of the beam to the vertical in degrees (the cone that bounds the
+  // two tilts together), in place of the protocol's when >= 0: the single wall's protocol
+  // keeps within 19 degrees, where a smooth floor still echoes (Prager 1998, Table 2).
+  double max_inclination_deg = -1;
+  // The echo model (beam thickness, the wall's specular width).
+  EchoModelOptions echo;
   // Peak-to-peak range of the target's depth as a fraction of the image depth, about the
   // middle of the protocol's depth range, in place of the protocol's when >= 0 (planes: the
   // line's depth; points: the target's). The live calibration's needs sweep narrows it
