@@ -239,7 +239,9 @@ void LiveCalibrationPanel::ShowStatus() {
   ShowSignal(status);
   if (status.coverage.empty()) {
     // Before the first solve: what this phantom's scan needs.
-    bars_->SetCoverage(CompareCoverage(MotionCoverage{}, LiveCoverageNeedsFor(phantom())), false);
+    MotionCoverage nothing_yet;
+    nothing_yet.axes_turned = 0;
+    bars_->SetCoverage(CompareCoverage(nothing_yet, LiveCoverageNeedsFor(phantom())), false);
   } else {
     bars_->SetCoverage(status.coverage, true);
   }

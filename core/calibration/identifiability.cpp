@@ -96,13 +96,6 @@ std::vector<int> UnidentifiableParameters(const CalibrationModel& model,
 
 namespace {
 
-// The range, peak to peak, that the probe must turn about at least two of the three image
-// axes (the third may stay still): `uscal bench motion-range`, the simulator sweep in
-// docs/calibration.md. With two axes narrowed to a range measured at about 20 degrees the
-// cross-wire and Cambridge calibrations fall below the warning condition number (median 30
-// to 50) with the far corner within 1 mm of the truth; at about 12 degrees 10 to 65 percent
-// of them are still above it. One axis at zero costs nothing while the other two turn.
-constexpr double kNeededRotationDeg = 20;
 
 // One group's coverage (MeasureMotion without the grouping).
 MotionCoverage GroupMotion(const std::vector<const CalibrationEquation*>& equations,

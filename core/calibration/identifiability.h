@@ -33,6 +33,14 @@ ConditionNumbers ComputeConditionNumbers(const CalibrationModel& model,
 std::vector<int> UnidentifiableParameters(const CalibrationModel& model,
                                           const JacobianMatrix& jacobian, double max_condition);
 
+// The range, peak to peak, that the probe must turn about at least two of the three image
+// axes (the third may stay still): `uscal bench motion-range`, the simulator sweep in
+// docs/calibration.md. With two axes narrowed to a range measured at about 20 degrees the
+// cross-wire and Cambridge calibrations fall below the warning condition number (median 30
+// to 50) with the far corner within 1 mm of the truth; at about 12 degrees 10 to 65 percent
+// of them are still above it. One axis at zero costs nothing while the other two turn.
+inline constexpr double kNeededRotationDeg = 20;
+
 // How much the probe turned about each image axis and where the features fell in the image.
 struct MotionCoverage {
   double rotation_about_lateral_deg = 0;    // image x: along the transducer array

@@ -499,7 +499,10 @@ void LiveCalibrationComponent::FinishSolve() {
   } else {
     const CalibrationReport& report = *outcome.report;
     CoverageNeeds needs = options_.needs;
-    if (!outcome.rotation_needed) needs.tilt_deg = needs.rock_deg = needs.twist_deg = 0;
+    if (!outcome.rotation_needed) {
+      needs.tilt_deg = needs.rock_deg = needs.twist_deg = 0;
+      needs.two_axes_rule = false;
+    }
     s.coverage = CompareCoverage(outcome.coverage, needs);
     s.scaled_condition = report.condition_numbers.scaled;
     const std::vector<std::string> engine_advice = MotionAdvice(report.coverage);

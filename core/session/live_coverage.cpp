@@ -41,9 +41,16 @@ double MotionCoverageItem::fill() const {
 }
 
 std::vector<MotionCoverageItem> CompareCoverage(const MotionCoverage& c, const CoverageNeeds& n) {
-  return {{LiveMotion::kTilt, "tilt", "deg", c.rotation_about_lateral_deg, n.tilt_deg},
-          {LiveMotion::kRock, "rock", "deg", c.rotation_about_elevation_deg, n.rock_deg},
-          {LiveMotion::kTwist, "twist", "deg", c.rotation_about_beam_deg, n.twist_deg},
+  // The sweep's needs are each rotation's least with the other two at the protocol's range;
+  // together, calibrate's rule holds: while fewer than two axes turned kNeededRotationDeg,
+  // every rotation short of it needs it (the advice then asks for it in the same words).
+  const double joint = n.two_axes_rule && c.axes_turned < 2 ? kNeededRotationDeg : 0;
+  return {{LiveMotion::kTilt, "tilt", "deg", c.rotation_about_lateral_deg,
+           std::max(n.tilt_deg, joint)},
+          {LiveMotion::kRock, "rock", "deg", c.rotation_about_elevation_deg,
+           std::max(n.rock_deg, joint)},
+          {LiveMotion::kTwist, "twist", "deg", c.rotation_about_beam_deg,
+           std::max(n.twist_deg, joint)},
           {LiveMotion::kDepth, "depth", "%", 100 * c.depth_fraction, 100 * n.depth_fraction},
           {LiveMotion::kLateral, "lateral", "%", 100 * c.lateral_fraction,
            100 * n.lateral_fraction}};

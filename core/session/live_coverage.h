@@ -23,6 +23,9 @@ struct CoverageNeeds {
   double twist_deg = 0;
   double depth_fraction = 0;
   double lateral_fraction = 0;
+  // Calibrate's rule on top (20 degrees about two of the three axes, identifiability.h);
+  // false when the method needs no rotation (an N-wire phantom whose pose is tracked).
+  bool two_axes_rule = true;
 };
 
 CoverageNeeds CoverageNeedsFor(Phantom phantom);
@@ -44,7 +47,9 @@ struct MotionCoverageItem {
   double fill() const;
 };
 
-// One item per motion, in LiveMotion order.
+// One item per motion, in LiveMotion order. With `needs.two_axes_rule`, while fewer than two
+// rotation axes turned calibrate's 20 degrees (coverage.axes_turned), each rotation needs
+// at least that.
 std::vector<MotionCoverageItem> CompareCoverage(const MotionCoverage& coverage,
                                                 const CoverageNeeds& needs);
 

@@ -156,6 +156,7 @@ MotionRanges WithRequestedRanges(MotionRanges ranges, const SimulationOptions& o
   if (options.twist_range_deg >= 0) ranges.max_twist = Radians(options.twist_range_deg / 2);
   if (options.max_inclination_deg >= 0) {
     ranges.max_inclination = Radians(options.max_inclination_deg);
+  }
   if (options.depth_range_fraction >= 0) {
     const double middle = 0.5 * (ranges.depth_low + ranges.depth_high);
     const double half = std::min(options.depth_range_fraction / 2, std::min(middle, 1 - middle));

@@ -126,6 +126,7 @@ bool SimulationOptions::IsValid(std::string* why) const {
   }
   if (!InRange(echo.specular_width_deg, 1, 90)) {
     return Fail(why, "specular-width must be 1 to 90 degrees");
+  }
   if (depth_range_fraction != -1 && !InRange(depth_range_fraction, 0, 1)) {
     return Fail(why, "depth-range must be 0 to 100 % (or -1: the protocol's)");
   }

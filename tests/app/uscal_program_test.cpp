@@ -170,7 +170,7 @@ TEST(UscalProgramTest, PhantomDefinitionByItsBuiltInName) {
   ExpectOneLineError(Uscal(dir, "simulate --phantom wire --phantom-def n-wires --out " + dir +
                                     "/x.igs.mha"),
                      "--phantom-def n-wires: no such file, nor a built-in definition (n-wire, "
-                     "three-wire)");
+                     "n-wire-narrow, three-wire)");
   // A path stays a path: its reader names the file.
   ExpectOneLineError(Uscal(dir, "simulate --phantom wire --phantom-def " + dir +
                                     "/absent.json --out " + dir + "/x.igs.mha"),

@@ -5,6 +5,7 @@ uscal_add_gtest(core_session_tests LABELS unit LIBS uscal_demo_files SOURCES
   calibration_session_component_test.cpp
   evaluation_component_test.cpp
   live_calibration_component_test.cpp
+  live_coverage_test.cpp
   live_needs_sweep_test.cpp
   live_point_calibration_test.cpp
   pivot_calibration_component_test.cpp
