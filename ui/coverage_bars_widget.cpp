@@ -37,6 +37,8 @@ QString CoverageFigures(const MotionCoverageItem& item, bool measured) {
   const bool percent = item.unit == "%";
   const QString unit = percent ? "% of the image" : QString::fromStdString(item.unit);
   const QString value = measured ? QString::number(item.measured, 'f', percent ? 0 : 1) : "-";
+  // A motion the phantom does not need (its minimum is 0 and calibrate's rule is met).
+  if (item.needed <= 0) return QString("%1 %2, none needed").arg(value, unit);
   return QString("%1 of %2 %3").arg(value).arg(item.needed, 0, 'f', 0).arg(unit);
 }
 

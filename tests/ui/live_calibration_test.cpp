@@ -114,6 +114,13 @@ TEST(LiveCalibrationTest, CoverageBarsShowMeasuredAgainstNeeded) {
   EXPECT_EQ(bars.RowFill(1), 1000);
   EXPECT_EQ(bars.RowText(3).toStdString(), "depth: 15 of 30 % of the image");
   EXPECT_EQ(bars.RowFill(3), 500);
+  // A motion not needed at all says so instead of "of 0".
+  needs.twist_deg = 0;
+  coverage.rotation_about_beam_deg = 111.1;
+  coverage.axes_turned = 2;
+  bars.SetCoverage(CompareCoverage(coverage, needs), true);
+  EXPECT_EQ(bars.RowText(2).toStdString(), "twist: 111.1 deg, none needed  ok");
+  EXPECT_EQ(bars.RowFill(2), 1000);
 }
 
 TEST(LiveCalibrationTest, PoorThenGoodOperatorStopsWhenGoodEnoughAndOpensForReview) {
