@@ -44,8 +44,7 @@ int RunBenchCoverage(const BenchCoverageArguments& args) {
     simulation.frames = args.frames;
     simulation.frame_rate_hz = args.frame_rate;
     const SimulatedScan scan = Simulate(simulation);
-    LiveCalibrationOptions options;
-    options.phantom = *phantom;
+    LiveCalibrationOptions options = LiveCalibrationOptions::For(*phantom);
     options.solve_every_frames = args.step;
     options.target_mm = args.target_mm;
     options.max_condition = args.max_condition;

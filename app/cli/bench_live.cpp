@@ -164,9 +164,7 @@ int RunPipelineBench(const BenchLiveArguments& args) {
     solve_latency_s.push_back(status.latency_s);
   };
   LiveCalibrationComponent live(&runner, events);
-  LiveCalibrationOptions options;
-  options.phantom = simulation.phantom;
-  options.needs = CoverageNeedsFor(simulation.phantom);
+  LiveCalibrationOptions options = LiveCalibrationOptions::For(simulation.phantom);
   options.observations_path = (dir / "S.lines.csv").string();
   std::string why;
   if (!options.IsValid(&why)) throw InputError("bench live: " + why);

@@ -45,8 +45,7 @@ SimulationOptions ScanOptions(const NeedsSweepOptions& o, uint64_t seed) {
 }
 
 LiveCalibrationOptions LiveOptions(const NeedsSweepOptions& o) {
-  LiveCalibrationOptions live;
-  live.phantom = o.phantom;
+  LiveCalibrationOptions live = LiveCalibrationOptions::For(o.phantom);
   live.solve_every_frames = o.solve_every_frames;
   live.target_mm = o.target_mm;
   live.max_condition = o.max_condition;
